@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because PCL's exported VTK targets reference MPI::MPI_C.
+project(fpx VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(FPX_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(FPX_BUILD_BENCH "Build the benchmarks under bench/" ON)
+set(FPX_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Shared real test data (maps, tsplib, trajectories); tests skip when absent")
+
+# All third-party libraries come from Debian's packages.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(embree 3 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(PCL 1.12 REQUIRED COMPONENTS common registration)
+find_package(Ceres REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(TBB REQUIRED)
+
+include(cmake/FpxModule.cmake)
+
+add_subdirectory(geometry)
+add_subdirectory(floorplan)
+add_subdirectory(coverage)
+add_subdirectory(render)
+add_subdirectory(explorer)
+add_subdirectory(evaluation)
+add_subdirectory(apps)
+
+if(FPX_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(FPX_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

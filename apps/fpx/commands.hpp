@@ -1,0 +1,15 @@
+#pragma once
+// Each `fpx <command>` lives in its own cmd_<name>.cpp and registers itself on
+// the root app here. Commands report bad input by throwing
+// fpx::geometry::InputError; main() prints it as one line and exits with 2.
+
+#include <CLI/CLI.hpp>
+
+namespace fpx::cli {
+
+void add_import_command(CLI::App& app);
+void add_info_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
+void add_mesh_command(CLI::App& app);
+
+}  // namespace fpx::cli

@@ -1,0 +1,43 @@
+#pragma once
+// What every vector reader (DXF, GeoJSON, HouseExpo) produces: walls as
+// polylines and/or free-space areas, in metres in a local metric frame.
+// vectorize_vector_input() (vector_plan.hpp) turns it into a plan.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fpx/geometry/polygon.hpp"
+
+namespace fpx::floorplan {
+
+struct Polyline {
+  std::vector<geometry::Point2> points;  ///< [m]
+  bool closed = false;                   ///< true: the last point connects back to the first
+  std::string layer;                     ///< source layer / property, for filtering and reporting
+};
+
+/// An obstacle footprint with its own height (e.g. a warehouse shelf).
+struct ObstacleFootprint {
+  geometry::Ring footprint;  ///< [m], any orientation
+  double height_m = 1.0;     ///< top of the obstacle above the floor [m]
+  std::string label;
+};
+
+/// A labelled axis-aligned box, e.g. HouseExpo's room_category entries.
+struct LabelledBox {
+  std::string label;
+  geometry::Point2 min{0.0, 0.0};  ///< [m]
+  geometry::Point2 max{0.0, 0.0};  ///< [m]
+};
+
+struct VectorInput {
+  std::vector<Polyline> walls;                  ///< wall curves (arcs already discretized)
+  std::vector<geometry::Ring> free_areas;       ///< explicit free-space polygons (rooms); unioned
+  std::vector<ObstacleFootprint> obstacles;     ///< footprints with heights
+  std::vector<LabelledBox> rooms;               ///< room labels (informative)
+  std::optional<geometry::Point2> start;        ///< a start point given by the file itself [m]
+  std::string units_note;                       ///< e.g. "$INSUNITS=4 (mm)"
+};
+
+}  // namespace fpx::floorplan
