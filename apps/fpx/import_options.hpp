@@ -1,0 +1,40 @@
+#pragma once
+// The import options shared by every command that takes a PLAN argument
+// (import, info, plot, mesh): any supported file works wherever a plan does.
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fpx/floorplan/import.hpp"
+
+namespace fpx::cli {
+
+struct ImportOptions {
+  std::string input;
+  std::string format = "auto";
+  double resolution = 0.0;
+  std::vector<double> origin;
+  std::vector<double> start;
+  bool negate = false;
+  double occupied_thresh = 0.65;
+  double free_thresh = 0.196;
+  std::string mode = "trinary";
+  std::string unknown = "occupied";
+  int occupied_min = 50;
+  double simplify = 0.05;
+  std::uint64_t max_pixels = 200'000'000;
+  std::vector<std::string> layers;
+  std::string units;
+  double dangling_wall_thickness = 0.05;
+
+  /// The validated configuration; throws InputError(input, ...) on bad values.
+  floorplan::ImportConfig config() const;
+  floorplan::Plan import() const;
+};
+
+/// Adds the positional PLAN and the import options to `command`.
+void add_import_options(CLI::App& command, ImportOptions& options);
+
+}  // namespace fpx::cli

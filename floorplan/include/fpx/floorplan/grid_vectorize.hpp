@@ -1,0 +1,33 @@
+#pragma once
+// Occupancy grid -> free-space polygons with holes.
+//
+// The boundary follows cell edges exactly (not cell centres), so an
+// unsimplified region has exactly the area of its free cells. OpenCV's
+// contour tracing with hierarchy finds the outer boundaries and holes; CGAL's
+// topology-preserving polyline simplification then removes the staircase.
+
+#include <cstddef>
+#include <vector>
+
+#include "fpx/floorplan/occupancy_grid.hpp"
+#include "fpx/geometry/polygon.hpp"
+
+namespace fpx::floorplan {
+
+struct GridVectorizeConfig {
+  bool unknown_is_free = false;        ///< unknown cells (-1) count as free; default: obstacles
+  int occupied_min_value = 50;         ///< cells with value >= this are obstacles [0..100]
+  double simplify_tolerance_m = 0.05;  ///< max boundary deviation after simplification [m]; 0 keeps cell edges
+};
+
+struct GridRegions {
+  std::vector<geometry::PolygonWithHoles> regions;  ///< every free region (4-connected), largest first
+  std::size_t free_cells = 0;                       ///< cells classified free before vectorization
+  std::size_t pinch_cells_removed = 0;              ///< free cells dropped to split diagonal-only contacts
+};
+
+/// Throws InputError(grid_file, ...) when the grid has no free cell.
+GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig& config,
+                           const std::string& grid_file);
+
+}  // namespace fpx::floorplan

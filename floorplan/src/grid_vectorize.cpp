@@ -1,0 +1,112 @@
+#include "fpx/floorplan/grid_vectorize.hpp"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+#include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/simplify.hpp"
+#include "fpx/geometry/validate.hpp"
+
+namespace fpx::floorplan {
+
+namespace {
+
+// Free mask, one byte per cell, row 0 = grid row 0 (the bottom).
+cv::Mat free_mask(const OccupancyGrid& grid, const GridVectorizeConfig& config, std::size_t& free_cells) {
+  cv::Mat mask(grid.height, grid.width, CV_8U);
+  free_cells = 0;
+  for (int y = 0; y < grid.height; ++y) {
+    unsigned char* row = mask.ptr<unsigned char>(y);
+    for (int x = 0; x < grid.width; ++x) {
+      const int v = grid.at(x, y);
+      const bool free = v < 0 ? config.unknown_is_free : v < config.occupied_min_value;
+      row[x] = free ? 1 : 0;
+      free_cells += free;
+    }
+  }
+  return mask;
+}
+
+// Two free cells touching only at a corner (a 2x2 block [F O; O F]) would
+// make boundaries touch themselves. Split such contacts by dropping one free
+// cell of the pair; repeat until none is left (each pass only removes cells).
+std::size_t split_diagonal_contacts(cv::Mat& mask) {
+  std::size_t removed = 0;
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (int y = 0; y + 1 < mask.rows; ++y) {
+      unsigned char* r0 = mask.ptr<unsigned char>(y);
+      unsigned char* r1 = mask.ptr<unsigned char>(y + 1);
+      for (int x = 0; x + 1 < mask.cols; ++x) {
+        const bool a = r0[x], b = r0[x + 1], c = r1[x], d = r1[x + 1];
+        if (a && d && !b && !c) {
+          r1[x + 1] = 0;
+          ++removed;
+          changed = true;
+        } else if (b && c && !a && !d) {
+          r1[x] = 0;
+          ++removed;
+          changed = true;
+        }
+      }
+    }
+  }
+  return removed;
+}
+
+geometry::Ring to_world_ring(const std::vector<cv::Point>& contour, const OccupancyGrid& grid) {
+  geometry::Ring ring;
+  ring.points.reserve(contour.size());
+  // Lattice coordinate k is cell corner k / 2 (see the lattice in vectorize_grid).
+  for (const cv::Point& p : contour) ring.points.push_back(grid.corner_to_world(0.5 * p.x, 0.5 * p.y));
+  return ring;
+}
+
+}  // namespace
+
+GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig& config,
+                           const std::string& grid_file) {
+  GridRegions result;
+  if (grid.width <= 0 || grid.height <= 0) throw geometry::InputError(grid_file, "map is empty (0 cells)");
+  cv::Mat mask = free_mask(grid, config, result.free_cells);
+  if (result.free_cells == 0)
+    throw geometry::InputError(grid_file, "map has no free cell (all occupied or unknown)");
+  result.pinch_cells_removed = split_diagonal_contacts(mask);
+
+  // Lattice of cell centres, edges and corners: cell (x, y) is lattice point
+  // (2x+1, 2y+1); a free cell claims its 3x3 lattice neighbourhood (centre,
+  // 4 edges, 4 corners). Contours traced through lattice points then run
+  // along cell edges, at even lattice coordinates = cell corners.
+  cv::Mat lattice = cv::Mat::zeros(2 * grid.height + 1, 2 * grid.width + 1, CV_8U);
+  for (int y = 0; y < grid.height; ++y) {
+    const unsigned char* row = mask.ptr<unsigned char>(y);
+    unsigned char* out = lattice.ptr<unsigned char>(2 * y + 1);
+    for (int x = 0; x < grid.width; ++x) out[2 * x + 1] = row[x] ? 255 : 0;
+  }
+  cv::dilate(lattice, lattice, cv::Mat::ones(3, 3, CV_8U));
+
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<cv::Vec4i> hierarchy;  // next, previous, first child, parent
+  cv::findContours(lattice, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+
+  for (std::size_t i = 0; i < contours.size(); ++i) {
+    if (hierarchy[i][3] >= 0) continue;  // a hole; collected with its parent
+    geometry::PolygonWithHoles polygon;
+    polygon.outer = to_world_ring(contours[i], grid);
+    for (int h = hierarchy[i][2]; h >= 0; h = hierarchy[h][0])
+      polygon.holes.push_back(to_world_ring(contours[std::size_t(h)], grid));
+    geometry::normalize_orientation(polygon);
+    if (config.simplify_tolerance_m > 0.0) {
+      geometry::PolygonWithHoles simplified = geometry::simplify(polygon, config.simplify_tolerance_m);
+      // Simplification preserves topology; keep the exact boundary if it ever did not.
+      if (!geometry::find_polygon_problem(simplified)) polygon = std::move(simplified);
+    }
+    result.regions.push_back(std::move(polygon));
+  }
+  std::stable_sort(result.regions.begin(), result.regions.end(),
+                   [](const auto& a, const auto& b) { return geometry::area(a) > geometry::area(b); });
+  return result;
+}
+
+}  // namespace fpx::floorplan

@@ -1,0 +1,68 @@
+#include "fpx/floorplan/image_probe.hpp"
+
+#include <array>
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
+
+namespace fpx::floorplan {
+
+namespace {
+
+std::uint32_t big_endian32(const unsigned char* p) {
+  return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
+         std::uint32_t(p[3]);
+}
+std::int32_t little_endian32(const unsigned char* p) {
+  return std::int32_t(std::uint32_t(p[0]) | (std::uint32_t(p[1]) << 8) |
+                      (std::uint32_t(p[2]) << 16) | (std::uint32_t(p[3]) << 24));
+}
+
+// Next whitespace-separated token of a netpbm header, skipping '#' comments.
+std::optional<std::uint64_t> netpbm_number(std::istream& in) {
+  int c = in.get();
+  while (c != EOF) {
+    if (c == '#') {
+      while (c != EOF && c != '\n') c = in.get();
+    } else if (std::isspace(c)) {
+      c = in.get();
+    } else {
+      break;
+    }
+  }
+  if (c == EOF || !std::isdigit(c)) return std::nullopt;
+  std::uint64_t value = 0;
+  while (c != EOF && std::isdigit(c)) {
+    value = value * 10 + std::uint64_t(c - '0');
+    if (value > (1ull << 40)) return std::nullopt;
+    c = in.get();
+  }
+  return value;
+}
+
+}  // namespace
+
+std::optional<ImageSize> probe_image_size(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::array<unsigned char, 26> header{};
+  in.read(reinterpret_cast<char*>(header.data()), header.size());
+  const auto got = std::size_t(in.gcount());
+  static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (got >= 24 && std::equal(kPng, kPng + 8, header.begin()))
+    return ImageSize{big_endian32(&header[16]), big_endian32(&header[20])};
+  if (got >= 26 && header[0] == 'B' && header[1] == 'M') {
+    const std::int32_t w = little_endian32(&header[18]), h = little_endian32(&header[22]);
+    return ImageSize{std::uint64_t(std::abs(std::int64_t(w))), std::uint64_t(std::abs(std::int64_t(h)))};
+  }
+  if (got >= 2 && header[0] == 'P' && (header[1] == '2' || header[1] == '5' || header[1] == '3' || header[1] == '6')) {
+    in.clear();
+    in.seekg(2);
+    const auto w = netpbm_number(in);
+    const auto h = netpbm_number(in);
+    if (w && h) return ImageSize{*w, *h};
+  }
+  return std::nullopt;
+}
+
+}  // namespace fpx::floorplan

@@ -1,0 +1,49 @@
+#include "fpx/floorplan/plan.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/validate.hpp"
+
+namespace fpx::floorplan {
+
+PlanSummary summarize(const Plan& plan) {
+  PlanSummary s;
+  s.free_area_m2 = geometry::area(plan.free);
+  for (const auto& r : plan.other_regions) s.other_regions_area_m2 += geometry::area(r);
+  s.wall_length_m = geometry::boundary_length(plan.free);
+  s.bbox = geometry::bounding_box(plan.free);
+  s.polygons = 1 + plan.other_regions.size();
+  s.holes = plan.free.holes.size();
+  s.vertices = geometry::vertex_count(plan.free);
+  s.obstacles = plan.obstacles.size();
+  return s;
+}
+
+Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions,
+                   const std::optional<geometry::Point2>& start, const std::string& file) {
+  if (regions.empty()) throw geometry::InputError(file, "no free region found");
+  std::size_t chosen = 0;
+  if (start) {
+    auto it = std::find_if(regions.begin(), regions.end(),
+                           [&](const auto& r) { return geometry::contains(r, *start); });
+    if (it == regions.end()) {
+      std::ostringstream msg;
+      msg << "start point (" << start->x() << ", " << start->y() << ") is not in free space";
+      throw geometry::InputError(file, msg.str());
+    }
+    chosen = std::size_t(it - regions.begin());
+  } else {
+    for (std::size_t i = 1; i < regions.size(); ++i)
+      if (geometry::area(regions[i]) > geometry::area(regions[chosen])) chosen = i;
+  }
+  Plan plan;
+  plan.start = start;
+  plan.free = std::move(regions[chosen]);
+  for (std::size_t i = 0; i < regions.size(); ++i)
+    if (i != chosen) plan.other_regions.push_back(std::move(regions[i]));
+  return plan;
+}
+
+}  // namespace fpx::floorplan

@@ -1,0 +1,142 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "fpx/floorplan/grid_vectorize.hpp"
+#include "fpx/floorplan/import.hpp"
+#include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/validate.hpp"
+#include "test_data.hpp"
+
+namespace fpx::floorplan {
+namespace {
+
+OccupancyGrid grid_from_rows(const std::vector<std::string>& rows_top_first, double resolution = 1.0) {
+  OccupancyGrid g;
+  g.height = int(rows_top_first.size());
+  g.width = int(rows_top_first[0].size());
+  g.resolution_m = resolution;
+  g.data.resize(std::size_t(g.width * g.height));
+  for (int r = 0; r < g.height; ++r)
+    for (int x = 0; x < g.width; ++x) {
+      const char c = rows_top_first[std::size_t(r)][std::size_t(x)];
+      g.at(x, g.height - 1 - r) = c == '.' ? OccupancyGrid::kFree
+                                : c == '?' ? OccupancyGrid::kUnknown
+                                           : OccupancyGrid::kOccupied;
+    }
+  return g;
+}
+
+GridVectorizeConfig exact() {
+  GridVectorizeConfig c;
+  c.simplify_tolerance_m = 0.0;
+  return c;
+}
+
+TEST(GridVectorize, RectangleFollowsCellEdgesExactly) {
+  const auto g = grid_from_rows({"#####", "#...#", "#...#", "#####"}, 0.5);
+  const GridRegions r = vectorize_grid(g, exact(), "t");
+  ASSERT_EQ(r.regions.size(), 1u);
+  EXPECT_DOUBLE_EQ(geometry::area(r.regions[0]), 6 * 0.25);
+  const auto box = geometry::bounding_box(r.regions[0]);
+  EXPECT_DOUBLE_EQ(box.min().x(), 0.5);
+  EXPECT_DOUBLE_EQ(box.max().x(), 2.0);
+  EXPECT_DOUBLE_EQ(box.min().y(), 0.5);
+  EXPECT_DOUBLE_EQ(box.max().y(), 1.5);
+  EXPECT_EQ(r.regions[0].outer.points.size(), 4u);
+}
+
+TEST(GridVectorize, SingleObstacleCellIsAHole) {
+  const auto g = grid_from_rows({"#####", "#...#", "#.#.#", "#...#", "#####"});
+  const GridRegions r = vectorize_grid(g, exact(), "t");
+  ASSERT_EQ(r.regions.size(), 1u);
+  ASSERT_EQ(r.regions[0].holes.size(), 1u);
+  EXPECT_DOUBLE_EQ(geometry::area(r.regions[0]), 8.0);
+  EXPECT_FALSE(geometry::find_polygon_problem(r.regions[0]));
+}
+
+TEST(GridVectorize, OneCellWallSeparatesRegions) {
+  const auto g = grid_from_rows({"#######", "#..#..#", "#..#..#", "#######"});
+  const GridRegions r = vectorize_grid(g, exact(), "t");
+  ASSERT_EQ(r.regions.size(), 2u);
+  EXPECT_DOUBLE_EQ(geometry::area(r.regions[0]), 4.0);
+  EXPECT_DOUBLE_EQ(geometry::area(r.regions[1]), 4.0);
+}
+
+TEST(GridVectorize, DiagonalContactIsSplitAndStaysValid) {
+  const auto g = grid_from_rows({"####", "#.##", "##.#", "####"});
+  const GridRegions r = vectorize_grid(g, exact(), "t");
+  EXPECT_EQ(r.pinch_cells_removed, 1u);
+  ASSERT_EQ(r.regions.size(), 1u);
+  EXPECT_DOUBLE_EQ(geometry::area(r.regions[0]), 1.0);
+}
+
+TEST(GridVectorize, UnknownCellsAreObstaclesUnlessConfigured) {
+  const auto g = grid_from_rows({"#####", "#.?.#", "#####"});
+  EXPECT_EQ(vectorize_grid(g, exact(), "t").regions.size(), 2u);
+  GridVectorizeConfig c = exact();
+  c.unknown_is_free = true;
+  const GridRegions r = vectorize_grid(g, c, "t");
+  ASSERT_EQ(r.regions.size(), 1u);
+  EXPECT_DOUBLE_EQ(geometry::area(r.regions[0]), 3.0);
+}
+
+TEST(GridVectorize, AllOccupiedIsAnInputError) {
+  const auto g = grid_from_rows({"###", "#?#"});
+  EXPECT_THROW(vectorize_grid(g, exact(), "t"), geometry::InputError);
+}
+
+// Property: on random grids the exact vectorization has exactly the area of
+// the free cells it kept, and every region is a valid polygon with holes.
+class RandomGrid : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomGrid, ExactAreaAndValidPolygons) {
+  std::mt19937_64 rng(std::uint64_t(GetParam()));
+  const int n = 8 + GetParam() * 6;
+  OccupancyGrid g;
+  g.width = n;
+  g.height = n + 3;
+  g.resolution_m = 0.1;
+  g.data.resize(std::size_t(g.width * g.height));
+  std::bernoulli_distribution obstacle(0.3);
+  for (auto& v : g.data) v = obstacle(rng) ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
+  const GridRegions r = vectorize_grid(g, exact(), "t");
+  double area = 0.0;
+  for (const auto& region : r.regions) {
+    EXPECT_FALSE(geometry::find_polygon_problem(region)) << *geometry::find_polygon_problem(region);
+    area += geometry::area(region);
+  }
+  EXPECT_NEAR(area, double(r.free_cells - r.pinch_cells_removed) * 0.01, 1e-9);
+
+  GridVectorizeConfig simplified;
+  simplified.simplify_tolerance_m = 0.1;
+  for (const auto& region : vectorize_grid(g, simplified, "t").regions)
+    EXPECT_FALSE(geometry::find_polygon_problem(region));
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, RandomGrid, ::testing::Range(1, 7));
+
+// The Done-when figure: for the ROS maps, the plan's area is within 2% of
+// free pixels x resolution^2.
+class RosMapArea : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RosMapArea, PlanAreaWithinTwoPercentOfFreePixels) {
+  const auto path = test::data_dir() / "maps" / GetParam();
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared test data not found: " << path;
+  const OccupancyGrid grid = load_ros_map(path.string());
+  const Plan plan = import_plan(path.string());
+  double all_free_area = geometry::area(plan.free);
+  for (const auto& r : plan.other_regions) all_free_area += geometry::area(r);
+  const double pixel_area = double(grid.count(OccupancyGrid::kFree)) * grid.resolution_m * grid.resolution_m;
+  EXPECT_NEAR(all_free_area, pixel_area, 0.02 * pixel_area);
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedMaps, RosMapArea,
+                         ::testing::Values("ros1_map_server_tests/testmap.yaml", "nav2_tests/testmap.yaml",
+                                           "nav2_bringup/depot.yaml", "nav2_bringup/tb3_sandbox.yaml",
+                                           "turtlebot3_world/map.yaml", "aws_small_house/map.yaml",
+                                           "lse_arena/lse_arena.yaml", "explore_bench/blueprints/loop.yaml",
+                                           "grupp_maps/dummy_map_rot.yaml"));
+
+}  // namespace
+}  // namespace fpx::floorplan
