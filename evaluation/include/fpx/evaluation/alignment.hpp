@@ -1,0 +1,30 @@
+#pragma once
+// Aligning an estimated trajectory onto ground truth before computing errors.
+
+#include <string_view>
+
+#include "fpx/evaluation/trajectory.hpp"
+#include "fpx/geometry/sim3.hpp"
+
+namespace fpx::evaluation {
+
+enum class Alignment {
+  none,    ///< identity
+  se3,     ///< rotation + translation (Umeyama, scale 1)
+  sim3,    ///< rotation + translation + scale (Umeyama)
+  posyaw,  ///< rotation about z + translation (rpg_trajectory_evaluation 'posyaw')
+};
+
+/// "none", "se3", "sim3" or "posyaw"; throws std::invalid_argument otherwise.
+Alignment parse_alignment(std::string_view name);
+const char* to_string(Alignment alignment);
+
+/// The transform S minimizing sum_i |p_gt,i - S(p_est,i)|^2 over the chosen
+/// family, from the positions of two equal-length (associated) trajectories.
+/// Throws geometry::DegenerateAlignment when the positions do not determine it.
+geometry::Sim3 estimate_alignment(const Trajectory& gt, const Trajectory& est, Alignment alignment);
+
+/// Every pose moved by S: rotation R_S R, position s R_S p + t_S.
+Trajectory transform(const Trajectory& trajectory, const geometry::Sim3& s);
+
+}  // namespace fpx::evaluation

@@ -1,0 +1,34 @@
+#pragma once
+// Shared helpers of the trajectory readers: splitting a line into fields and
+// converting them to numbers with "line N: ..." errors.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fpx/evaluation/trajectory.hpp"
+
+namespace fpx::evaluation::detail {
+
+/// True for a line that is empty, all blanks, or a '#' comment.
+bool is_blank_or_comment(std::string_view line);
+
+/// Fields separated by runs of blanks and/or commas (TUM, KITTI).
+std::vector<std::string_view> split_blanks(std::string_view line);
+/// Comma-separated fields with surrounding blanks trimmed; empty fields kept (CSV).
+std::vector<std::string_view> split_commas(std::string_view line);
+
+/// Parses a finite double or throws InputError(file, "line N: ...").
+double parse_number(std::string_view field, const std::string& file, std::size_t line_number);
+/// True when the whole field parses as a number.
+bool is_number(std::string_view field);
+
+/// Throws unless `stamp` is finite and after the last stamp of `trajectory`.
+void check_stamp_order(const Trajectory& trajectory, double stamp, const std::string& file,
+                       std::size_t line_number);
+
+/// "line N: " prefix.
+std::string at_line(std::size_t line_number);
+
+}  // namespace fpx::evaluation::detail
