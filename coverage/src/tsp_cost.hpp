@@ -1,0 +1,74 @@
+#pragma once
+// Internal to the TSP solver: the cost the local search sees. It wraps the
+// user's distances and adds an optional dummy node that turns an open path
+// into a closed tour: the dummy is joined to the start (and the end, if fixed)
+// by zero-cost edges that no move may remove ("fixed edges"). With a free end
+// the dummy is 0 away from every node, so the node next to it on its other
+// side is where the path ends.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "fpx/coverage/tsp.hpp"
+
+namespace fpx::coverage::detail {
+
+inline constexpr std::int32_t kNone = -1;
+
+class TspCost {
+ public:
+  /// `start`/`end` == kNone: closed tour, no dummy. `start` set: one dummy node
+  /// with index distances.size(); `end` may stay kNone (free end).
+  TspCost(const TspDistances& distances, std::int32_t start, std::int32_t end,
+          std::size_t dense_max_nodes);
+
+  /// Nodes including the dummy.
+  std::int32_t size() const { return n_; }
+  std::int32_t dummy() const { return dummy_; }
+  bool has_dummy() const { return dummy_ != kNone; }
+  std::int32_t start() const { return start_; }
+  std::int32_t end() const { return end_; }
+
+  double operator()(std::int32_t i, std::int32_t j) const {
+    if (!dense_.empty()) return dense_[static_cast<std::size_t>(i) * n_ + j];
+    return evaluate(i, j);
+  }
+
+  /// True for the dummy's edges that must stay in the tour.
+  bool fixed(std::int32_t a, std::int32_t b) const {
+    if (dummy_ == kNone) return false;
+    if (a == dummy_) return b == start_ || b == end_;
+    if (b == dummy_) return a == start_ || a == end_;
+    return false;
+  }
+
+  /// Whether the dummy may appear in other nodes' candidate lists.
+  bool dummy_is_candidate() const { return dummy_ != kNone && end_ == kNone; }
+
+ private:
+  double evaluate(std::int32_t i, std::int32_t j) const;
+
+  const TspDistances* distances_;
+  std::int32_t n_ = 0;
+  std::int32_t dummy_ = kNone;
+  std::int32_t start_ = kNone;
+  std::int32_t end_ = kNone;
+  std::vector<double> dense_;
+};
+
+/// K nearest candidates of every node, nearest first (row i at i * k).
+struct TspNeighbours {
+  std::int32_t k = 0;
+  std::vector<std::int32_t> list;
+  const std::int32_t* begin(std::int32_t i) const { return list.data() + std::size_t(i) * k; }
+  const std::int32_t* end(std::int32_t i) const { return begin(i) + k; }
+};
+
+TspNeighbours nearest_neighbours(const TspCost& cost, std::size_t k);
+
+/// Greedy-edge tour (shortest candidate edges first, fragments then joined
+/// nearest-endpoint-first). Contains the cost's fixed edges.
+std::vector<std::int32_t> greedy_edge_tour(const TspCost& cost, const TspNeighbours& neighbours);
+
+}  // namespace fpx::coverage::detail
