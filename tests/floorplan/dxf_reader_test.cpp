@@ -1,0 +1,518 @@
+// DXF reader: hand-written drawings checked against analytic geometry.
+
+#include "fpx/floorplan/dxf_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fpx/geometry/input_error.hpp"
+
+namespace fpx::floorplan {
+namespace {
+
+namespace fs = std::filesystem;
+using geometry::Point2;
+using Pairs = std::vector<std::pair<int, std::string>>;
+constexpr double kPi = std::numbers::pi;
+
+// DXF text from (code, value) pairs.
+std::string dxf_text(const Pairs& pairs) {
+  std::string s;
+  for (const auto& [code, value] : pairs) s += std::to_string(code) + "\n" + value + "\n";
+  return s;
+}
+
+// A drawing: optional header $INSUNITS, optional BLOCKS body, then ENTITIES.
+std::string drawing(const Pairs& entities, int insunits = -1, const Pairs& blocks = {}) {
+  Pairs all;
+  if (insunits >= 0)
+    all.insert(all.end(), {{0, "SECTION"},
+                           {2, "HEADER"},
+                           {9, "$ACADVER"},
+                           {1, "AC1015"},
+                           {9, "$INSUNITS"},
+                           {70, std::to_string(insunits)},
+                           {0, "ENDSEC"}});
+  if (!blocks.empty()) {
+    all.insert(all.end(), {{0, "SECTION"}, {2, "BLOCKS"}});
+    all.insert(all.end(), blocks.begin(), blocks.end());
+    all.push_back({0, "ENDSEC"});
+  }
+  all.insert(all.end(), {{0, "SECTION"}, {2, "ENTITIES"}});
+  all.insert(all.end(), entities.begin(), entities.end());
+  all.insert(all.end(), {{0, "ENDSEC"}, {0, "EOF"}});
+  return dxf_text(all);
+}
+
+// Each test writes its fixture into its own temporary directory.
+fs::path write_fixture(const std::string& name, const std::string& text) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() /
+                       (std::string("fpx_dxf_") + info->test_suite_name() + "_" + info->name());
+  fs::create_directories(dir);
+  const fs::path path = dir / name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+VectorInput read(const std::string& text, const DxfConfig& config = {}) {
+  return read_dxf(write_fixture("drawing.dxf", text).string(), config);
+}
+
+std::string read_error(const std::string& text, const DxfConfig& config = {}) {
+  const fs::path path = write_fixture("bad.dxf", text);
+  try {
+    read_dxf(path.string(), config);
+  } catch (const geometry::InputError& e) {
+    EXPECT_EQ(e.file(), path.string());
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
+}
+
+Pairs line(const std::string& layer, double x0, double y0, double x1, double y1) {
+  return {{0, "LINE"},
+          {8, layer},
+          {10, std::to_string(x0)},
+          {20, std::to_string(y0)},
+          {30, "0"},
+          {11, std::to_string(x1)},
+          {21, std::to_string(y1)},
+          {31, "0"}};
+}
+
+Pairs operator+(Pairs a, const Pairs& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+double ring_area(const Polyline& pl) { return geometry::signed_area(geometry::Ring{pl.points}); }
+
+// Largest distance from the true circle (centre c, radius r) to any chord of
+// the polyline: r minus the distance of the chord's midpoint from the centre.
+double max_sagitta(const Polyline& pl, const Point2& c, double r) {
+  double worst = 0.0;
+  const std::size_t n = pl.points.size();
+  const std::size_t edges = pl.closed ? n : n - 1;
+  for (std::size_t i = 0; i < edges; ++i) {
+    const Point2 mid = 0.5 * (pl.points[i] + pl.points[(i + 1) % n]);
+    worst = std::max(worst, r - (mid - c).norm());
+  }
+  return worst;
+}
+
+TEST(DxfReader, LinesKeepEndpointsAndLayers) {
+  const VectorInput in = read(drawing(line("WALLS", 0, 0, 4, 0) + line("Walls2", 4, 0, 4, 3)));
+  ASSERT_EQ(in.walls.size(), 2u);
+  EXPECT_FALSE(in.walls[0].closed);
+  EXPECT_EQ(in.walls[0].layer, "WALLS");
+  EXPECT_EQ(in.walls[1].layer, "Walls2");
+  EXPECT_TRUE(in.walls[1].points[0].isApprox(Point2(4, 0)));
+  EXPECT_TRUE(in.walls[1].points[1].isApprox(Point2(4, 3)));
+}
+
+TEST(DxfReader, ClosedLwpolylineRectangle) {
+  const VectorInput in = read(drawing({{0, "LWPOLYLINE"},
+                                       {8, "A"},
+                                       {90, "4"},
+                                       {70, "1"},
+                                       {10, "0"},
+                                       {20, "0"},
+                                       {10, "4"},
+                                       {20, "0"},
+                                       {10, "4"},
+                                       {20, "3"},
+                                       {10, "0"},
+                                       {20, "3"}}));
+  ASSERT_EQ(in.walls.size(), 1u);
+  EXPECT_TRUE(in.walls[0].closed);
+  EXPECT_EQ(in.walls[0].points.size(), 4u);
+  EXPECT_NEAR(ring_area(in.walls[0]), 12.0, 1e-12);
+}
+
+TEST(DxfReader, LwpolylineBulgeIsASemicircleWithinTolerance) {
+  // Open: (0,0) -> (2,0) with bulge 1 = tan(pi/4): a counter-clockwise half
+  // circle about (1,0), passing through (1,-1).
+  const VectorInput in = read(drawing({{0, "LWPOLYLINE"},
+                                       {8, "A"},
+                                       {90, "2"},
+                                       {70, "0"},
+                                       {10, "0"},
+                                       {20, "0"},
+                                       {42, "1"},
+                                       {10, "2"},
+                                       {20, "0"}}));
+  ASSERT_EQ(in.walls.size(), 1u);
+  const Polyline& pl = in.walls[0];
+  EXPECT_FALSE(pl.closed);
+  EXPECT_TRUE(pl.points.front().isApprox(Point2(0, 0)));
+  EXPECT_TRUE(pl.points.back().isApprox(Point2(2, 0)));
+  double min_y = 0.0;
+  for (const Point2& p : pl.points) {
+    EXPECT_NEAR((p - Point2(1, 0)).norm(), 1.0, 1e-12);
+    EXPECT_LE(p.y(), 1e-12);  // below the chord
+    min_y = std::min(min_y, p.y());
+  }
+  EXPECT_NEAR(min_y, -1.0, 0.01);
+  EXPECT_LE(max_sagitta(pl, {1, 0}, 1.0), 0.01 + 1e-12);
+  EXPECT_GT(pl.points.size(), 3u);
+}
+
+TEST(DxfReader, BulgeCentreSideForMinorAndMajorArcs) {
+  // (1,0) -> (0,1) about the origin: bulge tan(90deg / 4) is the counter-
+  // clockwise quarter circle; bulge -tan(270deg / 4) the clockwise three-quarter
+  // circle through (0,-1) and (-1,0). Both have their centre at the origin.
+  for (const double bulge : {std::tan(kPi / 8), -std::tan(3 * kPi / 8)}) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", bulge);
+    const VectorInput in = read(drawing({{0, "LWPOLYLINE"},
+                                         {8, "A"},
+                                         {90, "2"},
+                                         {70, "0"},
+                                         {10, "1"},
+                                         {20, "0"},
+                                         {42, b},
+                                         {10, "0"},
+                                         {20, "1"}}));
+    ASSERT_EQ(in.walls.size(), 1u);
+    double min_x = 1.0, min_y = 1.0;
+    for (const Point2& p : in.walls[0].points) {
+      EXPECT_NEAR(p.norm(), 1.0, 1e-12) << "bulge " << bulge;
+      min_x = std::min(min_x, p.x());
+      min_y = std::min(min_y, p.y());
+    }
+    EXPECT_LE(max_sagitta(in.walls[0], {0, 0}, 1.0), 0.01);
+    if (bulge > 0) {
+      EXPECT_GE(min_x, -1e-12);  // stays in the first quadrant
+      EXPECT_GE(min_y, -1e-12);
+    } else {
+      EXPECT_NEAR(min_x, -1.0, 0.01);
+      EXPECT_NEAR(min_y, -1.0, 0.01);
+    }
+  }
+}
+
+TEST(DxfReader, ClosingSegmentBulgeMakesAHalfDisc) {
+  // Closed (0,0) -> (2,0), the closing segment (2,0) -> (0,0) bulging by 1:
+  // the half disc above the x axis, area pi/2. The inscribed polygon loses at
+  // most tolerance x arc length.
+  const VectorInput in = read(drawing({{0, "LWPOLYLINE"},
+                                       {8, "A"},
+                                       {90, "2"},
+                                       {70, "1"},
+                                       {10, "0"},
+                                       {20, "0"},
+                                       {10, "2"},
+                                       {20, "0"},
+                                       {42, "1"}}));
+  ASSERT_EQ(in.walls.size(), 1u);
+  EXPECT_TRUE(in.walls[0].closed);
+  const double area = ring_area(in.walls[0]);
+  EXPECT_LE(area, kPi / 2);
+  EXPECT_GE(area, kPi / 2 - 0.01 * kPi);
+}
+
+TEST(DxfReader, PolylineVertexSeqendWithOutwardBulge) {
+  // Counter-clockwise 2 x 2 square; bulge +1 on its bottom edge (0,0) -> (2,0)
+  // is a counter-clockwise half circle below that chord, outside: 4 + pi/2.
+  const Pairs v = {{0, "POLYLINE"}, {8, "A"},      {66, "1"},     {10, "0"}, {20, "0"},
+                   {30, "0"},       {70, "1"},     {0, "VERTEX"}, {8, "A"},  {10, "0"},
+                   {20, "0"},       {42, "1"},     {0, "VERTEX"}, {8, "A"},  {10, "2"},
+                   {20, "0"},       {0, "VERTEX"}, {8, "A"},      {10, "2"}, {20, "2"},
+                   {0, "VERTEX"},   {8, "A"},      {10, "0"},     {20, "2"}, {0, "SEQEND"},
+                   {8, "A"}};
+  const VectorInput in = read(drawing(v + line("A", 10, 10, 11, 10)));
+  ASSERT_EQ(in.walls.size(), 2u);
+  EXPECT_TRUE(in.walls[0].closed);
+  const double area = ring_area(in.walls[0]);
+  EXPECT_LE(area, 4 + kPi / 2);
+  EXPECT_GE(area, 4 + kPi / 2 - 0.01 * kPi);
+  EXPECT_FALSE(in.walls[1].closed);  // the entity after SEQEND is read normally
+}
+
+TEST(DxfReader, ArcCounterClockwiseAcrossZero) {
+  // Centre (1,2), r = 3, from 270 deg through 0 to 90 deg: the right half.
+  const VectorInput in = read(drawing(
+      {{0, "ARC"}, {8, "A"}, {10, "1"}, {20, "2"}, {30, "0"}, {40, "3"}, {50, "270"}, {51, "90"}}));
+  ASSERT_EQ(in.walls.size(), 1u);
+  const Polyline& pl = in.walls[0];
+  EXPECT_TRUE(pl.points.front().isApprox(Point2(1, -1), 1e-12));
+  EXPECT_TRUE(pl.points.back().isApprox(Point2(1, 5), 1e-12));
+  for (const Point2& p : pl.points) {
+    EXPECT_NEAR((p - Point2(1, 2)).norm(), 3.0, 1e-12);
+    EXPECT_GE(p.x(), 1.0 - 1e-12);
+  }
+  EXPECT_LE(max_sagitta(pl, {1, 2}, 3.0), 0.01);
+}
+
+TEST(DxfReader, CircleChordsAreWithinToleranceAndMinimal) {
+  for (const double tol : {0.01, 0.001}) {
+    DxfConfig config;
+    config.chord_tolerance_m = tol;
+    const VectorInput in =
+        read(drawing({{0, "CIRCLE"}, {8, "C"}, {10, "5"}, {20, "5"}, {40, "2"}}), config);
+    ASSERT_EQ(in.walls.size(), 1u);
+    const Polyline& pl = in.walls[0];
+    EXPECT_TRUE(pl.closed);
+    const auto n = static_cast<double>(pl.points.size());
+    EXPECT_LE(max_sagitta(pl, {5, 5}, 2.0), tol + 1e-12);
+    // One chord fewer would break the tolerance: sagitta of a regular (n-1)-gon.
+    EXPECT_GT(2.0 * (1.0 - std::cos(kPi / (n - 1))), tol);
+    EXPECT_NEAR(ring_area(pl), n / 2 * 4.0 * std::sin(2 * kPi / n), 1e-9);  // regular n-gon
+  }
+}
+
+TEST(DxfReader, EllipseFull) {
+  // Centre (0,0), major axis (2,0), ratio 0.5: x^2/4 + y^2 = 1.
+  const VectorInput in = read(drawing({{0, "ELLIPSE"},
+                                       {8, "E"},
+                                       {10, "0"},
+                                       {20, "0"},
+                                       {30, "0"},
+                                       {11, "2"},
+                                       {21, "0"},
+                                       {31, "0"},
+                                       {40, "0.5"},
+                                       {41, "0"},
+                                       {42, "6.283185307179586"}}));
+  ASSERT_EQ(in.walls.size(), 1u);
+  EXPECT_TRUE(in.walls[0].closed);
+  for (const Point2& p : in.walls[0].points)
+    EXPECT_NEAR(p.x() * p.x() / 4 + p.y() * p.y(), 1.0, 1e-12);
+  EXPECT_NEAR(ring_area(in.walls[0]), kPi * 2 * 1, 2 * kPi * 2 * 0.01);
+}
+
+TEST(DxfReader, LayerFilterIsCaseInsensitive) {
+  DxfConfig config;
+  config.layers = {"walls"};
+  const VectorInput in = read(drawing(line("WALLS", 0, 0, 1, 0) + line("FURNITURE", 0, 0, 0, 1) +
+                                      line("Walls", 2, 2, 3, 3)),
+                              config);
+  ASSERT_EQ(in.walls.size(), 2u);
+  for (const Polyline& pl : in.walls) EXPECT_NE(pl.layer, "FURNITURE");
+}
+
+TEST(DxfReader, InsunitsMillimetresScalesAndToleranceIsInMetres) {
+  const VectorInput in = read(drawing(
+      line("W", 0, 0, 5000, 0) + Pairs{{0, "CIRCLE"}, {8, "W"}, {10, "0"}, {20, "0"}, {40, "1000"}},
+      4));
+  ASSERT_EQ(in.walls.size(), 2u);
+  EXPECT_TRUE(in.walls[0].points[1].isApprox(Point2(5, 0)));
+  EXPECT_NE(in.units_note.find("$INSUNITS=4 (mm)"), std::string::npos) << in.units_note;
+  const Polyline& circle = in.walls[1];
+  for (const Point2& p : circle.points) EXPECT_NEAR(p.norm(), 1.0, 1e-12);
+  const double sag = max_sagitta(circle, {0, 0}, 1.0);
+  EXPECT_LE(sag, 0.01);
+  EXPECT_GT(sag, 0.0025);  // not discretized to 0.01 mm
+}
+
+TEST(DxfReader, UnitOverridesBeatTheHeader) {
+  const std::string text = drawing(line("W", 0, 0, 100, 0), 4);
+  DxfConfig by_name;
+  by_name.units = "cm";
+  EXPECT_NEAR(read(text, by_name).walls[0].points[1].x(), 1.0, 1e-12);
+  DxfConfig by_scale;
+  by_scale.unit_scale = 0.3048;
+  by_scale.units = "cm";  // unit_scale wins
+  EXPECT_NEAR(read(text, by_scale).walls[0].points[1].x(), 30.48, 1e-9);
+  DxfConfig inches;
+  inches.units = "in";
+  EXPECT_NEAR(read(text, inches).walls[0].points[1].x(), 2.54, 1e-12);
+}
+
+TEST(DxfReader, UnitlessDefaultsToMetresAndSaysSo) {
+  const VectorInput none = read(drawing(line("W", 0, 0, 7, 0)));
+  EXPECT_NEAR(none.walls[0].points[1].x(), 7.0, 1e-12);
+  EXPECT_NE(none.units_note.find("unitless"), std::string::npos) << none.units_note;
+  EXPECT_NE(none.units_note.find("assuming 1 m"), std::string::npos) << none.units_note;
+  const VectorInput zero = read(drawing(line("W", 0, 0, 7, 0), 0));
+  EXPECT_NE(zero.units_note.find("$INSUNITS=0"), std::string::npos) << zero.units_note;
+  const VectorInput feet = read(drawing(line("W", 0, 0, 10, 0), 2));
+  EXPECT_NEAR(feet.walls[0].points[1].x(), 3.048, 1e-12);
+}
+
+TEST(DxfReader, InsertExpandsBlockWithScaleRotationAndLayerInheritance) {
+  const Pairs blocks =
+      Pairs{{0, "BLOCK"}, {8, "0"}, {2, "Door"}, {70, "0"}, {10, "1"}, {20, "0"}, {30, "0"}} +
+      line("0", 1, 0, 2, 0) + line("FIXED", 1, 0, 1, 1) + Pairs{{0, "ENDBLK"}, {8, "0"}};
+  // Insert at (10,5), scale 2, rotated 90 deg: block point p -> (10,5) + R90 * 2 (p - (1,0)).
+  const Pairs insert = {{0, "INSERT"}, {8, "DOORS"}, {2, "DOOR"}, {10, "10"}, {20, "5"},
+                        {30, "0"},     {41, "2"},    {42, "2"},   {50, "90"}};
+  const VectorInput in = read(drawing(insert, -1, blocks));
+  ASSERT_EQ(in.walls.size(), 2u);
+  EXPECT_EQ(in.walls[0].layer, "DOORS");  // layer 0 inside a block takes the INSERT's layer
+  EXPECT_EQ(in.walls[1].layer, "FIXED");
+  EXPECT_TRUE(in.walls[0].points[0].isApprox(Point2(10, 5), 1e-12));
+  EXPECT_NEAR(in.walls[0].points[1].x(), 10.0, 1e-12);
+  EXPECT_NEAR(in.walls[0].points[1].y(), 7.0, 1e-12);
+  EXPECT_NEAR(in.walls[1].points[1].x(), 8.0, 1e-12);  // (1,1) -> (10,5) + R90 (0,2)
+  EXPECT_NEAR(in.walls[1].points[1].y(), 5.0, 1e-12);
+}
+
+TEST(DxfReader, MirroredExtrusionFlipsObjectX) {
+  // Extrusion (0,0,-1): the arbitrary-axis algorithm gives Ax = (-1,0,0), so an
+  // OCS centre (1,0) is the world point (-1,0).
+  const VectorInput in = read(drawing({{0, "CIRCLE"},
+                                       {8, "A"},
+                                       {10, "1"},
+                                       {20, "0"},
+                                       {40, "0.5"},
+                                       {210, "0"},
+                                       {220, "0"},
+                                       {230, "-1"}}));
+  ASSERT_EQ(in.walls.size(), 1u);
+  Point2 mean = Point2::Zero();
+  for (const Point2& p : in.walls[0].points) mean += p;
+  mean /= static_cast<double>(in.walls[0].points.size());
+  EXPECT_NEAR(mean.x(), -1.0, 1e-9);
+  EXPECT_NEAR(mean.y(), 0.0, 1e-9);
+}
+
+TEST(DxfReader, StartPointAndPaperSpace) {
+  const Pairs start = {{0, "POINT"}, {8, "FPX_START"}, {10, "1.5"}, {20, "2.5"}, {30, "0"}};
+  const Pairs paper = {{0, "LINE"}, {67, "1"}, {8, "W"}, {10, "0"},
+                       {20, "0"},   {11, "9"}, {21, "9"}};
+  const VectorInput in = read(drawing(line("W", 0, 0, 1, 0) + start + paper));
+  ASSERT_TRUE(in.start.has_value());
+  EXPECT_TRUE(in.start->isApprox(Point2(1.5, 2.5)));
+  EXPECT_EQ(in.walls.size(), 1u);  // the paper-space line is not part of the building
+}
+
+TEST(DxfReader, IgnoredEntitiesAreReported) {
+  const Pairs text = {{0, "TEXT"}, {8, "W"}, {10, "0"}, {20, "0"}, {40, "1"}, {1, "Kitchen"}};
+  const VectorInput in = read(drawing(line("W", 0, 0, 1, 0) + text + text));
+  ASSERT_EQ(in.warnings.size(), 1u);
+  EXPECT_NE(in.warnings[0].find("2 TEXT"), std::string::npos) << in.warnings[0];
+}
+
+TEST(DxfReader, CrLfLineEndingsAndComments) {
+  std::string text = "999\nwritten by hand\n" + drawing(line("W", 0, 0, 3, 0));
+  std::string crlf;
+  for (char c : text) crlf += (c == '\n') ? std::string("\r\n") : std::string(1, c);
+  const VectorInput in = read(crlf);
+  ASSERT_EQ(in.walls.size(), 1u);
+  EXPECT_NEAR(in.walls[0].points[1].x(), 3.0, 1e-12);
+}
+
+TEST(DxfReader, ApartmentAsset) {
+  const fs::path path = fs::path(FPX_SOURCE_DIR) / "assets/plans/apartment.dxf";
+  const VectorInput all = read_dxf(path.string());
+  EXPECT_NE(all.units_note.find("mm"), std::string::npos);
+  DxfConfig walls_only;
+  walls_only.layers = {"A-WALL"};
+  const VectorInput in = read_dxf(path.string(), walls_only);
+  EXPECT_LT(in.walls.size(), all.walls.size());  // the door swing is on A-DOOR
+  // Outer shell: closed 9 m x 5 m rectangle.
+  ASSERT_FALSE(in.walls.empty());
+  EXPECT_TRUE(in.walls[0].closed);
+  EXPECT_NEAR(std::abs(ring_area(in.walls[0])), 45.0, 1e-9);
+  // Partition x = 4.5 m with a 0.9 m door gap between the two LINEs.
+  ASSERT_EQ(in.walls.size(), 3u);
+  const double gap = (in.walls[2].points[0] - in.walls[1].points[1]).norm();
+  EXPECT_NEAR(gap, 0.9, 1e-9);
+  ASSERT_TRUE(all.start.has_value());
+}
+
+// ---- errors ----
+
+TEST(DxfReaderErrors, UnreadableFile) {
+  EXPECT_THROW(read_dxf("/nonexistent/dir/plan.dxf"), geometry::InputError);
+}
+
+TEST(DxfReaderErrors, NotADxf) {
+  EXPECT_NE(read_error("hello world\nthis is text\n").find("not a DXF"), std::string::npos);
+  EXPECT_NE(read_error("AutoCAD Binary DXF\r\n\x1a").find("binary DXF"), std::string::npos);
+}
+
+TEST(DxfReaderErrors, NoEntitiesSection) {
+  const std::string header = dxf_text(
+      {{0, "SECTION"}, {2, "HEADER"}, {9, "$INSUNITS"}, {70, "4"}, {0, "ENDSEC"}, {0, "EOF"}});
+  EXPECT_NE(read_error(header).find("no ENTITIES section"), std::string::npos);
+}
+
+TEST(DxfReaderErrors, MalformedGroupCode) {
+  std::string text = drawing(line("W", 0, 0, 1, 0));
+  text.replace(text.find("\n10\n"), 4, "\nx10\n");
+  const std::string what = read_error(text);
+  EXPECT_NE(what.find("group code expected"), std::string::npos) << what;
+  EXPECT_NE(what.find("line "), std::string::npos) << what;
+}
+
+TEST(DxfReaderErrors, TruncatedPair) {
+  std::string text = drawing(line("W", 0, 0, 1, 0));
+  text = text.substr(0, text.find("\n11\n") + 4);  // code 11 without its value
+  EXPECT_NE(read_error(text).find("no value line"), std::string::npos);
+}
+
+TEST(DxfReaderErrors, NonNumericValue) {
+  const std::string what =
+      read_error(drawing({{0, "LINE"}, {8, "W"}, {10, "1.5m"}, {20, "0"}, {11, "1"}, {21, "1"}}));
+  EXPECT_NE(what.find("number expected"), std::string::npos) << what;
+}
+
+TEST(DxfReaderErrors, NanAndInfCoordinates) {
+  for (const char* bad : {"nan", "inf", "-Infinity"}) {
+    const std::string what =
+        read_error(drawing({{0, "LINE"}, {8, "W"}, {10, "0"}, {20, bad}, {11, "1"}, {21, "1"}}));
+    EXPECT_NE(what.find("non-finite"), std::string::npos) << bad << ": " << what;
+  }
+}
+
+TEST(DxfReaderErrors, NoWallsAfterLayerFilterNamesTheLayers) {
+  DxfConfig config;
+  config.layers = {"A-WALL"};
+  const std::string what =
+      read_error(drawing(line("WALLS", 0, 0, 1, 0) + line("DOORS", 0, 0, 0, 1)), config);
+  EXPECT_NE(what.find("no walls"), std::string::npos) << what;
+  EXPECT_NE(what.find("A-WALL"), std::string::npos) << what;
+  EXPECT_NE(what.find("WALLS (1)"), std::string::npos) << what;
+  EXPECT_NE(what.find("DOORS (1)"), std::string::npos) << what;
+}
+
+TEST(DxfReaderErrors, EmptyEntities) {
+  EXPECT_NE(read_error(drawing({})).find("no walls"), std::string::npos);
+}
+
+TEST(DxfReaderErrors, UndefinedInsunitsCode) {
+  EXPECT_NE(read_error(drawing(line("W", 0, 0, 1, 0), 99)).find("$INSUNITS=99"), std::string::npos);
+}
+
+TEST(DxfReaderErrors, UnknownUnitsName) {
+  DxfConfig config;
+  config.units = "furlong";
+  EXPECT_NE(read_error(drawing(line("W", 0, 0, 1, 0)), config).find("unknown units"),
+            std::string::npos);
+}
+
+TEST(DxfReaderErrors, SelfInsertingBlock) {
+  const Pairs blocks = {{0, "BLOCK"}, {2, "LOOP"}, {10, "0"}, {20, "0"},    {0, "LINE"},   {8, "0"},
+                        {10, "0"},    {20, "0"},   {11, "1"}, {21, "0"},    {0, "INSERT"}, {8, "0"},
+                        {2, "LOOP"},  {10, "1"},   {20, "0"}, {0, "ENDBLK"}};
+  const std::string what =
+      read_error(drawing({{0, "INSERT"}, {8, "W"}, {2, "LOOP"}, {10, "0"}, {20, "0"}}, -1, blocks));
+  EXPECT_NE(what.find("nesting deeper"), std::string::npos) << what;
+}
+
+TEST(DxfReaderErrors, UnclosedSection) {
+  const std::string text = dxf_text({{0, "SECTION"},
+                                     {2, "HEADER"},
+                                     {9, "$INSUNITS"},
+                                     {70, "4"},
+                                     {0, "SECTION"},
+                                     {2, "ENTITIES"},
+                                     {0, "ENDSEC"},
+                                     {0, "EOF"}});
+  EXPECT_NE(read_error(text).find("not closed"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fpx::floorplan
