@@ -71,6 +71,11 @@ class Emitter {
 
   void entity(const Entity& e, const Transform& to_m, const std::string& inherited_layer,
               int depth) {
+    // Nested MINSERTs multiply; a hostile or broken file must not expand forever.
+    if (++expanded_ > kMaxExpandedEntities)
+      throw std::runtime_error("the drawing expands to more than " +
+                               std::to_string(kMaxExpandedEntities) +
+                               " entities through its blocks");
     std::string layer = e.text(8, "0");
     if (layer == "0" && !inherited_layer.empty()) layer = inherited_layer;
     if (e.type == "INSERT") return insert(e, to_m, layer, depth);
@@ -292,7 +297,7 @@ class Emitter {
         Eigen::Vector2d(e.number(41, 1.0), e.number(42, 1.0)).asDiagonal();
     const long columns = std::max(1L, e.integer(70, 1));
     const long rows = std::max(1L, e.integer(71, 1));
-    if (columns * rows > 100000)
+    if (columns > 100000 || rows > 100000 || columns * rows > 100000)
       throw std::runtime_error("line " + std::to_string(e.line) + ": MINSERT of " +
                                std::to_string(columns * rows) + " copies is implausible");
     const Point2 insertion(e.number(10, 0.0), e.number(20, 0.0));
@@ -317,6 +322,8 @@ class Emitter {
   std::map<std::string, int> ignored_;
   int degenerate_ = 0;
   int off_plane_ = 0;
+  long expanded_ = 0;
+  static constexpr long kMaxExpandedEntities = 5'000'000;
 };
 
 std::string format_number(double x) {

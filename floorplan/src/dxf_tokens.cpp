@@ -61,7 +61,10 @@ std::vector<Group> tokenize(std::string_view text) {
 }
 
 double to_double(const Group& g) {
-  const std::string_view v = g.value;
+  std::string_view v = g.value;
+  if (v.size() > 1 && v[0] == '+' && v[1] != '-' && v[1] != '+')
+    v.remove_prefix(1);  // from_chars rejects '+'
+
   double x = 0.0;
   const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
   if (v.empty() || ec != std::errc() || ptr != v.data() + v.size())

@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <string>
+#include <typeinfo>
 #include <utility>
 #include <vector>
 
@@ -401,6 +403,104 @@ TEST(DxfReader, CrLfLineEndingsAndComments) {
   const VectorInput in = read(crlf);
   ASSERT_EQ(in.walls.size(), 1u);
   EXPECT_NEAR(in.walls[0].points[1].x(), 3.0, 1e-12);
+}
+
+TEST(DxfReader, Release2013StyleFileWithPaddedCodesAndTables) {
+  // Shaped like AutoCAD/ezdxf output: right-aligned group codes, handles (5),
+  // owners (330), subclass markers (100), empty values, TABLES and
+  // *Model_Space blocks that must not be drawn by themselves.
+  const std::string text =
+      "  0\nSECTION\n  2\nHEADER\n  9\n$ACADVER\n  1\nAC1027\n  9\n$DIMBLK\n  1\n\n"
+      "  9\n$EXTMIN\n 10\n0.0\n 20\n0.0\n 30\n0.0\n  9\n$INSUNITS\n 70\n     5\n  0\nENDSEC\n"
+      "  0\nSECTION\n  2\nTABLES\n  0\nTABLE\n  2\nLAYER\n  5\n1\n 70\n     1\n  0\nLAYER\n"
+      "  2\nWALLS\n 70\n     0\n 62\n     7\n  0\nENDTAB\n  0\nENDSEC\n"
+      "  0\nSECTION\n  2\nBLOCKS\n  0\nBLOCK\n  5\n18\n330\n17\n100\nAcDbEntity\n  8\n0\n"
+      "100\nAcDbBlockBegin\n  2\n*Model_Space\n 70\n     0\n 10\n0.0\n 20\n0.0\n 30\n0.0\n"
+      "  3\n*Model_Space\n  1\n\n  0\nENDBLK\n  5\n19\n330\n17\n100\nAcDbEntity\n  8\n0\n"
+      "100\nAcDbBlockEnd\n  0\nENDSEC\n"
+      "  0\nSECTION\n  2\nENTITIES\n  0\nLINE\n  5\n61\n330\n17\n100\nAcDbEntity\n  8\nWALLS\n"
+      "100\nAcDbLine\n 10\n100.0\n 20\n0.0\n 30\n0.0\n 11\n500.0\n 21\n0.0\n 31\n0.0\n"
+      "  0\nARC\n  5\n64\n330\n17\n100\nAcDbEntity\n  8\nWALLS\n100\nAcDbCircle\n 10\n0.0\n"
+      " 20\n0.0\n 30\n0.0\n 40\n100.0\n100\nAcDbArc\n 50\n0.0\n 51\n90.0\n"
+      "  0\nLWPOLYLINE\n  5\n65\n100\nAcDbEntity\n  8\nWALLS\n100\nAcDbPolyline\n 90\n        2\n"
+      " 70\n     0\n 43\n0.0\n 10\n0.0\n 20\n100.0\n 10\n+1.5E+02\n 20\n100.0\n"
+      "  0\nENDSEC\n  0\nSECTION\n  2\nOBJECTS\n  0\nDICTIONARY\n  5\nA\n  0\nENDSEC\n  0\nEOF\n";
+  const VectorInput in = read(text);
+  ASSERT_EQ(in.walls.size(), 3u);
+  EXPECT_TRUE(in.walls[0].points[1].isApprox(Point2(5.0, 0.0)));  // cm
+  EXPECT_TRUE(in.walls[1].points.front().isApprox(Point2(1.0, 0.0), 1e-12));
+  EXPECT_TRUE(in.walls[1].points.back().isApprox(Point2(0.0, 1.0), 1e-12));
+  EXPECT_NEAR(in.walls[2].points[1].x(), 1.5, 1e-12);
+  EXPECT_TRUE(in.warnings.empty());
+}
+
+TEST(DxfReader, RandomCorruptionOnlyEverThrowsInputError) {
+  // Seeded mutations of a valid drawing (changed, dropped, duplicated lines):
+  // the reader either succeeds or reports an InputError, never anything else.
+  const std::string base = drawing(
+      line("W", 0, 0, 4, 0) +
+          Pairs{{0, "LWPOLYLINE"},
+                {8, "W"},
+                {90, "3"},
+                {70, "1"},
+                {10, "0"},
+                {20, "0"},
+                {42, "0.5"},
+                {10, "4"},
+                {20, "0"},
+                {10, "4"},
+                {20, "3"},
+                {42, "-2"}} +
+          Pairs{{0, "INSERT"},
+                {8, "W"},
+                {2, "B"},
+                {10, "1"},
+                {20, "1"},
+                {70, "2"},
+                {71, "2"},
+                {44, "5"},
+                {45, "5"}},
+      4,
+      Pairs{{0, "BLOCK"}, {2, "B"}, {10, "0"}, {20, "0"}} + line("0", 0, 0, 1, 1) +
+          Pairs{{0, "ARC"}, {8, "0"}, {10, "0"}, {20, "0"}, {40, "1"}, {50, "10"}, {51, "5"}} +
+          Pairs{{0, "ENDBLK"}});
+  std::vector<std::string> lines;
+  for (std::size_t pos = 0; pos < base.size();) {
+    const std::size_t end = base.find('\n', pos);
+    lines.push_back(base.substr(pos, end - pos));
+    pos = end + 1;
+  }
+  const std::vector<std::string> junk = {"0", "SEQEND", "VERTEX", "10", "-1e308", "abc",
+                                         "",  "ENDSEC", "1e-300", "42", "999999", "POLYLINE"};
+  std::mt19937_64 rng(12345);
+  int accepted = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<std::string> mutated = lines;
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t i = rng() % mutated.size();
+      switch (rng() % 3) {
+        case 0:
+          mutated[i] = junk[rng() % junk.size()];
+          break;
+        case 1:
+          mutated.erase(mutated.begin() + static_cast<long>(i));
+          break;
+        default:
+          mutated.insert(mutated.begin() + static_cast<long>(i), mutated[i]);
+          break;
+      }
+    }
+    std::string text;
+    for (const std::string& l : mutated) text += l + "\n";
+    try {
+      parse_dxf(text, "fuzz.dxf");
+      ++accepted;
+    } catch (const geometry::InputError&) {
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "trial " << trial << ": " << typeid(e).name() << ": " << e.what();
+    }
+  }
+  EXPECT_GT(accepted, 0);
 }
 
 TEST(DxfReader, ApartmentAsset) {
