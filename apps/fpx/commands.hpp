@@ -11,6 +11,7 @@ void add_import_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_mesh_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 void add_tsp_command(CLI::App& app);
 
 }  // namespace fpx::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   fpx::cli::add_info_command(app);
   fpx::cli::add_plot_command(app);
   fpx::cli::add_mesh_command(app);
+  fpx::cli::add_eval_command(app);
   fpx::cli::add_tsp_command(app);
   try {
     app.parse(argc, argv);
