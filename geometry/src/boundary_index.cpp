@@ -184,12 +184,13 @@ bool BoundaryIndex::segment_clear_from(const Point2& a_in, const Point2& b_in) c
   // wholly inside or wholly outside, so it suffices to (1) reject any proper
   // crossing and (2) check, at every touch point x != b, that the direction
   // towards b enters the local free cone at x.
-  std::vector<std::uint32_t> candidates;
-  std::vector<std::uint32_t> touches;  // boundary vertices on [a, b)
+  auto interior_of = [](const Edge& e, const EpickPoint& x) {
+    return x != e.p && x != e.q && on_segment(e.p, e.q, x);
+  };
+  std::vector<EpickPoint> touches;  // boundary vertices on (a, b); rarely any
   const bool clear = for_each_cell(a_in, b_in, 1, [&](int cell) {
     for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-      const std::uint32_t id = cell_edges_[k];
-      const Edge& e = edges_[id];
+      const Edge& e = edges_[cell_edges_[k]];
       const CGAL::Orientation o1 = orient(a, b, e.p);
       const CGAL::Orientation o2 = orient(a, b, e.q);
       if (o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o1 != o2) {
@@ -199,28 +200,29 @@ bool BoundaryIndex::segment_clear_from(const Point2& a_in, const Point2& b_in) c
       }
       if (o1 == CGAL::COLLINEAR && e.p != b && CGAL::collinear_are_ordered_along_line(a, e.p, b)) {
         if (!vertex_cone_contains(vertices_[e.vertex], b)) return false;
-        touches.push_back(e.vertex);
+        if (e.p != a) touches.push_back(e.p);
       }
-      candidates.push_back(id);
+      // a in the open interior of an edge: the direction towards b must not
+      // leave the closed half-plane left of it; as a lies on line pq this is
+      // orient(p, q, b) >= 0.
+      if (orient(e.p, e.q, b) == CGAL::RIGHT_TURN && interior_of(e, a)) return false;
     }
     return true;
   });
   if (!clear) return false;
-  // Touch points in the open interior of an edge (a itself, or a vertex of a
-  // ring touching another ring's edge): the direction must not leave the
-  // closed half-plane left of that edge; since x lies on line pq this is
-  // orient(p, q, b) >= 0.
-  auto interior_of = [](const Edge& e, const EpickPoint& x) {
-    return x != e.p && x != e.q && on_segment(e.p, e.q, x);
-  };
-  for (std::uint32_t id : candidates) {
-    const Edge& e = edges_[id];
-    bool touched = interior_of(e, a);
-    for (std::size_t t = 0; !touched && t < touches.size(); ++t)
-      touched = interior_of(e, vertices_[touches[t]].p);
-    if (touched && orient(e.p, e.q, b) == CGAL::RIGHT_TURN) return false;
-  }
-  return true;
+  if (touches.empty()) return true;
+  // A vertex on (a, b) that lies in the open interior of another ring's edge
+  // (rings touching): the same half-plane test there. Such a vertex is in a
+  // cell the segment visits, so the edge is among the visited candidates.
+  return for_each_cell(a_in, b_in, 1, [&](int cell) {
+    for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+      const Edge& e = edges_[cell_edges_[k]];
+      if (orient(e.p, e.q, b) != CGAL::RIGHT_TURN) continue;
+      for (const EpickPoint& x : touches)
+        if (interior_of(e, x)) return false;
+    }
+    return true;
+  });
 }
 
 bool BoundaryIndex::tangent_at(std::size_t vertex, const Point2& other) const {
