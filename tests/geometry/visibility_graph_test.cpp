@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <queue>
 #include <random>
 #include <stdexcept>
 
@@ -247,6 +249,69 @@ TEST(VisibilityGraph, DegenerateCollinearPillars) {
     for (std::size_t j = 0; j < pts.size(); ++j) {
       EXPECT_NEAR(dist[j], d[i][j], 1e-9) << i << " " << j;
       EXPECT_NEAR(graph.shortest_path(pts[i], pts[j]).length_m, d[i][j], 1e-9) << i << " " << j;
+    }
+  }
+}
+
+TEST(VisibilityGraph, AgreesWithFineGridDijkstra) {
+  // Serpentine of three walls; 16-connected Dijkstra over 5 cm cell centres
+  // that lie in the region. Its paths are at most 1 / cos(13.3 deg) = 2.8 %
+  // longer than the true geodesic (largest gap between move directions is
+  // 26.6 deg), and may cut a wall corner by under a cell.
+  const PolygonWithHoles region{
+      rect(0, 0, 10, 10),
+      {rect(2, 0.5, 2.3, 8, false), rect(5, 2, 5.3, 9.5, false), rect(7.5, 0.5, 7.8, 8, false)}};
+  const VisibilityGraph graph(region);
+  const double h = 0.05;
+  const int n = 200;
+  auto centre = [&](int i, int j) { return Point2((i + 0.5) * h, (j + 0.5) * h); };
+  std::vector<char> free(n * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) free[j * n + i] = contains(region, centre(i, j));
+  const Point2 a(1.025, 1.025);  // a cell centre
+  const int start = 20 * n + 20;
+  std::vector<double> dist(n * n, kInf);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  dist[start] = 0.0;
+  queue.push({0.0, start});
+  const int moves[16][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},  {1, 1}, {1, -1}, {-1, 1}, {-1, -1},
+                            {2, 1}, {2, -1}, {-2, 1}, {-2, -1}, {1, 2}, {1, -2}, {-1, 2}, {-1, -2}};
+  while (!queue.empty()) {
+    const auto [d, c] = queue.top();
+    queue.pop();
+    if (d > dist[c]) continue;
+    const int i = c % n, j = c / n;
+    for (const auto& m : moves) {
+      const int ni = i + m[0], nj = j + m[1];
+      if (ni < 0 || nj < 0 || ni >= n || nj >= n || !free[nj * n + ni]) continue;
+      // Knight moves also need the two cells they pass between.
+      if (std::abs(m[0]) + std::abs(m[1]) == 3 &&
+          (!free[(j + m[1] / 2) * n + i + m[0] / 2] ||
+           !free[(j + (m[1] - m[1] / 2)) * n + i + (m[0] - m[0] / 2)]))
+        continue;
+      const double nd = d + h * std::hypot(m[0], m[1]);
+      if (nd < dist[nj * n + ni]) {
+        dist[nj * n + ni] = nd;
+        queue.push({nd, nj * n + ni});
+      }
+    }
+  }
+  std::vector<Point2> targets;
+  std::vector<double> grid;
+  for (const auto& [i, j] :
+       std::vector<std::pair<int, int>>{{180, 180}, {70, 100}, {120, 20}, {170, 100}, {20, 190}}) {
+    targets.push_back(centre(i, j));
+    grid.push_back(dist[j * n + i]);
+  }
+  const auto exact = graph.distances_from(a, targets);
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    std::printf("target %zu: geodesic %.4f m, grid %.4f m\n", t, exact[t], grid[t]);
+    EXPECT_LE(exact[t], grid[t] + 2.0 * h) << t;
+    EXPECT_GE(exact[t] * 1.028 + 2.0 * h, grid[t]) << t;
+    // All but the last target are behind walls: a real detour.
+    if (t + 1 < targets.size()) {
+      EXPECT_GT(exact[t], (targets[t] - a).norm() + 0.1) << t;
     }
   }
 }
