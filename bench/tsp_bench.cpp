@@ -31,6 +31,12 @@ std::string machine_name() {
   return "unknown";
 }
 
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  std::string one;
+  return in >> one ? one : "unknown";
+}
+
 struct Row {
   std::string name;
   std::size_t n = 0;
@@ -93,7 +99,8 @@ int main(int argc, char** argv) {
   }
   std::ostringstream md;
   md << "# TSP solver on TSPLIB\n\n"
-     << "Machine: " << machine_name() << " (one core).\n\n"
+     << "Machine: " << machine_name() << " (one core; load average " << load_average()
+     << " from other jobs while it ran, so the seconds are upper bounds).\n\n"
      << "Settings: max_iterations = " << config.max_iterations
      << ", time_limit_s = " << config.time_limit_s << ", seed = " << config.seed
      << ", neighbours = " << config.neighbours << ". Produced by `tsp_bench`.\n\n"
