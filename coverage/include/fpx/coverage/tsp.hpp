@@ -47,8 +47,9 @@ class TspDistances {
 
 struct TspConfig {
   /// Number of double-bridge kicks of the iterated local search [count]. This is
-  /// the deterministic stopping rule; 0 runs the local search only. About 0.5 s
-  /// for n = 1000 on a 2020s core, within ~0.3 % of optimal on TSPLIB's n <= 1000.
+  /// the deterministic stopping rule; 0 runs the local search only. The default
+  /// takes 0.6-1.5 s for TSPLIB's 51..783-node instances on a Xeon core and ends
+  /// within 0.5 % of their optima (bench/results/tsp.md).
   std::uint64_t max_iterations = 50000;
   /// Wall-clock limit of the whole solve [s]; 0 = none. When > 0 the run stops at
   /// whichever limit comes first, so results then depend on the machine.
