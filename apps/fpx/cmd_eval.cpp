@@ -1,6 +1,7 @@
 // fpx eval ate|rpe: trajectory error of an estimate against ground truth
 // (TUM/KITTI/EuRoC files), matching evo and the TUM RGB-D scripts.
 
+#include <charconv>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -17,6 +18,11 @@
 
 namespace fpx::cli {
 namespace {
+
+std::string shortest(double v) {
+  char buf[64];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
 
 struct EvalOptions {
   std::string gt;              // ground-truth file
@@ -84,7 +90,7 @@ evaluation::SynchronizedPair load(const EvalOptions& o, evaluation::Trajectory& 
     pairs = evaluation::associate_by_time(gt, est_full, {.max_dt = o.max_dt, .offset = o.offset});
     if (pairs.empty())
       throw geometry::InputError(
-          o.est, "no pose is within " + std::to_string(o.max_dt) +
+          o.est, "no pose is within " + shortest(o.max_dt) +
                      " s of a ground-truth pose (check the time base, --offset or --max-dt)");
   }
   return evaluation::synchronize(gt, est_full, pairs);

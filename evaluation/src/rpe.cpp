@@ -1,11 +1,20 @@
 #include "fpx/evaluation/rpe.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
 namespace fpx::evaluation {
+namespace {
+
+std::string shortest(double v) {
+  char buf[64];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+}  // namespace
 
 std::vector<std::pair<std::size_t, std::size_t>> rpe_pairs(const Trajectory& trajectory,
                                                            double delta, DeltaUnit unit) {
@@ -43,7 +52,7 @@ RpeResult compute_rpe(const Trajectory& gt, const Trajectory& est, const RpeConf
   const Trajectory aligned = transform(est, r.alignment);
   r.ids = rpe_pairs(aligned, config.delta, config.unit);
   if (r.ids.empty())
-    throw std::invalid_argument("RPE delta " + std::to_string(config.delta) +
+    throw std::invalid_argument("RPE delta " + shortest(config.delta) +
                                 (config.unit == DeltaUnit::frames ? " frames" : " m") +
                                 " gives no pose pair among " + std::to_string(est.size()) +
                                 " poses");
