@@ -14,7 +14,7 @@ CELLS = 16          # per side
 CELL_M = 2.5        # cell pitch [m]
 WALL_M = 0.2        # wall thickness [m]
 STRAIGHT_BIAS = 0.75
-LOOP_SHARE = 0.30   # share of remaining inner walls removed to form loops
+LOOP_SHARE = 0.12   # share of remaining inner walls removed to form loops
 SEED = 7
 
 

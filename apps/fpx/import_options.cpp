@@ -37,6 +37,8 @@ void add_import_options(CLI::App& c, ImportOptions& o) {
   c.add_option("--dangling-wall-thickness", o.dangling_wall_thickness,
                "Thickness given to walls with free space on both sides [m] (default 0.05)")
       ->group(vector);
+  c.add_option("--min-region-width", o.min_region_width,
+               "Drop other free regions narrower than this [m] (default 0.3; 0 keeps all)");
   c.add_option("--start", o.start, "The plan is the free region containing x,y [m] (default: largest region)")
       ->delimiter(',')
       ->expected(2);
@@ -73,6 +75,9 @@ floorplan::ImportConfig ImportOptions::config() const {
   if (!std::isfinite(dangling_wall_thickness) || dangling_wall_thickness <= 0)
     throw InputError(input, "--dangling-wall-thickness must be positive");
   config.vector.dangling_wall_thickness_m = dangling_wall_thickness;
+  if (!std::isfinite(min_region_width) || min_region_width < 0)
+    throw InputError(input, "--min-region-width must be >= 0");
+  config.min_other_region_width_m = min_region_width;
   if (!start.empty()) {
     if (!std::isfinite(start[0]) || !std::isfinite(start[1])) throw InputError(input, "--start must be finite");
     config.start = geometry::Point2(start[0], start[1]);

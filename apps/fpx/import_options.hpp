@@ -28,6 +28,7 @@ struct ImportOptions {
   std::vector<std::string> layers;
   std::string units;
   double dangling_wall_thickness = 0.05;
+  double min_region_width = 0.3;
 
   /// The validated configuration; throws InputError(input, ...) on bad values.
   floorplan::ImportConfig config() const;

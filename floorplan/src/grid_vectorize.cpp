@@ -55,11 +55,33 @@ std::size_t split_diagonal_contacts(cv::Mat& mask) {
   return removed;
 }
 
+// OpenCV traces 8-connected chains, which cut across the corners where the
+// boundary turns. The exact boundary runs along even lattice lines: for each
+// diagonal step from p to q, put back the corner with both coordinates even.
+// Then keep only the vertices where the direction changes.
+std::vector<cv::Point> rectilinear_corners(const std::vector<cv::Point>& chain) {
+  std::vector<cv::Point> path;
+  path.reserve(chain.size() * 2);
+  for (std::size_t i = 0, n = chain.size(); i < n; ++i) {
+    const cv::Point p = chain[i], q = chain[(i + 1) % n];
+    path.push_back(p);
+    if (p.x != q.x && p.y != q.y) path.push_back(p.x % 2 == 0 ? cv::Point(p.x, q.y) : cv::Point(q.x, p.y));
+  }
+  std::vector<cv::Point> corners;
+  for (std::size_t i = 0, n = path.size(); i < n; ++i) {
+    const cv::Point prev = path[(i + n - 1) % n], p = path[i], next = path[(i + 1) % n];
+    const cv::Point d0 = p - prev, d1 = next - p;
+    if (d0.x * d1.y - d0.y * d1.x != 0) corners.push_back(p);
+  }
+  return corners;
+}
+
 geometry::Ring to_world_ring(const std::vector<cv::Point>& contour, const OccupancyGrid& grid) {
   geometry::Ring ring;
-  ring.points.reserve(contour.size());
+  const std::vector<cv::Point> corners = rectilinear_corners(contour);
+  ring.points.reserve(corners.size());
   // Lattice coordinate k is cell corner k / 2 (see the lattice in vectorize_grid).
-  for (const cv::Point& p : contour) ring.points.push_back(grid.corner_to_world(0.5 * p.x, 0.5 * p.y));
+  for (const cv::Point& p : corners) ring.points.push_back(grid.corner_to_world(0.5 * p.x, 0.5 * p.y));
   return ring;
 }
 
@@ -88,7 +110,7 @@ GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig&
 
   std::vector<std::vector<cv::Point>> contours;
   std::vector<cv::Vec4i> hierarchy;  // next, previous, first child, parent
-  cv::findContours(lattice, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_SIMPLE);
+  cv::findContours(lattice, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
 
   for (std::size_t i = 0; i < contours.size(); ++i) {
     if (hierarchy[i][3] >= 0) continue;  // a hole; collected with its parent

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/offset.hpp"
 #include "fpx/geometry/validate.hpp"
 
 namespace fpx::floorplan {
@@ -21,8 +22,9 @@ PlanSummary summarize(const Plan& plan) {
   return s;
 }
 
-Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions,
-                   const std::optional<geometry::Point2>& start, const std::string& file) {
+Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions, const RegionSelection& selection,
+                   const std::string& file) {
+  const std::optional<geometry::Point2>& start = selection.start;
   if (regions.empty()) throw geometry::InputError(file, "no free region found");
   std::size_t chosen = 0;
   if (start) {
@@ -41,8 +43,25 @@ Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions,
   Plan plan;
   plan.start = start;
   plan.free = std::move(regions[chosen]);
-  for (std::size_t i = 0; i < regions.size(); ++i)
-    if (i != chosen) plan.other_regions.push_back(std::move(regions[i]));
+  std::size_t narrow = 0;
+  double narrow_area = 0.0;
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    if (i == chosen) continue;
+    // Too narrow: shrinking by half the width leaves nothing.
+    if (selection.min_other_region_width_m > 0.0 &&
+        geometry::shrink(regions[i], 0.5 * selection.min_other_region_width_m).empty()) {
+      ++narrow;
+      narrow_area += geometry::area(regions[i]);
+      continue;
+    }
+    plan.other_regions.push_back(std::move(regions[i]));
+  }
+  if (narrow > 0) {
+    std::ostringstream note;
+    note << narrow << " regions narrower than " << selection.min_other_region_width_m << " m dropped ("
+         << narrow_area << " m^2)";
+    plan.source.notes.push_back(note.str());
+  }
   return plan;
 }
 

@@ -178,7 +178,10 @@ OccupancyGrid load_map_image(const std::string& image_path, const MapMetadata& m
 
 OccupancyGrid load_ros_map(const std::string& yaml_path, const ImageLimits& limits) {
   const MapMetadata metadata = read_map_yaml(yaml_path);
-  return load_map_image(resolve_image_path(yaml_path, metadata.image), metadata, limits);
+  const std::string image = resolve_image_path(yaml_path, metadata.image);
+  if (!std::filesystem::is_regular_file(image))
+    throw InputError(yaml_path, "image '" + metadata.image + "' not found (looked for " + image + ")");
+  return load_map_image(image, metadata, limits);
 }
 
 }  // namespace fpx::floorplan

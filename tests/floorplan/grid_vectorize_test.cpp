@@ -91,7 +91,7 @@ TEST(GridVectorize, AllOccupiedIsAnInputError) {
 class RandomGrid : public ::testing::TestWithParam<int> {};
 
 TEST_P(RandomGrid, ExactAreaAndValidPolygons) {
-  std::mt19937_64 rng(std::uint64_t(GetParam()));
+  std::mt19937_64 rng{std::uint64_t(GetParam())};
   const int n = 8 + GetParam() * 6;
   OccupancyGrid g;
   g.width = n;

@@ -124,16 +124,17 @@ TEST_F(Spectrum, ScaleModeScalesInBetweenValues) {
   m.mode = MapMode::kScale;
   const OccupancyGrid grid = load_map_image(path_, m);
   const std::size_t per_gray = grid.data.size() / 256;
-  EXPECT_EQ(grid.count(OccupancyGrid::kOccupied) / per_gray, 90u);
-  EXPECT_EQ(grid.count(OccupancyGrid::kFree) / per_gray, 50u);
   EXPECT_EQ(grid.count(OccupancyGrid::kUnknown), 0u);  // opaque image: nothing unknown
-  // Each in-between gray g maps to rint((p - 0.196) / (0.65 - 0.196) * 100).
+  // Occupied g = 0..89, free g = 206..255; each gray in between maps to
+  // rint((p - 0.196) / (0.65 - 0.196) * 100) (g = 205 rounds to 0, i.e. free).
   std::vector<std::size_t> expected(101, 0);
+  expected[100] += 90 * per_gray;
+  expected[0] += 50 * per_gray;
   for (int g = 90; g <= 205; ++g) {
     const double p = (255.0 - g) / 255.0;
     expected[std::size_t(std::rint((p - 0.196) / (0.65 - 0.196) * 100.0))] += per_gray;
   }
-  for (int v = 1; v < 100; ++v) EXPECT_EQ(grid.count(std::int8_t(v)), expected[std::size_t(v)]) << "value " << v;
+  for (int v = 0; v <= 100; ++v) EXPECT_EQ(grid.count(std::int8_t(v)), expected[std::size_t(v)]) << "value " << v;
 }
 
 TEST_F(Spectrum, RawModeKeepsGrayValuesUpTo100) {

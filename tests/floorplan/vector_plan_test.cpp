@@ -38,13 +38,13 @@ TEST(VectorPlan, PillarBecomesHoleAndRoomPicksStart) {
   in.walls.push_back(rect(4, 4, 5, 5));
   const auto regions = vector_free_regions(in, {}, "t");
   ASSERT_EQ(regions.size(), 2u);  // the room and the pillar's inside
-  const Plan plan = assemble_plan(regions, geometry::Point2(1, 1), "t");
+  const Plan plan = assemble_plan(regions, {geometry::Point2(1, 1)}, "t");
   ASSERT_EQ(plan.free.holes.size(), 1u);
   EXPECT_DOUBLE_EQ(geometry::area(plan.free), 99.0);
   EXPECT_FALSE(geometry::find_polygon_problem(plan.free));
-  const Plan inside = assemble_plan(regions, geometry::Point2(4.5, 4.5), "t");
+  const Plan inside = assemble_plan(regions, {geometry::Point2(4.5, 4.5)}, "t");
   EXPECT_DOUBLE_EQ(geometry::area(inside.free), 1.0);
-  EXPECT_THROW(assemble_plan(regions, geometry::Point2(20, 20), "t"), geometry::InputError);
+  EXPECT_THROW(assemble_plan(regions, {geometry::Point2(20, 20)}, "t"), geometry::InputError);
 }
 
 TEST(VectorPlan, DanglingWallIsCutAsThinObstacle) {

@@ -34,6 +34,8 @@ struct ImportConfig {
   /// The plan is the free region containing this point [m]; default: the file's own
   /// start (DXF/GeoJSON) or else the largest region.
   std::optional<geometry::Point2> start;
+  /// Other regions narrower than this are dropped (see RegionSelection) [m].
+  double min_other_region_width_m = 0.3;
 };
 
 /// Detects the format of `path` (extension, then content for .json).

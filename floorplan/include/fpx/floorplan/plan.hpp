@@ -44,10 +44,17 @@ struct PlanSummary {
 
 PlanSummary summarize(const Plan& plan);
 
-/// Picks the region containing `start` (exact point location) or, without a
-/// start, the largest; the rest become other_regions. Throws InputError(file)
-/// when `start` lies in no region.
-Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions,
-                   const std::optional<geometry::Point2>& start, const std::string& file);
+struct RegionSelection {
+  std::optional<geometry::Point2> start;  ///< the plan is the region containing this point [m]; default: largest
+  /// Other regions too narrow to hold a disc of this diameter are dropped
+  /// (wall interiors of double-line CAD walls, speckles of SLAM maps) [m].
+  double min_other_region_width_m = 0.3;
+};
+
+/// Picks the region containing `selection.start` (exact point location) or,
+/// without a start, the largest; the rest become other_regions unless too
+/// narrow. Throws InputError(file) when the start lies in no region.
+Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions, const RegionSelection& selection,
+                   const std::string& file);
 
 }  // namespace fpx::floorplan
