@@ -507,19 +507,27 @@ TEST(DxfReader, ApartmentAsset) {
   const fs::path path = fs::path(FPX_SOURCE_DIR) / "assets/plans/apartment.dxf";
   const VectorInput all = read_dxf(path.string());
   EXPECT_NE(all.units_note.find("mm"), std::string::npos);
+  ASSERT_TRUE(all.start.has_value());
+  EXPECT_TRUE(all.start->isApprox(Point2(2.0, 2.5)));
   DxfConfig walls_only;
   walls_only.layers = {"A-WALL"};
   const VectorInput in = read_dxf(path.string(), walls_only);
-  EXPECT_LT(in.walls.size(), all.walls.size());  // the door swing is on A-DOOR
-  // Outer shell: closed 9 m x 5 m rectangle.
-  ASSERT_FALSE(in.walls.empty());
+  ASSERT_EQ(in.walls.size(), 4u);
+  EXPECT_EQ(all.walls.size(), 5u);  // + the table on A-FURN
+  // Shell: 9 m x 5 m plus the circular segment of the bowed east wall (chord
+  // c = 5 m, bulge b = 0.2: theta = 4 atan b, R = c (1 + b^2) / (4 b), segment
+  // area R^2 (theta - sin theta) / 2), less at most tolerance x arc length.
+  const double b = 0.2, c = 5.0, theta = 4 * std::atan(b), R = c * (1 + b * b) / (4 * b);
+  const double exact = 45.0 + R * R * (theta - std::sin(theta)) / 2;
   EXPECT_TRUE(in.walls[0].closed);
-  EXPECT_NEAR(std::abs(ring_area(in.walls[0])), 45.0, 1e-9);
+  const double area = ring_area(in.walls[0]);
+  EXPECT_LE(area, exact + 1e-9);
+  EXPECT_GE(area, exact - 0.01 * R * theta);
+  EXPECT_GT(area, 46.5);
   // Partition x = 4.5 m with a 0.9 m door gap between the two LINEs.
-  ASSERT_EQ(in.walls.size(), 3u);
   const double gap = (in.walls[2].points[0] - in.walls[1].points[1]).norm();
   EXPECT_NEAR(gap, 0.9, 1e-9);
-  ASSERT_TRUE(all.start.has_value());
+  EXPECT_TRUE(in.walls[3].closed);  // the column
 }
 
 // ---- errors ----
