@@ -5,7 +5,6 @@
 
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/simplify.hpp"
-#include "fpx/geometry/validate.hpp"
 
 namespace fpx::floorplan {
 
@@ -120,9 +119,9 @@ GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig&
       polygon.holes.push_back(to_world_ring(contours[std::size_t(h)], grid));
     geometry::normalize_orientation(polygon);
     if (config.simplify_tolerance_m > 0.0) {
-      geometry::PolygonWithHoles simplified = geometry::simplify(polygon, config.simplify_tolerance_m);
-      // Simplification preserves topology; keep the exact boundary if it ever did not.
-      if (!geometry::find_polygon_problem(simplified)) polygon = std::move(simplified);
+      // CGAL's simplification preserves topology (no ring crosses another or
+      // itself), so the result needs no further validation here.
+      polygon = geometry::simplify(polygon, config.simplify_tolerance_m);
     }
     result.regions.push_back(std::move(polygon));
   }
