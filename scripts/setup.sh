@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Sets up fpx on Debian 12: installs the Debian packages it needs (only the
+# missing ones; apt-get as root, or through sudo), configures and builds into
+# build/. Safe to run again: it does only what is left to do.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+PACKAGES=(
+  cmake ninja-build g++ pkg-config
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+  libeigen3-dev libopencv-dev libembree-dev liboctomap-dev libpcl-dev libceres-dev
+  nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libtbb-dev
+  libgtest-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "fpx setup: installing ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+BUILD_DIR=${FPX_BUILD_DIR:-build}
+JOBS=${FPX_JOBS:-$(nproc)}
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release ${FPX_CMAKE_ARGS:-} > "$BUILD_DIR.configure.log" 2>&1 \
+  || { cat "$BUILD_DIR.configure.log"; exit 1; }
+rm -f "$BUILD_DIR.configure.log"
+cmake --build "$BUILD_DIR" -j "$JOBS"
