@@ -1,4 +1,5 @@
 file(GLOB FPX_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 fpx_module(render
   SOURCES ${FPX_RENDER_SOURCES}
-  PUBLIC_DEPS fpx::geometry)
+  PUBLIC_DEPS fpx::geometry
+  PRIVATE_DEPS embree)

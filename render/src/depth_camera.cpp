@@ -1,0 +1,151 @@
+// Depth rendering with rtcIntersect16 over 4x4 pixel tiles, noise, and
+// back-projection to point clouds.
+
+#include "fpx/render/depth_camera.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "scene_impl.hpp"
+
+namespace fpx::render {
+
+geometry::SE3 optical_in_body() {
+  // Columns are the optical axes expressed in the body frame:
+  // x_C (right) = -y_B, y_C (down) = -z_B, z_C (forward) = x_B.
+  Eigen::Matrix3d r;
+  r << 0, 0, 1,  //
+      -1, 0, 0,  //
+      0, -1, 0;
+  return geometry::SE3(r, Eigen::Vector3d::Zero());
+}
+
+std::size_t DepthImage::valid_count() const {
+  return std::size_t(std::count_if(depth.begin(), depth.end(), [](float z) { return z > 0.0f; }));
+}
+
+DepthCamera::DepthCamera(const DepthCameraConfig& config) : config_(config) {
+  if (config.width <= 0 || config.height <= 0)
+    throw std::invalid_argument("DepthCamera: width and height must be positive");
+  if (config.focal_length_px) {
+    if (!(*config.focal_length_px > 0.0))
+      throw std::invalid_argument("DepthCamera: focal length must be positive");
+    fx_ = *config.focal_length_px;
+  } else {
+    if (!(config.horizontal_fov_rad > 0.0 && config.horizontal_fov_rad < M_PI))
+      throw std::invalid_argument("DepthCamera: horizontal field of view must be in (0, pi)");
+    // The image half-width subtends half the field of view: fx = (w / 2) / tan(fov / 2).
+    fx_ = 0.5 * config.width / std::tan(0.5 * config.horizontal_fov_rad);
+  }
+  fy_ = fx_;
+  cx_ = 0.5 * config.width;
+  cy_ = 0.5 * config.height;
+  if (!(config.min_range_m >= 0.0 && config.min_range_m < config.max_range_m))
+    throw std::invalid_argument("DepthCamera: need 0 <= min_range < max_range");
+  if (!(config.noise_stddev_m >= 0.0 && config.noise_stddev_per_m2 >= 0.0))
+    throw std::invalid_argument("DepthCamera: noise standard deviations must be >= 0");
+}
+
+Eigen::Vector3f DepthCamera::pixel_direction(int u, int v) const {
+  return {float((u + 0.5 - cx_) / fx_), float((v + 0.5 - cy_) / fy_), 1.0f};
+}
+
+DepthImage DepthCamera::render(const Scene& scene, const geometry::SE3& T_W_C) const {
+  const int w = config_.width, h = config_.height;
+  DepthImage image{w, h, std::vector<float>(std::size_t(w) * std::size_t(h), 0.0f)};
+  const Scene::Impl& impl = scene.impl();
+
+  const Eigen::Matrix3f R = T_W_C.rotation_matrix().cast<float>();
+  const Eigen::Vector3f o = T_W_C.translation.cast<float>();
+  // Per-column and per-row camera-frame direction components.
+  std::vector<float> xs(static_cast<std::size_t>(w)), ys(static_cast<std::size_t>(h));
+  for (int u = 0; u < w; ++u) xs[std::size_t(u)] = float((u + 0.5 - cx_) / fx_);
+  for (int v = 0; v < h; ++v) ys[std::size_t(v)] = float((v + 0.5 - cy_) / fy_);
+
+  // The direction d_W = R d_C has camera z-component 1, so the ray parameter t
+  // at the hit is the z-depth itself and tfar = max_range cuts exactly at the
+  // maximum z-depth. tnear = 0: a surface nearer than min_range still blocks
+  // the view (and gives an invalid pixel), as on a real sensor.
+  const float t_far = float(config_.max_range_m);
+  const float z_min = float(config_.min_range_m);
+  RTCIntersectContext context = make_context(true);
+  alignas(64) RTCRayHit16 packet;
+  alignas(64) std::array<int, 16> valid;
+  for (int v0 = 0; v0 < h; v0 += 4)
+    for (int u0 = 0; u0 < w; u0 += 4) {
+      for (int j = 0; j < 16; ++j) {
+        const int u = u0 + (j & 3), v = v0 + (j >> 2);
+        const bool active = u < w && v < h;
+        valid[std::size_t(j)] = active ? -1 : 0;
+        const float x = xs[std::size_t(active ? u : u0)], y = ys[std::size_t(active ? v : v0)];
+        const Eigen::Vector3f d = R.col(0) * x + R.col(1) * y + R.col(2);
+        packet.ray.org_x[j] = o.x();
+        packet.ray.org_y[j] = o.y();
+        packet.ray.org_z[j] = o.z();
+        packet.ray.tnear[j] = 0.0f;
+        packet.ray.dir_x[j] = d.x();
+        packet.ray.dir_y[j] = d.y();
+        packet.ray.dir_z[j] = d.z();
+        packet.ray.time[j] = 0.0f;
+        packet.ray.tfar[j] = t_far;
+        packet.ray.mask[j] = 0xFFFFFFFFu;
+        packet.ray.id[j] = unsigned(j);
+        packet.ray.flags[j] = 0;
+        packet.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+        packet.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
+      }
+      rtcIntersect16(valid.data(), impl.scene, &context, &packet);
+      for (int j = 0; j < 16; ++j) {
+        const int u = u0 + (j & 3), v = v0 + (j >> 2);
+        if (u >= w || v >= h || packet.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
+        const float z = packet.ray.tfar[j];
+        if (z >= z_min) image.depth[std::size_t(v) * std::size_t(w) + std::size_t(u)] = z;
+      }
+    }
+  return image;
+}
+
+DepthImage DepthCamera::render(const Scene& scene, const geometry::SE3& T_W_C,
+                               std::mt19937_64& rng) const {
+  DepthImage image = render(scene, T_W_C);
+  if (config_.noise_stddev_m == 0.0 && config_.noise_stddev_per_m2 == 0.0) return image;
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (float& z : image.depth) {
+    if (z <= 0.0f) continue;
+    const double sigma = config_.noise_stddev_m + config_.noise_stddev_per_m2 * double(z) * z;
+    const double noisy = z + sigma * normal(rng);
+    z = (noisy >= config_.min_range_m && noisy <= config_.max_range_m) ? float(noisy) : 0.0f;
+  }
+  return image;
+}
+
+DepthImage DepthCamera::render_from_body(const Scene& scene, const geometry::SE3& T_W_B) const {
+  return render(scene, T_W_B * config_.T_B_C);
+}
+
+std::vector<Eigen::Vector3f> DepthCamera::to_points(const DepthImage& image, int stride) const {
+  if (stride < 1) throw std::invalid_argument("DepthCamera::to_points: stride must be >= 1");
+  if (image.width != config_.width || image.height != config_.height ||
+      image.depth.size() != std::size_t(image.width) * std::size_t(image.height))
+    throw std::invalid_argument("DepthCamera::to_points: image size does not match the camera");
+  std::vector<Eigen::Vector3f> points;
+  for (int v = 0; v < image.height; v += stride)
+    for (int u = 0; u < image.width; u += stride) {
+      const float z = image.at(u, v);
+      if (z > 0.0f) points.push_back(z * pixel_direction(u, v));
+    }
+  return points;
+}
+
+std::vector<Eigen::Vector3f> DepthCamera::to_points(const DepthImage& image,
+                                                    const geometry::SE3& T_W_C, int stride) const {
+  std::vector<Eigen::Vector3f> points = to_points(image, stride);
+  const Eigen::Matrix3f R = T_W_C.rotation_matrix().cast<float>();
+  const Eigen::Vector3f t = T_W_C.translation.cast<float>();
+  for (Eigen::Vector3f& p : points) p = R * p + t;
+  return points;
+}
+
+}  // namespace fpx::render
