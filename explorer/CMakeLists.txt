@@ -1,4 +1,5 @@
 file(GLOB FPX_EXPLORER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 fpx_module(explorer
   SOURCES ${FPX_EXPLORER_SOURCES}
-  PUBLIC_DEPS fpx::geometry)
+  PUBLIC_DEPS fpx::geometry
+  PRIVATE_DEPS Ceres::ceres)

@@ -1,0 +1,91 @@
+#pragma once
+// MAV kinematics: follow a sequence of waypoints (x, y, z, yaw) with a
+// rest-to-rest trapezoidal speed profile per straight segment, within v_max,
+// a_max and a yaw-rate limit. The state is a closed-form function of the time
+// since the segment started (no integration error), advanced in fixed ticks.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "fpx/geometry/se3.hpp"
+
+namespace fpx::explorer {
+
+struct KinematicsConfig {
+  double v_max = 1.0;          ///< maximum speed along a segment [m/s], > 0
+  double a_max = 1.0;          ///< maximum acceleration / deceleration [m/s^2], > 0
+  double yaw_rate_max = 1.57;  ///< maximum yaw rate [rad/s], > 0
+  double dt = 0.05;            ///< fixed simulation step [s], > 0
+};
+
+struct Waypoint {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m], world frame
+  double yaw = 0.0;                                    ///< heading about world z [rad]
+};
+
+/// True MAV state at one tick (simulator side: this is ground truth).
+struct MavState {
+  std::int64_t tick = 0;                               ///< [-]
+  geometry::SE3 T_W_B;                                 ///< true body pose (body x forward)
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< [m/s], world frame
+  double yaw = 0.0;                                    ///< [rad], unwrapped
+  double yaw_rate = 0.0;                               ///< [rad/s]
+};
+
+/// Closed-form rest-to-rest trapezoid (triangle when too short to reach v_max).
+struct TrapezoidProfile {
+  double length = 0.0;   ///< [m]
+  double v_peak = 0.0;   ///< [m/s]
+  double t_acc = 0.0;    ///< duration of the acceleration phase [s]
+  double t_total = 0.0;  ///< [s]
+  double a = 0.0;        ///< [m/s^2]
+
+  static TrapezoidProfile make(double length, double v_max, double a_max);
+  /// Distance travelled after time t [m] (clamped to [0, t_total]).
+  double distance(double t) const;
+  /// Speed at time t [m/s].
+  double speed(double t) const;
+};
+
+/// Follows waypoints one straight segment at a time. Yaw is interpolated
+/// linearly over the segment towards the waypoint's yaw (shortest way round);
+/// the segment lasts max(translation time, |dyaw| / yaw_rate_max).
+class WaypointFollower {
+ public:
+  WaypointFollower(const KinematicsConfig& config, const Waypoint& start);
+
+  void push(const Waypoint& waypoint);
+  void push(const std::vector<Waypoint>& waypoints);
+  /// Drops the queued waypoints (the current segment is finished first).
+  void clear_queue();
+  /// True when no segment is active and none is queued.
+  bool idle() const;
+  /// Advances one tick and returns the new state.
+  const MavState& step();
+  const MavState& state() const { return state_; }
+  const KinematicsConfig& config() const { return config_; }
+
+ private:
+  struct Segment {
+    Waypoint from;
+    Waypoint to;  // to.yaw unwrapped so that |to.yaw - from.yaw| <= pi
+    Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+    TrapezoidProfile profile;
+    double yaw_duration = 0.0;  // [s]
+    double duration = 0.0;      // [s]
+    double start_time = 0.0;    // [s] since the follower was created
+  };
+  bool start_next_segment(double start_time);
+  void evaluate(double t);
+
+  KinematicsConfig config_;
+  MavState state_;
+  Waypoint rest_;  // pose where the MAV rests when idle
+  std::deque<Waypoint> queue_;
+  Segment segment_;
+  bool active_ = false;
+};
+
+}  // namespace fpx::explorer

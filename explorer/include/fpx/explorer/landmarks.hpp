@@ -1,0 +1,61 @@
+#pragma once
+// World landmarks (ground truth, simulator side): points sampled on the mesh
+// surfaces with a density set by each triangle's texture class, and a uniform
+// grid over them for frustum culling.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "fpx/geometry/triangle_mesh.hpp"
+
+namespace fpx::explorer {
+
+struct LandmarkConfig {
+  double density_textured = 3.0;    ///< landmarks per m^2 on TextureClass::kTextured [1/m^2]
+  double density_sparse = 0.3;      ///< landmarks per m^2 on TextureClass::kSparse [1/m^2]
+  double density_untextured = 0.0;  ///< landmarks per m^2 on TextureClass::kUntextured [1/m^2]
+};
+
+struct Landmark {
+  std::uint32_t id = 0;                                ///< index in the landmark vector [-]
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m], world frame
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   ///< unit surface normal, towards free space
+};
+
+/// Area-weighted sampling: triangle t of area A_t and density rho_t gets
+/// floor(A_t rho_t) landmarks plus one more with probability frac(A_t rho_t)
+/// (a stratified count, exact in expectation), each uniform on the triangle
+/// (barycentric square-root trick: p = (1 - sqrt(u)) a + sqrt(u) (1 - v) b + sqrt(u) v c). Ids are
+/// 0..n-1 in triangle order. Degenerate triangles are skipped.
+std::vector<Landmark> sample_landmarks(const geometry::TriangleMesh& mesh,
+                                       const LandmarkConfig& config, std::mt19937_64& rng);
+
+/// Uniform grid of landmark indices (compressed rows: one offset per cell).
+/// Cells are visited in a fixed order, so queries are deterministic.
+class LandmarkGrid {
+ public:
+  /// Landmark ids must equal their index (as sample_landmarks makes them).
+  /// `cell_size` [m] > 0. The grid covers the landmarks' bounding box; if that
+  /// would need more than `max_cells` cells the cell size grows.
+  explicit LandmarkGrid(std::vector<Landmark> landmarks, double cell_size = 1.0,
+                        std::size_t max_cells = 4'000'000);
+
+  /// Appends the indices of all landmarks in cells overlapping the box
+  /// [lo, hi] (a superset of the landmarks inside the box) to `out`.
+  void query_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                 std::vector<std::uint32_t>& out) const;
+  const std::vector<Landmark>& landmarks() const { return landmarks_; }
+  double cell_size() const { return cell_size_; }
+
+ private:
+  std::vector<Landmark> landmarks_;  // a copy: the grid is a self-contained value
+  double cell_size_;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
+  std::vector<std::uint32_t> offsets_;  // size cells + 1
+  std::vector<std::uint32_t> indices_;
+};
+
+}  // namespace fpx::explorer

@@ -1,0 +1,138 @@
+#pragma once
+// The odometry/SLAM model that stands in for ROVIOLI + maplab (README.md has
+// the equations): a drifting VIO chain whose per-step noise grows with motion
+// and with few tracked landmarks, divergence when landmarks stay too few,
+// keyframes with noisy landmark measurements, loop closures by RANSAC 3D-3D
+// alignment and a 4-DoF pose graph that corrects the current estimate.
+//
+// The simulator feeds it true poses; what it returns as the estimate is agent
+// knowledge. Keyframe::truth is the only ground truth it hands out.
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "fpx/explorer/keyframes.hpp"
+#include "fpx/explorer/landmarks.hpp"
+#include "fpx/explorer/landmarks_observation.hpp"
+#include "fpx/explorer/loop_closure.hpp"
+#include "fpx/explorer/pose_graph.hpp"
+#include "fpx/geometry/se3.hpp"
+
+namespace fpx::explorer {
+
+/// Random-walk drift: per step, with distance d [m] and rotation angle theta
+/// [rad] of the true increment and f = 1 + k / max(1, n_tracked),
+///   sigma_xy^2 = (s_pd^2 d + s_pr^2 theta) f^2,  sigma_z = vertical_ratio sigma_xy,
+///   sigma_yaw^2 = (s_yd^2 d + s_yr^2 theta) f^2.
+/// Variance proportional to motion keeps the drift independent of dt.
+struct DriftConfig {
+  double sigma_position_per_sqrt_m = 0.01;     ///< s_pd [m/sqrt(m)]
+  double sigma_position_per_sqrt_rad = 0.005;  ///< s_pr [m/sqrt(rad)]
+  double sigma_yaw_per_sqrt_m = 0.002;         ///< s_yd [rad/sqrt(m)]
+  double sigma_yaw_per_sqrt_rad = 0.005;       ///< s_yr [rad/sqrt(rad)]
+  double vertical_ratio = 0.5;                 ///< sigma_z / sigma_xy [-]
+  double few_landmarks_gain = 20.0;            ///< k [-]
+};
+
+/// Divergence: fewer than min_tracked landmarks for longer than min_duration
+/// flags the estimator diverged (permanently). From then on the noise above is
+/// multiplied by noise_factor and a time random walk is added:
+///   sigma_xy^2 += s_pt^2 dt,  sigma_yaw^2 += s_yt^2 dt.
+struct DivergenceConfig {
+  std::size_t min_tracked = 5;             ///< N [-]
+  double min_duration = 3.0;               ///< T [s]
+  double noise_factor = 10.0;              ///< [-]
+  double sigma_position_per_sqrt_s = 0.2;  ///< s_pt [m/sqrt(s)]
+  double sigma_yaw_per_sqrt_s = 0.03;      ///< s_yt [rad/sqrt(s)]
+};
+
+struct OdometryConfig {
+  double dt = 0.05;  ///< simulation step [s]; must equal the kinematics step
+  ObservationConfig observation;
+  DriftConfig drift;
+  DivergenceConfig divergence;
+  KeyframeConfig keyframes;
+  LoopClosureConfig loop_closure;
+  PoseGraphConfig pose_graph;
+  bool enable_loop_closure = true;  ///< false: pure VIO (no pose graph)
+  /// Floors on the odometry-edge stds in the pose graph.
+  double min_edge_sigma_translation = 1e-3;  ///< [m]
+  double min_edge_sigma_yaw = 1e-4;          ///< [rad]
+};
+
+/// One generator per random subsystem, so changing one does not shift the others.
+struct OdometryRngs {
+  std::mt19937_64 observation;   ///< detection draws, observation subsets
+  std::mt19937_64 drift;         ///< VIO increment noise
+  std::mt19937_64 measurement;   ///< keyframe landmark measurement noise
+  std::mt19937_64 loop_closure;  ///< RANSAC samples
+  /// Four generators seeded from `seed` through splitmix64.
+  static OdometryRngs from_seed(std::uint64_t seed);
+};
+
+struct OdometryEvent {
+  enum class Kind : std::uint8_t { kLoopClosure = 0, kDivergence = 1 };
+  Kind kind = Kind::kLoopClosure;
+  std::int64_t tick = 0;                ///< [-]
+  double time = 0.0;                    ///< [s]
+  std::uint32_t keyframe = 0;           ///< new keyframe (loop) / last keyframe (divergence)
+  std::uint32_t matched_keyframe = 0;   ///< older keyframe of a loop closure
+  std::uint32_t shared_landmarks = 0;   ///< [-]
+  std::uint32_t inliers = 0;            ///< [-]
+  double correction_translation = 0.0;  ///< |change of the current position estimate| [m]
+  double correction_yaw = 0.0;          ///< |change of the current yaw estimate| [rad]
+};
+
+struct OdometryStep {
+  geometry::SE3 T_W_B_est;    ///< current SLAM estimate (agent knowledge)
+  std::size_t n_tracked = 0;  ///< landmarks observed at this step [-]
+  bool keyframe_created = false;
+  bool loop_closed = false;
+  bool diverged = false;  ///< the estimator has diverged (now or before)
+};
+
+class OdometrySimulator {
+ public:
+  /// `grid` and `los` must outlive the simulator. The estimate starts at the
+  /// true pose `T_W_B_start` (tick `start_tick`), which also makes keyframe 0.
+  OdometrySimulator(const OdometryConfig& config, const LandmarkGrid& grid, const LineOfSight& los,
+                    OdometryRngs rngs, const geometry::SE3& T_W_B_start,
+                    std::int64_t start_tick = 0);
+
+  /// Advances one tick to the true pose `T_W_B_true`.
+  OdometryStep step(std::int64_t tick, const geometry::SE3& T_W_B_true);
+
+  geometry::SE3 estimate() const { return T_corr_ * T_O_B_; }
+  const std::vector<Keyframe>& keyframes() const { return keyframes_; }
+  const std::vector<OdometryEvent>& events() const { return events_; }
+  const std::vector<PoseGraphEdge>& loop_edges() const { return loop_edges_; }
+  /// Landmarks observed at the last step (exact, simulator side).
+  const std::vector<ObservedLandmark>& last_observations() const { return observed_; }
+  bool diverged() const { return diverged_; }
+  const OdometryConfig& config() const { return config_; }
+
+ private:
+  void add_keyframe(std::int64_t tick, const geometry::SE3& T_W_B_true);
+  bool try_loop_closure(std::int64_t tick);
+
+  OdometryConfig config_;
+  LandmarkObserver observer_;
+  OdometryRngs rngs_;
+  geometry::SE3 T_O_B_;   // raw VIO pose
+  geometry::SE3 T_corr_;  // 4-DoF correction from the pose graph: T_W_B_est = T_corr T_O_B
+  geometry::SE3 last_true_;
+  std::vector<ObservedLandmark> observed_;
+  double low_landmark_time_ = 0.0;  // [s]
+  bool diverged_ = false;
+  // Accumulated variances since the last keyframe (odometry-edge sigmas).
+  double var_xy_ = 0.0, var_z_ = 0.0, var_yaw_ = 0.0;
+  std::vector<Keyframe> keyframes_;
+  std::vector<PoseGraphEdge> odometry_edges_;
+  std::vector<PoseGraphEdge> loop_edges_;
+  LoopCandidateIndex candidates_;
+  std::int64_t last_closure_keyframe_ = -1;
+  std::vector<OdometryEvent> events_;
+};
+
+}  // namespace fpx::explorer

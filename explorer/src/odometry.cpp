@@ -1,0 +1,200 @@
+#include "fpx/explorer/odometry.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "random_draws.hpp"
+
+namespace fpx::explorer {
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+Eigen::Matrix3d rot_z(double yaw) {
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+}  // namespace
+
+OdometryRngs OdometryRngs::from_seed(std::uint64_t seed) {
+  std::uint64_t s = seed;
+  OdometryRngs r;
+  r.observation.seed(splitmix64(s));
+  r.drift.seed(splitmix64(s));
+  r.measurement.seed(splitmix64(s));
+  r.loop_closure.seed(splitmix64(s));
+  return r;
+}
+
+OdometrySimulator::OdometrySimulator(const OdometryConfig& config, const LandmarkGrid& grid,
+                                     const LineOfSight& los, OdometryRngs rngs,
+                                     const geometry::SE3& T_W_B_start, std::int64_t start_tick)
+    : config_(config),
+      observer_(config.observation, grid, los),
+      rngs_(std::move(rngs)),
+      T_O_B_(T_W_B_start),
+      last_true_(T_W_B_start) {
+  observer_.observe(T_W_B_start, rngs_.observation, observed_);
+  add_keyframe(start_tick, T_W_B_start);
+}
+
+OdometryStep OdometrySimulator::step(std::int64_t tick, const geometry::SE3& T_W_B_true) {
+  OdometryStep out;
+  // True increment between ticks, in the previous body frame.
+  const geometry::SE3 delta = last_true_.inverse() * T_W_B_true;
+  last_true_ = T_W_B_true;
+  const double d = delta.translation.norm();
+  const double theta = geometry::rotation_angle(delta.rotation);
+
+  observer_.observe(T_W_B_true, rngs_.observation, observed_);
+  const std::size_t n = observed_.size();
+  out.n_tracked = n;
+
+  const DivergenceConfig& dc = config_.divergence;
+  low_landmark_time_ = n < dc.min_tracked ? low_landmark_time_ + config_.dt : 0.0;
+  if (!diverged_ && low_landmark_time_ > dc.min_duration) {
+    diverged_ = true;
+    OdometryEvent e;
+    e.kind = OdometryEvent::Kind::kDivergence;
+    e.tick = tick;
+    e.time = static_cast<double>(tick) * config_.dt;
+    e.keyframe = keyframes_.back().id;
+    events_.push_back(e);
+  }
+
+  // Noise variances of this increment (DriftConfig / DivergenceConfig).
+  const DriftConfig& dr = config_.drift;
+  const double f = 1.0 + dr.few_landmarks_gain / std::max(1.0, static_cast<double>(n));
+  double var_xy = (dr.sigma_position_per_sqrt_m * dr.sigma_position_per_sqrt_m * d +
+                   dr.sigma_position_per_sqrt_rad * dr.sigma_position_per_sqrt_rad * theta) *
+                  f * f;
+  double var_yaw = (dr.sigma_yaw_per_sqrt_m * dr.sigma_yaw_per_sqrt_m * d +
+                    dr.sigma_yaw_per_sqrt_rad * dr.sigma_yaw_per_sqrt_rad * theta) *
+                   f * f;
+  if (diverged_) {
+    const double g = dc.noise_factor * dc.noise_factor;
+    var_xy = var_xy * g + dc.sigma_position_per_sqrt_s * dc.sigma_position_per_sqrt_s * config_.dt;
+    var_yaw = var_yaw * g + dc.sigma_yaw_per_sqrt_s * dc.sigma_yaw_per_sqrt_s * config_.dt;
+  }
+  const double var_z = var_xy * dr.vertical_ratio * dr.vertical_ratio;
+  var_xy_ += var_xy;
+  var_z_ += var_z;
+  var_yaw_ += var_yaw;
+
+  // Propagate the VIO chain with the exact increment, then perturb it on the
+  // left by a yaw rotation about the body position and a translation in the
+  // yaw-aligned frame, so roll and pitch stay exact.
+  T_O_B_ = T_O_B_ * delta;
+  const double sxy = std::sqrt(var_xy), sz = std::sqrt(var_z), syaw = std::sqrt(var_yaw);
+  const double n_yaw = syaw * detail::normal01(rngs_.drift);
+  const Eigen::Vector3d n_p(sxy * detail::normal01(rngs_.drift),
+                            sxy * detail::normal01(rngs_.drift),
+                            sz * detail::normal01(rngs_.drift));
+  const Eigen::Matrix3d R_yaw = rot_z(yaw_of(T_O_B_.rotation_matrix()));
+  T_O_B_ = geometry::SE3(Eigen::Quaterniond(rot_z(n_yaw)) * T_O_B_.rotation,
+                         T_O_B_.translation + R_yaw * n_p);
+
+  if (keyframe_due(keyframes_.back().T_O_B, T_O_B_, config_.keyframes)) {
+    add_keyframe(tick, T_W_B_true);
+    out.keyframe_created = true;
+    if (config_.enable_loop_closure) out.loop_closed = try_loop_closure(tick);
+  }
+  out.T_W_B_est = estimate();
+  out.diverged = diverged_;
+  return out;
+}
+
+void OdometrySimulator::add_keyframe(std::int64_t tick, const geometry::SE3& T_W_B_true) {
+  Keyframe kf;
+  kf.id = static_cast<std::uint32_t>(keyframes_.size());
+  kf.tick = tick;
+  kf.time = static_cast<double>(tick) * config_.dt;
+  kf.T_O_B = T_O_B_;
+  kf.T_W_B = estimate();
+  kf.measurements = measure_landmarks(observed_, config_.keyframes, rngs_.measurement);
+  kf.truth.T_W_B = T_W_B_true;
+  if (!keyframes_.empty()) {
+    PoseGraphEdge e =
+        relative_edge(kf.id - 1, kf.id, to_pose4(keyframes_.back().T_O_B), to_pose4(kf.T_O_B));
+    const double sxy = std::max(config_.min_edge_sigma_translation, std::sqrt(var_xy_));
+    const double sz = std::max(config_.min_edge_sigma_translation, std::sqrt(var_z_));
+    e.sigma_translation = Eigen::Vector3d(sxy, sxy, sz);
+    e.sigma_yaw = std::max(config_.min_edge_sigma_yaw, std::sqrt(var_yaw_));
+    odometry_edges_.push_back(e);
+  }
+  var_xy_ = var_z_ = var_yaw_ = 0.0;
+  candidates_.add(kf);
+  keyframes_.push_back(std::move(kf));
+}
+
+bool OdometrySimulator::try_loop_closure(std::int64_t tick) {
+  const LoopClosureConfig& lc = config_.loop_closure;
+  const Keyframe& query = keyframes_.back();
+  if (last_closure_keyframe_ >= 0 &&
+      query.id < std::uint32_t(last_closure_keyframe_) + lc.min_keyframes_between_closures)
+    return false;
+  const auto match = candidates_.best_candidate(query, keyframes_, lc);
+  if (!match) return false;
+  const Keyframe& old = keyframes_[*match];
+  Eigen::Matrix3Xd p_old, p_new;
+  shared_measurements(old, query, p_old, p_new);
+  const RelativePoseEstimate rel = ransac_relative_pose(p_old, p_new, lc, rngs_.loop_closure);
+  if (!rel.ok) return false;
+
+  // 4-DoF edge old -> new. With R = R_W_old (roll/pitch exact in the raw
+  // odometry, its yaw cancels): t = Rz(yaw(R))^T R t_old_new,
+  // yaw_ij = yaw(R R_old_new) - yaw(R).
+  const Eigen::Matrix3d R_old = old.T_O_B.rotation_matrix();
+  const double yaw_old = yaw_of(R_old);
+  PoseGraphEdge loop;
+  loop.i = old.id;
+  loop.j = query.id;
+  loop.t_ij = rot_z(yaw_old).transpose() * (R_old * rel.T_a_b.translation);
+  loop.yaw_ij = yaw_of(R_old * rel.T_a_b.rotation_matrix()) - yaw_old;
+  loop.yaw_ij = std::remainder(loop.yaw_ij, 2.0 * std::numbers::pi);
+  loop.sigma_translation = Eigen::Vector3d::Constant(lc.edge_sigma_translation);
+  loop.sigma_yaw = lc.edge_sigma_yaw;
+  loop.robust = true;
+  loop_edges_.push_back(loop);
+
+  // Optimize every keyframe, warm-started from the current estimates.
+  std::vector<Pose4> poses;
+  poses.reserve(keyframes_.size());
+  for (const Keyframe& kf : keyframes_) poses.push_back(to_pose4(kf.T_W_B));
+  std::vector<PoseGraphEdge> edges = odometry_edges_;
+  edges.insert(edges.end(), loop_edges_.begin(), loop_edges_.end());
+  const PoseGraphResult res = optimize_pose_graph(poses, edges, config_.pose_graph, 0);
+  if (!res.usable) {
+    loop_edges_.pop_back();
+    return false;
+  }
+  const geometry::SE3 before = estimate();
+  for (std::size_t k = 0; k < keyframes_.size(); ++k)
+    keyframes_[k].T_W_B = apply_pose4(keyframes_[k].T_W_B, poses[k]);
+  // The current estimate follows the last keyframe's correction.
+  T_corr_ = keyframes_.back().T_W_B * keyframes_.back().T_O_B.inverse();
+  const geometry::SE3 after = estimate();
+  last_closure_keyframe_ = query.id;
+
+  OdometryEvent e;
+  e.kind = OdometryEvent::Kind::kLoopClosure;
+  e.tick = tick;
+  e.time = static_cast<double>(tick) * config_.dt;
+  e.keyframe = query.id;
+  e.matched_keyframe = old.id;
+  e.shared_landmarks = static_cast<std::uint32_t>(p_old.cols());
+  e.inliers = static_cast<std::uint32_t>(rel.inliers);
+  e.correction_translation = (after.translation - before.translation).norm();
+  e.correction_yaw = geometry::rotation_angle(before.rotation.inverse() * after.rotation);
+  events_.push_back(e);
+  return true;
+}
+
+}  // namespace fpx::explorer
