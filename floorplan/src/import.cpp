@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "fpx/floorplan/environment.hpp"
 #include "fpx/floorplan/houseexpo_reader.hpp"
 #include "fpx/floorplan/plan_json.hpp"
 #include "fpx/geometry/input_error.hpp"
@@ -89,12 +90,26 @@ Plan import_vector(const VectorInput& input, const ImportConfig& config, const s
 
 }  // namespace
 
-Plan import_plan(const std::string& path, const ImportConfig& config) {
-  if (!std::filesystem::exists(path)) throw InputError(path, "no such file");
+Plan import_plan(const std::string& path_or_name, const ImportConfig& config) {
+  // A built-in environment name ("maze", "warehouse") works wherever a plan file does.
+  std::string path = path_or_name;
+  if (!std::filesystem::exists(path))
+    if (auto builtin = builtin_environment_path(path)) path = *builtin;
+  if (!std::filesystem::exists(path)) throw InputError(path, "no such file (nor a built-in environment name)");
   const InputFormat format = config.format == InputFormat::kAuto ? detect_format(path) : config.format;
   switch (format) {
-    case InputFormat::kRos:
+    case InputFormat::kRos: {
+      if (is_environment_yaml(path)) {
+        const Environment environment = read_environment(path);
+        ImportConfig inner = config;
+        inner.format = InputFormat::kAuto;
+        Plan plan = import_plan(environment.plan_path, inner);
+        plan.obstacles.insert(plan.obstacles.end(), environment.obstacles.begin(), environment.obstacles.end());
+        plan.source.notes.push_back("environment " + environment.name + " (" + path + ")");
+        return plan;
+      }
       return import_grid(load_ros_map(path, config.limits), config, path, "ros");
+    }
     case InputFormat::kImage: {
       if (!config.image_resolution_m)
         throw InputError(path, "a bare image needs --resolution (metres per pixel)");

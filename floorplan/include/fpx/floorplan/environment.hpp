@@ -1,0 +1,50 @@
+#pragma once
+// An environment: a floor plan plus what the 3D world needs (wall height,
+// texture classes, raised obstacles, start pose, flight bounds). Stored as an
+// environment YAML next to the assets; any plan can serve as an environment
+// with the defaults below.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fpx/floorplan/extrude.hpp"
+#include "fpx/floorplan/plan.hpp"
+
+namespace fpx::floorplan {
+
+struct StartPose {
+  Eigen::Vector3d position{0.0, 0.0, 1.0};  ///< [m]
+  double yaw_rad = 0.0;                     ///< [rad]
+};
+
+struct Environment {
+  std::string name;                 ///< e.g. "maze"
+  std::string plan_path;            ///< the floor plan file, resolved to a usable path
+  ExtrudeConfig world;              ///< wall height, textures, texture zones
+  std::vector<ObstacleFootprint> obstacles;  ///< raised obstacles added to the plan (shelves)
+  std::optional<StartPose> start;   ///< default: the plan's start at 1 m, or the free region's centroid
+  std::optional<Eigen::AlignedBox3d> flight_bounds;  ///< default: the plan's bbox, 0.3 m to wall height - 0.3 m
+};
+
+/// Parses an environment YAML (keys: name, plan, wall_height_m, wall_texture,
+/// floor_texture, ceiling_texture, obstacle_texture, texture_zones, obstacles,
+/// start, flight_bounds). Unknown keys are errors that list the valid ones.
+Environment read_environment(const std::string& yaml_path);
+
+/// True when `yaml_path` is an environment YAML (has a top-level `plan` key)
+/// rather than a map_server YAML.
+bool is_environment_yaml(const std::string& yaml_path);
+
+/// The path of a built-in environment name ("maze", "warehouse") under the
+/// assets folder, or nullopt. The assets folder is FPX_ASSETS_DIR when set,
+/// else the source tree's assets/ baked in at build time.
+std::optional<std::string> builtin_environment_path(const std::string& name);
+
+/// The flight bounds and start of `environment`, with defaults filled in from `plan`.
+Eigen::AlignedBox3d flight_bounds(const Environment& environment, const Plan& plan);
+StartPose start_pose(const Environment& environment, const Plan& plan);
+
+}  // namespace fpx::floorplan
