@@ -164,13 +164,18 @@ bool OdometrySimulator::try_loop_closure(std::int64_t tick) {
   loop.robust = true;
   loop_edges_.push_back(loop);
 
-  // Optimize every keyframe, warm-started from the current estimates.
+  // Optimize the newest keyframes after the matched one (at most max_window),
+  // warm-started from the current estimates; older ones stay fixed.
   std::vector<Pose4> poses;
   poses.reserve(keyframes_.size());
   for (const Keyframe& kf : keyframes_) poses.push_back(to_pose4(kf.T_W_B));
   std::vector<PoseGraphEdge> edges = odometry_edges_;
   edges.insert(edges.end(), loop_edges_.begin(), loop_edges_.end());
-  const PoseGraphResult res = optimize_pose_graph(poses, edges, config_.pose_graph, 0);
+  const std::uint32_t n_kf = static_cast<std::uint32_t>(keyframes_.size());
+  const std::uint32_t window_start =
+      n_kf > config_.pose_graph.max_window ? n_kf - config_.pose_graph.max_window : 0;
+  const PoseGraphResult res =
+      optimize_pose_graph(poses, edges, config_.pose_graph, std::max(old.id + 1, window_start));
   if (!res.usable) {
     loop_edges_.pop_back();
     return false;

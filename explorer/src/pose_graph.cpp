@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -68,14 +69,15 @@ geometry::SE3 apply_pose4(const geometry::SE3& pose, const Pose4& p) {
 
 PoseGraphResult optimize_pose_graph(std::vector<Pose4>& poses,
                                     const std::vector<PoseGraphEdge>& edges,
-                                    const PoseGraphConfig& config, std::uint32_t fixed) {
+                                    const PoseGraphConfig& config, std::uint32_t first_free) {
   PoseGraphResult result;
   if (poses.empty()) return result;
-  if (fixed >= poses.size()) throw std::invalid_argument("optimize_pose_graph: bad fixed node");
+  first_free = std::max<std::uint32_t>(first_free, 1);
   ceres::Problem problem;
   for (const PoseGraphEdge& e : edges) {
     if (e.i >= poses.size() || e.j >= poses.size() || e.i == e.j)
       throw std::invalid_argument("optimize_pose_graph: edge with a bad node index");
+    if (e.i < first_free && e.j < first_free) continue;
     if (!(e.sigma_translation.minCoeff() > 0.0) || !(e.sigma_yaw > 0.0))
       throw std::invalid_argument("optimize_pose_graph: edge sigmas must be > 0");
     // Ceres takes ownership of cost and loss (Problem::Options defaults), so
@@ -89,10 +91,11 @@ PoseGraphResult optimize_pose_graph(std::vector<Pose4>& poses,
     problem.AddResidualBlock(cost.release(), loss.release(), poses[e.i].position.data(),
                              &poses[e.i].yaw, poses[e.j].position.data(), &poses[e.j].yaw);
   }
-  if (problem.HasParameterBlock(poses[fixed].position.data())) {
-    problem.SetParameterBlockConstant(poses[fixed].position.data());
-    problem.SetParameterBlockConstant(&poses[fixed].yaw);
-  }
+  for (std::uint32_t k = 0; k < first_free && k < poses.size(); ++k)
+    if (problem.HasParameterBlock(poses[k].position.data())) {
+      problem.SetParameterBlockConstant(poses[k].position.data());
+      problem.SetParameterBlockConstant(&poses[k].yaw);
+    }
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.max_num_iterations = config.max_iterations;

@@ -24,6 +24,14 @@ PoseGraphEdge edge(std::uint32_t i, std::uint32_t j, Eigen::Vector3d t, double y
 
 double wrap(double a) { return std::remainder(a, 2 * kPi); }
 
+// Converged to the optimum (the online defaults stop at 1e-6 relative decrease).
+PoseGraphConfig tight() {
+  PoseGraphConfig c;
+  c.max_iterations = 100;
+  c.function_tolerance = 1e-14;
+  return c;
+}
+
 // Four poses turning in place by 90 deg each; the odometry over-reports each
 // turn by 0.04 rad, the loop edge 3 -> 0 is exact. The cycle misclosure
 // c = 3 * 0.04 = 0.12 rad is split over the edges in proportion to their
@@ -37,7 +45,7 @@ TEST(PoseGraph, YawLoopDistributesMisclosureByVariance) {
     edges.push_back(edge(3, 0, Eigen::Vector3d::Zero(), kPi / 2, 1.0, s_loop));
     std::vector<Pose4> poses(4);
     for (int k = 0; k < 4; ++k) poses[std::size_t(k)].yaw = wrap(k * (kPi / 2 + 0.04));
-    const auto res = optimize_pose_graph(poses, edges, {});
+    const auto res = optimize_pose_graph(poses, edges, tight());
     ASSERT_TRUE(res.usable);
     const double absorbed = c * s_odo * s_odo / (3 * s_odo * s_odo + s_loop * s_loop);
     for (int k = 0; k < 4; ++k) {
@@ -63,7 +71,7 @@ TEST(PoseGraph, TranslationLoopSplitsMisclosureEqually) {
   poses[1].position = m01;
   poses[2].position = m01 + m12;
   poses[3].position = m01 + m12 + m23;
-  ASSERT_TRUE(optimize_pose_graph(poses, edges, {}).usable);
+  ASSERT_TRUE(optimize_pose_graph(poses, edges, tight()).usable);
   const Eigen::Vector3d p1 = m01 - c / 4, p2 = p1 + m12 - c / 4, p3 = p2 + m23 - c / 4;
   EXPECT_NEAR((poses[0].position).norm(), 0.0, 1e-12);  // fixed gauge
   EXPECT_NEAR((poses[1].position - p1).norm(), 0.0, 1e-6);
@@ -77,7 +85,7 @@ TEST(PoseGraph, RelativeEdgeIsConsistentAndApplyKeepsRollPitch) {
   const PoseGraphEdge e = relative_edge(0, 1, a, b);
   std::vector<Pose4> poses = {a, b};
   // A consistent graph is at its optimum: nothing moves.
-  const auto res = optimize_pose_graph(poses, {e}, {});
+  const auto res = optimize_pose_graph(poses, {e}, tight());
   EXPECT_NEAR(res.final_cost, 0.0, 1e-20);
   EXPECT_NEAR((poses[1].position - b.position).norm(), 0.0, 1e-12);
   EXPECT_NEAR(wrap(poses[1].yaw - b.yaw), 0.0, 1e-12);

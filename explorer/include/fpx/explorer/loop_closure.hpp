@@ -19,13 +19,13 @@ struct LoopClosureConfig {
   std::size_t min_shared_landmarks = 10;  ///< M: shared measurements to try a closure [-]
   std::uint32_t min_keyframe_gap = 20;    ///< candidate is at least this many keyframes older [-]
   double min_time_gap = 10.0;             ///< ... and at least this much older [s]
-  std::uint32_t min_keyframes_between_closures = 5;  ///< throttle successive closures [-]
-  int ransac_iterations = 100;                       ///< minimal 3-point samples [-]
-  double inlier_threshold = 0.3;                     ///< |p_a - T_ab p_b| for an inlier [m]
-  std::size_t min_inliers = 8;                       ///< [-]
-  double min_inlier_ratio = 0.5;                     ///< inliers / shared [-]
-  double edge_sigma_translation = 0.05;              ///< loop-edge std per axis [m]
-  double edge_sigma_yaw = 0.01;                      ///< loop-edge yaw std [rad]
+  std::uint32_t min_keyframes_between_closures = 10;  ///< throttle successive closures [-]
+  int ransac_iterations = 100;                        ///< minimal 3-point samples [-]
+  double inlier_threshold = 0.3;                      ///< |p_a - T_ab p_b| for an inlier [m]
+  std::size_t min_inliers = 8;                        ///< [-]
+  double min_inlier_ratio = 0.5;                      ///< inliers / shared [-]
+  double edge_sigma_translation = 0.05;               ///< loop-edge std per axis [m]
+  double edge_sigma_yaw = 0.01;                       ///< loop-edge yaw std [rad]
 };
 
 struct RelativePoseEstimate {

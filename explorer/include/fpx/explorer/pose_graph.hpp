@@ -29,9 +29,12 @@ struct PoseGraphEdge {
 };
 
 struct PoseGraphConfig {
-  int max_iterations = 30;           ///< Levenberg-Marquardt iterations [-]
+  int max_iterations = 15;           ///< Levenberg-Marquardt iterations [-]
   double huber_threshold = 3.0;      ///< Huber loss scale on whitened residuals [-]
-  double function_tolerance = 1e-8;  ///< relative cost decrease to stop [-]
+  double function_tolerance = 1e-6;  ///< relative cost decrease to stop [-]
+  /// Online use: at most this many of the newest keyframes are optimized at a
+  /// loop closure (older ones and the matched keyframe stay fixed) [-].
+  std::uint32_t max_window = 400;
 };
 
 struct PoseGraphResult {
@@ -51,10 +54,12 @@ PoseGraphEdge relative_edge(std::uint32_t i, std::uint32_t j, const Pose4& a, co
 /// to `p.position` (roll and pitch kept).
 geometry::SE3 apply_pose4(const geometry::SE3& pose, const Pose4& p);
 
-/// Optimizes `poses` in place (warm start from their values). Node `fixed`
-/// is held constant (gauge). Single-threaded, so deterministic.
+/// Optimizes `poses` in place (warm start from their values). Nodes with an
+/// index below `first_free` are held constant (at least node 0: the gauge);
+/// edges between two constant nodes are skipped. Single-threaded, so
+/// deterministic.
 PoseGraphResult optimize_pose_graph(std::vector<Pose4>& poses,
                                     const std::vector<PoseGraphEdge>& edges,
-                                    const PoseGraphConfig& config, std::uint32_t fixed = 0);
+                                    const PoseGraphConfig& config, std::uint32_t first_free = 1);
 
 }  // namespace fpx::explorer
