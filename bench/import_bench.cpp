@@ -31,7 +31,8 @@ fs::path write_synthetic_map(int size) {
         const bool wall_y = ry < wall && (rx < room / 2 - door / 2 || rx > room / 2 + door / 2);
         const bool border = x < wall || y < wall || x >= size - wall || y >= size - wall;
         const bool pillar = std::abs(rx - room / 2) < 6 && std::abs(ry - room / 2) < 6;
-        if (wall_x || wall_y || border || pillar || speckle(rng)) pixels[std::size_t(y) * size + x] = 0;
+        if (wall_x || wall_y || border || pillar || speckle(rng))
+          pixels[std::size_t(y) * size + x] = 0;
       }
     std::ofstream out(image, std::ios::binary);
     out << "P5\n" << size << ' ' << size << "\n255\n";
@@ -39,7 +40,8 @@ fs::path write_synthetic_map(int size) {
   }
   const fs::path yaml = dir / ("building_" + std::to_string(size) + ".yaml");
   std::ofstream(yaml) << "image: " << image.filename().string()
-                      << "\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+                      << "\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: "
+                         "0.65\nfree_thresh: 0.196\n";
   return yaml;
 }
 
@@ -54,11 +56,17 @@ void BM_ImportSyntheticRosMap(benchmark::State& state) {
   state.counters["vertices"] = double(vertices);
   state.counters["Mpixels"] = double(state.range(0) * state.range(0)) / 1e6;
 }
-BENCHMARK(BM_ImportSyntheticRosMap)->Arg(500)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_ImportSyntheticRosMap)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 void BM_ImportRealLargeImage(benchmark::State& state) {
   const char* env = std::getenv("FPX_DATA_DIR");
-  const fs::path image = fs::path(env && *env ? env : FPX_DATA_DIR) / "maps/grupp_maps/dummy_map.png";
+  const fs::path image =
+      fs::path(env && *env ? env : FPX_DATA_DIR) / "maps/grupp_maps/dummy_map.png";
   if (!fs::exists(image)) {
     state.SkipWithError("shared data not found (set FPX_DATA_DIR)");
     return;

@@ -18,9 +18,9 @@ inline std::filesystem::path data_dir() {
 
 }  // namespace fpx::test
 
-#define FPX_REQUIRE_DATA(sub)                                                            \
-  do {                                                                                   \
-    if (!std::filesystem::exists(::fpx::test::data_dir() / (sub)))                       \
+#define FPX_REQUIRE_DATA(sub)                                                             \
+  do {                                                                                    \
+    if (!std::filesystem::exists(::fpx::test::data_dir() / (sub)))                        \
       GTEST_SKIP() << "shared test data not found: " << (::fpx::test::data_dir() / (sub)) \
-                   << " (set FPX_DATA_DIR)";                                             \
+                   << " (set FPX_DATA_DIR)";                                              \
   } while (0)

@@ -20,12 +20,13 @@ void add_import_command(CLI::App& app) {
   auto svg = std::make_shared<std::string>();
   auto mesh = std::make_shared<std::string>();
   auto wall_height = std::make_shared<double>(3.0);
-  CLI::App* c = app.add_subcommand(
-      "import",
-      "Import a floor plan into an fpx plan JSON. With -o DIR (not ending in .json) writes DIR/plan.json, "
-      "DIR/plan.svg and DIR/summary.json");
+  CLI::App* c = app.add_subcommand("import",
+                                   "Import a floor plan into an fpx plan JSON. With -o DIR (not "
+                                   "ending in .json) writes DIR/plan.json, "
+                                   "DIR/plan.svg and DIR/summary.json");
   add_import_options(*c, *options);
-  c->add_option("-o,--output", *output, "Output plan .json, or a directory for plan.json + plan.svg + summary.json")
+  c->add_option("-o,--output", *output,
+                "Output plan .json, or a directory for plan.json + plan.svg + summary.json")
       ->required();
   c->add_option("--svg", *svg, "Also draw the plan to this SVG");
   c->add_option("--mesh", *mesh, "Also extrude the plan to this mesh (.obj or .ply)");
@@ -34,7 +35,8 @@ void add_import_command(CLI::App& app) {
     const floorplan::Plan plan = options->import();
     namespace fs = std::filesystem;
     const bool to_directory = fs::path(*output).extension() != ".json";
-    const std::string plan_path = to_directory ? (fs::path(*output) / "plan.json").string() : *output;
+    const std::string plan_path =
+        to_directory ? (fs::path(*output) / "plan.json").string() : *output;
     floorplan::write_plan_file(plan, plan_path);
     std::cout << "wrote " << plan_path << '\n';
     std::string svg_path = *svg;
@@ -55,8 +57,9 @@ void add_import_command(CLI::App& app) {
       std::cout << "wrote " << *mesh << '\n';
     }
     const floorplan::PlanSummary s = floorplan::summarize(plan);
-    std::printf("free area %.2f m^2, wall length %.2f m, %zu holes, %zu vertices, %zu other regions\n",
-                s.free_area_m2, s.wall_length_m, s.holes, s.vertices, plan.other_regions.size());
+    std::printf(
+        "free area %.2f m^2, wall length %.2f m, %zu holes, %zu vertices, %zu other regions\n",
+        s.free_area_m2, s.wall_length_m, s.holes, s.vertices, plan.other_regions.size());
   });
 }
 

@@ -12,9 +12,12 @@ namespace fpx::cli {
 void add_info_command(CLI::App& app) {
   auto options = std::make_shared<ImportOptions>();
   auto json = std::make_shared<bool>(false);
-  CLI::App* c = app.add_subcommand("info", "Print the free area, extent, polygons, holes and wall length of a plan");
+  CLI::App* c = app.add_subcommand(
+      "info", "Print the free area, extent, polygons, holes and wall length of a plan");
   add_import_options(*c, *options);
-  c->add_flag("--json", *json, "Print JSON (keys: free_area_m2, bbox, polygons, holes, vertices, wall_length_m, ...)");
+  c->add_flag(
+      "--json", *json,
+      "Print JSON (keys: free_area_m2, bbox, polygons, holes, vertices, wall_length_m, ...)");
   c->callback([options, json] {
     const floorplan::Plan plan = options->import();
     const nlohmann::json summary = plan_summary_json(plan);
@@ -27,11 +30,14 @@ void add_info_command(CLI::App& app) {
     std::printf("  free area      %.3f m^2\n", summary["free_area_m2"].get<double>());
     std::printf("  wall length    %.3f m\n", summary["wall_length_m"].get<double>());
     std::printf("  bbox           [%.3f, %.3f] - [%.3f, %.3f] m\n", bbox["min"][0].get<double>(),
-                bbox["min"][1].get<double>(), bbox["max"][0].get<double>(), bbox["max"][1].get<double>());
-    std::printf("  polygons       %zu (%zu other regions, %.3f m^2)\n", summary["polygons"].get<std::size_t>(),
-                plan.other_regions.size(), summary["other_regions_area_m2"].get<double>());
+                bbox["min"][1].get<double>(), bbox["max"][0].get<double>(),
+                bbox["max"][1].get<double>());
+    std::printf("  polygons       %zu (%zu other regions, %.3f m^2)\n",
+                summary["polygons"].get<std::size_t>(), plan.other_regions.size(),
+                summary["other_regions_area_m2"].get<double>());
     std::printf("  holes          %zu\n  vertices       %zu\n  obstacles      %zu\n",
-                summary["holes"].get<std::size_t>(), summary["vertices"].get<std::size_t>(), plan.obstacles.size());
+                summary["holes"].get<std::size_t>(), summary["vertices"].get<std::size_t>(),
+                plan.obstacles.size());
     for (const auto& note : plan.source.notes) std::printf("  note: %s\n", note.c_str());
   });
 }

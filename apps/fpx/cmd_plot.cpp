@@ -12,7 +12,8 @@ void add_plot_command(CLI::App& app) {
   auto options = std::make_shared<ImportOptions>();
   auto output = std::make_shared<std::string>();
   auto style = std::make_shared<floorplan::SvgStyle>();
-  CLI::App* c = app.add_subcommand("plot", "Draw a plan as SVG (free space, walls, holes, obstacles, start, scale bar)");
+  CLI::App* c = app.add_subcommand(
+      "plot", "Draw a plan as SVG (free space, walls, holes, obstacles, start, scale bar)");
   add_import_options(*c, *options);
   c->add_option("-o,--output", *output, "Output SVG file")->required();
   c->add_option("--scale", style->pixels_per_metre, "Pixels per metre of the SVG (default 20)");

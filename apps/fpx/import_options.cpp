@@ -10,36 +10,50 @@ using geometry::InputError;
 
 void add_import_options(CLI::App& c, ImportOptions& o) {
   c.add_option("plan", o.input,
-               "Floor plan: ROS map YAML, image (PNG/PGM/BMP), HouseExpo JSON, DXF, GeoJSON or fpx plan JSON")
+               "Floor plan: ROS map YAML, image (PNG/PGM/BMP), HouseExpo JSON, DXF, GeoJSON or fpx "
+               "plan JSON")
       ->required();
-  c.add_option("--format", o.format, "Input format: auto|ros|image|houseexpo|dxf|geojson|plan (default: by extension)");
+  c.add_option("--format", o.format,
+               "Input format: auto|ros|image|houseexpo|dxf|geojson|plan (default: by extension)");
   auto* raster = "Raster input";
-  c.add_option("--resolution", o.resolution, "Bare images: metres per pixel (required for images)")->group(raster);
-  c.add_option("--origin", o.origin, "Bare images: pose of the lower-left pixel corner x,y[,yaw] [m, m, rad]")
+  c.add_option("--resolution", o.resolution, "Bare images: metres per pixel (required for images)")
+      ->group(raster);
+  c.add_option("--origin", o.origin,
+               "Bare images: pose of the lower-left pixel corner x,y[,yaw] [m, m, rad]")
       ->delimiter(',')
       ->expected(2, 3)
       ->group(raster);
-  c.add_flag("--negate", o.negate, "Bare images: dark pixels are free (map_server negate: 1)")->group(raster);
-  c.add_option("--occupied-thresh", o.occupied_thresh, "Bare images: p above this is occupied (default 0.65)")
+  c.add_flag("--negate", o.negate, "Bare images: dark pixels are free (map_server negate: 1)")
       ->group(raster);
-  c.add_option("--free-thresh", o.free_thresh, "Bare images: p below this is free (default 0.196)")->group(raster);
+  c.add_option("--occupied-thresh", o.occupied_thresh,
+               "Bare images: p above this is occupied (default 0.65)")
+      ->group(raster);
+  c.add_option("--free-thresh", o.free_thresh, "Bare images: p below this is free (default 0.196)")
+      ->group(raster);
   c.add_option("--mode", o.mode, "Bare images: trinary|scale|raw (default trinary)")->group(raster);
-  c.add_option("--unknown", o.unknown, "Unknown cells are: occupied (default) or free")->group(raster);
-  c.add_option("--occupied-min", o.occupied_min, "Cells with value >= this (0..100) are obstacles (default 50)")
+  c.add_option("--unknown", o.unknown, "Unknown cells are: occupied (default) or free")
       ->group(raster);
-  c.add_option("--simplify", o.simplify, "Boundary simplification tolerance [m] (default 0.05; 0 = exact cell edges)")
+  c.add_option("--occupied-min", o.occupied_min,
+               "Cells with value >= this (0..100) are obstacles (default 50)")
       ->group(raster);
-  c.add_option("--max-pixels", o.max_pixels, "Refuse images with more pixels than this (default 200000000)")
+  c.add_option("--simplify", o.simplify,
+               "Boundary simplification tolerance [m] (default 0.05; 0 = exact cell edges)")
+      ->group(raster);
+  c.add_option("--max-pixels", o.max_pixels,
+               "Refuse images with more pixels than this (default 200000000)")
       ->group(raster);
   auto* vector = "Vector input";
-  c.add_option("--layer", o.layers, "DXF: keep only these layers (repeatable; default all)")->group(vector);
-  c.add_option("--units", o.units, "DXF: drawing units m|cm|mm|in|ft, overriding $INSUNITS")->group(vector);
+  c.add_option("--layer", o.layers, "DXF: keep only these layers (repeatable; default all)")
+      ->group(vector);
+  c.add_option("--units", o.units, "DXF: drawing units m|cm|mm|in|ft, overriding $INSUNITS")
+      ->group(vector);
   c.add_option("--dangling-wall-thickness", o.dangling_wall_thickness,
                "Thickness given to walls with free space on both sides [m] (default 0.05)")
       ->group(vector);
   c.add_option("--min-region-width", o.min_region_width,
                "Drop other free regions narrower than this [m] (default 0.3; 0 keeps all)");
-  c.add_option("--start", o.start, "The plan is the free region containing x,y [m] (default: largest region)")
+  c.add_option("--start", o.start,
+               "The plan is the free region containing x,y [m] (default: largest region)")
       ->delimiter(',')
       ->expected(2);
 }
@@ -54,18 +68,24 @@ floorplan::ImportConfig ImportOptions::config() const {
     config.image_metadata.origin = {origin[0], origin[1], origin.size() > 2 ? origin[2] : 0.0};
   }
   config.image_metadata.negate = negate;
-  if (!std::isfinite(occupied_thresh) || !std::isfinite(free_thresh) || occupied_thresh < 0 || occupied_thresh > 1 ||
-      free_thresh < 0 || free_thresh > 1)
+  if (!std::isfinite(occupied_thresh) || !std::isfinite(free_thresh) || occupied_thresh < 0 ||
+      occupied_thresh > 1 || free_thresh < 0 || free_thresh > 1)
     throw InputError(input, "thresholds must lie in [0, 1]");
   config.image_metadata.occupied_thresh = occupied_thresh;
   config.image_metadata.free_thresh = free_thresh;
-  if (mode == "trinary") config.image_metadata.mode = floorplan::MapMode::kTrinary;
-  else if (mode == "scale") config.image_metadata.mode = floorplan::MapMode::kScale;
-  else if (mode == "raw") config.image_metadata.mode = floorplan::MapMode::kRaw;
-  else throw InputError(input, "--mode must be trinary, scale or raw");
-  if (unknown != "occupied" && unknown != "free") throw InputError(input, "--unknown must be occupied or free");
+  if (mode == "trinary")
+    config.image_metadata.mode = floorplan::MapMode::kTrinary;
+  else if (mode == "scale")
+    config.image_metadata.mode = floorplan::MapMode::kScale;
+  else if (mode == "raw")
+    config.image_metadata.mode = floorplan::MapMode::kRaw;
+  else
+    throw InputError(input, "--mode must be trinary, scale or raw");
+  if (unknown != "occupied" && unknown != "free")
+    throw InputError(input, "--unknown must be occupied or free");
   config.grid.unknown_is_free = unknown == "free";
-  if (occupied_min < 0 || occupied_min > 101) throw InputError(input, "--occupied-min must be in 0..101");
+  if (occupied_min < 0 || occupied_min > 101)
+    throw InputError(input, "--occupied-min must be in 0..101");
   config.grid.occupied_min_value = occupied_min;
   if (!std::isfinite(simplify) || simplify < 0) throw InputError(input, "--simplify must be >= 0");
   config.grid.simplify_tolerance_m = simplify;
@@ -79,7 +99,8 @@ floorplan::ImportConfig ImportOptions::config() const {
     throw InputError(input, "--min-region-width must be >= 0");
   config.min_other_region_width_m = min_region_width;
   if (!start.empty()) {
-    if (!std::isfinite(start[0]) || !std::isfinite(start[1])) throw InputError(input, "--start must be finite");
+    if (!std::isfinite(start[0]) || !std::isfinite(start[1]))
+      throw InputError(input, "--start must be finite");
     config.start = geometry::Point2(start[0], start[1]);
   }
   return config;

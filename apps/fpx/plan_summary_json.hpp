@@ -9,11 +9,16 @@ namespace fpx::cli {
 
 inline nlohmann::json plan_summary_json(const floorplan::Plan& plan) {
   const floorplan::PlanSummary s = floorplan::summarize(plan);
-  return {{"source", {{"format", plan.source.format}, {"path", plan.source.path},
-                      {"resolution_m", plan.source.resolution_m}, {"notes", plan.source.notes}}},
+  return {{"source",
+           {{"format", plan.source.format},
+            {"path", plan.source.path},
+            {"resolution_m", plan.source.resolution_m},
+            {"notes", plan.source.notes}}},
           {"free_area_m2", s.free_area_m2},
           {"wall_length_m", s.wall_length_m},
-          {"bbox", {{"min", {s.bbox.min().x(), s.bbox.min().y()}}, {"max", {s.bbox.max().x(), s.bbox.max().y()}}}},
+          {"bbox",
+           {{"min", {s.bbox.min().x(), s.bbox.min().y()}},
+            {"max", {s.bbox.max().x(), s.bbox.max().y()}}}},
           {"polygons", s.polygons},
           {"holes", s.holes},
           {"vertices", s.vertices},

@@ -19,7 +19,8 @@ namespace {
 struct Fields {
   const std::string& file;
 
-  void only(const YAML::Node& node, const std::set<std::string>& valid, const std::string& where) const {
+  void only(const YAML::Node& node, const std::set<std::string>& valid,
+            const std::string& where) const {
     for (const auto& kv : node) {
       const std::string key = kv.first.as<std::string>();
       if (!valid.count(key)) {
@@ -40,11 +41,13 @@ struct Fields {
     return v;
   }
   Eigen::Vector2d xy(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || node.size() != 2) throw InputError(file, "'" + key + "' must be [x, y]");
+    if (!node.IsSequence() || node.size() != 2)
+      throw InputError(file, "'" + key + "' must be [x, y]");
     return {number(node[0], key), number(node[1], key)};
   }
   Eigen::Vector3d xyz(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || node.size() != 3) throw InputError(file, "'" + key + "' must be [x, y, z]");
+    if (!node.IsSequence() || node.size() != 3)
+      throw InputError(file, "'" + key + "' must be [x, y, z]");
     return {number(node[0], key), number(node[1], key), number(node[2], key)};
   }
   geometry::TextureClass texture(const YAML::Node& node, const std::string& key) const {
@@ -52,11 +55,13 @@ struct Fields {
     if (name == "textured") return geometry::TextureClass::kTextured;
     if (name == "sparse") return geometry::TextureClass::kSparse;
     if (name == "untextured") return geometry::TextureClass::kUntextured;
-    throw InputError(file, "'" + key + "' must be textured, sparse or untextured, not '" + name + "'");
+    throw InputError(file,
+                     "'" + key + "' must be textured, sparse or untextured, not '" + name + "'");
   }
   Eigen::AlignedBox2d box(const YAML::Node& node, const std::string& key) const {
     const Eigen::Vector2d lo = xy(node["min"], key + ".min"), hi = xy(node["max"], key + ".max");
-    if ((hi.array() <= lo.array()).any()) throw InputError(file, "'" + key + "': max must exceed min");
+    if ((hi.array() <= lo.array()).any())
+      throw InputError(file, "'" + key + "': max must exceed min");
     return {lo, hi};
   }
 };
@@ -90,37 +95,46 @@ Environment read_environment(const std::string& yaml_path) {
   try {
     doc = YAML::LoadFile(yaml_path);
   } catch (const YAML::Exception& e) {
-    throw InputError(yaml_path, "malformed YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
+    throw InputError(
+        yaml_path, "malformed YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
   }
   const Fields f{yaml_path};
   if (!doc.IsMap()) throw InputError(yaml_path, "an environment YAML must be a mapping");
   f.only(doc,
-         {"name", "plan", "wall_height_m", "wall_texture", "floor_texture", "ceiling_texture", "obstacle_texture",
-          "texture_zones", "obstacles", "start", "flight_bounds"},
+         {"name", "plan", "wall_height_m", "wall_texture", "floor_texture", "ceiling_texture",
+          "obstacle_texture", "texture_zones", "obstacles", "start", "flight_bounds"},
          "");
   Environment env;
-  env.name = doc["name"] ? doc["name"].as<std::string>() : std::filesystem::path(yaml_path).stem().string();
+  env.name = doc["name"] ? doc["name"].as<std::string>()
+                         : std::filesystem::path(yaml_path).stem().string();
   if (!doc["plan"]) throw InputError(yaml_path, "missing required key 'plan'");
   env.plan_path = resolve_image_path(yaml_path, doc["plan"].as<std::string>());
-  if (doc["wall_height_m"]) env.world.wall_height_m = f.number(doc["wall_height_m"], "wall_height_m");
+  if (doc["wall_height_m"])
+    env.world.wall_height_m = f.number(doc["wall_height_m"], "wall_height_m");
   if (env.world.wall_height_m <= 0) throw InputError(yaml_path, "'wall_height_m' must be positive");
   if (doc["wall_texture"]) env.world.wall_texture = f.texture(doc["wall_texture"], "wall_texture");
-  if (doc["floor_texture"]) env.world.floor_texture = f.texture(doc["floor_texture"], "floor_texture");
-  if (doc["ceiling_texture"]) env.world.ceiling_texture = f.texture(doc["ceiling_texture"], "ceiling_texture");
-  if (doc["obstacle_texture"]) env.world.obstacle_texture = f.texture(doc["obstacle_texture"], "obstacle_texture");
+  if (doc["floor_texture"])
+    env.world.floor_texture = f.texture(doc["floor_texture"], "floor_texture");
+  if (doc["ceiling_texture"])
+    env.world.ceiling_texture = f.texture(doc["ceiling_texture"], "ceiling_texture");
+  if (doc["obstacle_texture"])
+    env.world.obstacle_texture = f.texture(doc["obstacle_texture"], "obstacle_texture");
   for (const auto& zone : doc["texture_zones"]) {
     f.only(zone, {"min", "max", "texture"}, "texture_zones: ");
-    env.world.texture_zones.push_back({f.box(zone, "texture_zones"), f.texture(zone["texture"], "texture")});
+    env.world.texture_zones.push_back(
+        {f.box(zone, "texture_zones"), f.texture(zone["texture"], "texture")});
   }
   for (const auto& o : doc["obstacles"]) {
     f.only(o, {"min", "max", "height_m", "label"}, "obstacles: ");
     const Eigen::AlignedBox2d b = f.box(o, "obstacles");
     ObstacleFootprint obstacle;
-    obstacle.footprint.points = {b.corner(Eigen::AlignedBox2d::BottomLeft), b.corner(Eigen::AlignedBox2d::BottomRight),
-                                 b.corner(Eigen::AlignedBox2d::TopRight), b.corner(Eigen::AlignedBox2d::TopLeft)};
+    obstacle.footprint.points = {
+        b.corner(Eigen::AlignedBox2d::BottomLeft), b.corner(Eigen::AlignedBox2d::BottomRight),
+        b.corner(Eigen::AlignedBox2d::TopRight), b.corner(Eigen::AlignedBox2d::TopLeft)};
     if (!o["height_m"]) throw InputError(yaml_path, "obstacles: missing 'height_m'");
     obstacle.height_m = f.number(o["height_m"], "height_m");
-    if (obstacle.height_m <= 0) throw InputError(yaml_path, "obstacles: 'height_m' must be positive");
+    if (obstacle.height_m <= 0)
+      throw InputError(yaml_path, "obstacles: 'height_m' must be positive");
     obstacle.label = o["label"] ? o["label"].as<std::string>() : "obstacle";
     env.obstacles.push_back(obstacle);
   }
@@ -133,8 +147,10 @@ Environment read_environment(const std::string& yaml_path) {
   }
   if (const YAML::Node b = doc["flight_bounds"]) {
     f.only(b, {"min", "max"}, "flight_bounds: ");
-    const Eigen::Vector3d lo = f.xyz(b["min"], "flight_bounds.min"), hi = f.xyz(b["max"], "flight_bounds.max");
-    if ((hi.array() <= lo.array()).any()) throw InputError(yaml_path, "flight_bounds: max must exceed min");
+    const Eigen::Vector3d lo = f.xyz(b["min"], "flight_bounds.min"),
+                          hi = f.xyz(b["max"], "flight_bounds.max");
+    if ((hi.array() <= lo.array()).any())
+      throw InputError(yaml_path, "flight_bounds: max must exceed min");
     env.flight_bounds = Eigen::AlignedBox3d(lo, hi);
   }
   return env;

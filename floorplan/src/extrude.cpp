@@ -14,9 +14,12 @@ using geometry::TriangleMesh;
 
 const char* to_string(TextureClass texture) {
   switch (texture) {
-    case TextureClass::kTextured: return "textured";
-    case TextureClass::kSparse: return "sparse";
-    case TextureClass::kUntextured: return "untextured";
+    case TextureClass::kTextured:
+      return "textured";
+    case TextureClass::kSparse:
+      return "sparse";
+    case TextureClass::kUntextured:
+      return "untextured";
   }
   return "?";
 }
@@ -25,10 +28,14 @@ namespace {
 
 const char* surface_name(std::uint8_t surface) {
   switch (surface) {
-    case TriangleMesh::kFloor: return "floor";
-    case TriangleMesh::kCeiling: return "ceiling";
-    case TriangleMesh::kWall: return "wall";
-    case TriangleMesh::kObstacle: return "obstacle";
+    case TriangleMesh::kFloor:
+      return "floor";
+    case TriangleMesh::kCeiling:
+      return "ceiling";
+    case TriangleMesh::kWall:
+      return "wall";
+    case TriangleMesh::kObstacle:
+      return "obstacle";
   }
   return "surface";
 }
@@ -46,15 +53,17 @@ void add_cap(TriangleMesh& mesh, const geometry::PolygonWithHoles& polygon, doub
   const std::size_t base = mesh.vertices.size();
   for (const auto& v : t.vertices) mesh.add_vertex({v.x(), v.y(), z});
   for (const auto& tri : t.triangles) {
-    if (up) mesh.add_triangle(base + tri[0], base + tri[1], base + tri[2], texture, surface);
-    else mesh.add_triangle(base + tri[0], base + tri[2], base + tri[1], texture, surface);
+    if (up)
+      mesh.add_triangle(base + tri[0], base + tri[1], base + tri[2], texture, surface);
+    else
+      mesh.add_triangle(base + tri[0], base + tri[2], base + tri[1], texture, surface);
   }
 }
 
 // Vertical quad over edge p->q from z0 to z1, facing left of p->q when
 // `face_left`, else right.
-void add_wall(TriangleMesh& mesh, const geometry::Point2& p, const geometry::Point2& q, double z0, double z1,
-              bool face_left, TextureClass texture, TriangleMesh::SurfaceKind surface) {
+void add_wall(TriangleMesh& mesh, const geometry::Point2& p, const geometry::Point2& q, double z0,
+              double z1, bool face_left, TextureClass texture, TriangleMesh::SurfaceKind surface) {
   const std::size_t a = mesh.add_vertex({p.x(), p.y(), z0});
   const std::size_t b = mesh.add_vertex({q.x(), q.y(), z0});
   const std::size_t c = mesh.add_vertex({q.x(), q.y(), z1});
@@ -75,11 +84,12 @@ TriangleMesh extrude(const Plan& plan, const ExtrudeConfig& config) {
   TriangleMesh mesh;
   if (config.floor) add_cap(mesh, plan.free, 0.0, true, config.floor_texture, TriangleMesh::kFloor);
   if (config.ceiling)
-    add_cap(mesh, plan.free, config.wall_height_m, false, config.ceiling_texture, TriangleMesh::kCeiling);
+    add_cap(mesh, plan.free, config.wall_height_m, false, config.ceiling_texture,
+            TriangleMesh::kCeiling);
   // Outer CCW and holes CW both have the free space on their left.
   for (const geometry::Segment2& s : geometry::boundary_segments(plan.free))
-    add_wall(mesh, s.a, s.b, 0.0, config.wall_height_m, true, wall_texture(config, 0.5 * (s.a + s.b)),
-             TriangleMesh::kWall);
+    add_wall(mesh, s.a, s.b, 0.0, config.wall_height_m, true,
+             wall_texture(config, 0.5 * (s.a + s.b)), TriangleMesh::kWall);
   for (const ObstacleFootprint& obstacle : plan.obstacles) {
     geometry::PolygonWithHoles footprint{obstacle.footprint, {}};
     geometry::normalize_orientation(footprint);  // CCW: the outside is on the right
@@ -93,10 +103,11 @@ TriangleMesh extrude(const Plan& plan, const ExtrudeConfig& config) {
 
 void write_obj(const TriangleMesh& mesh, const std::string& path) {
   geometry::write_file_atomically(path, [&](std::ostream& out) {
-    out << "# fpx extruded floor plan: " << mesh.vertices.size() << " vertices, " << mesh.triangles.size()
-        << " triangles\n";
+    out << "# fpx extruded floor plan: " << mesh.vertices.size() << " vertices, "
+        << mesh.triangles.size() << " triangles\n";
     out << std::setprecision(9);
-    for (const auto& v : mesh.vertices) out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
+    for (const auto& v : mesh.vertices)
+      out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
     int group = -1, material = -1;
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
       if (mesh.surface[i] != group) {
@@ -117,10 +128,13 @@ void write_obj(const TriangleMesh& mesh, const std::string& path) {
 void write_ply(const TriangleMesh& mesh, const std::string& path) {
   geometry::write_file_atomically(path, [&](std::ostream& out) {
     out << "ply\nformat ascii 1.0\ncomment fpx extruded floor plan\n"
-        << "comment texture: 0 textured, 1 sparse, 2 untextured; surface: 0 floor, 1 ceiling, 2 wall, 3 obstacle\n"
-        << "element vertex " << mesh.vertices.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+        << "comment texture: 0 textured, 1 sparse, 2 untextured; surface: 0 floor, 1 ceiling, 2 "
+           "wall, 3 obstacle\n"
+        << "element vertex " << mesh.vertices.size()
+        << "\nproperty float x\nproperty float y\nproperty float z\n"
         << "element face " << mesh.triangles.size()
-        << "\nproperty list uchar int vertex_indices\nproperty uchar texture\nproperty uchar surface\nend_header\n";
+        << "\nproperty list uchar int vertex_indices\nproperty uchar texture\nproperty uchar "
+           "surface\nend_header\n";
     out << std::setprecision(9);
     for (const auto& v : mesh.vertices) out << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
     for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
@@ -133,9 +147,12 @@ void write_ply(const TriangleMesh& mesh, const std::string& path) {
 
 void write_mesh(const TriangleMesh& mesh, const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (ext == ".obj") write_obj(mesh, path);
-  else if (ext == ".ply") write_ply(mesh, path);
-  else throw geometry::InputError(path, "mesh output must end in .obj or .ply");
+  if (ext == ".obj")
+    write_obj(mesh, path);
+  else if (ext == ".ply")
+    write_ply(mesh, path);
+  else
+    throw geometry::InputError(path, "mesh output must end in .obj or .ply");
 }
 
 }  // namespace fpx::floorplan

@@ -11,7 +11,8 @@ namespace fpx::floorplan {
 namespace {
 
 // Free mask, one byte per cell, row 0 = grid row 0 (the bottom).
-cv::Mat free_mask(const OccupancyGrid& grid, const GridVectorizeConfig& config, std::size_t& free_cells) {
+cv::Mat free_mask(const OccupancyGrid& grid, const GridVectorizeConfig& config,
+                  std::size_t& free_cells) {
   cv::Mat mask(grid.height, grid.width, CV_8U);
   free_cells = 0;
   for (int y = 0; y < grid.height; ++y) {
@@ -64,7 +65,8 @@ std::vector<cv::Point> rectilinear_corners(const std::vector<cv::Point>& chain) 
   for (std::size_t i = 0, n = chain.size(); i < n; ++i) {
     const cv::Point p = chain[i], q = chain[(i + 1) % n];
     path.push_back(p);
-    if (p.x != q.x && p.y != q.y) path.push_back(p.x % 2 == 0 ? cv::Point(p.x, q.y) : cv::Point(q.x, p.y));
+    if (p.x != q.x && p.y != q.y)
+      path.push_back(p.x % 2 == 0 ? cv::Point(p.x, q.y) : cv::Point(q.x, p.y));
   }
   std::vector<cv::Point> corners;
   for (std::size_t i = 0, n = path.size(); i < n; ++i) {
@@ -80,7 +82,8 @@ geometry::Ring to_world_ring(const std::vector<cv::Point>& contour, const Occupa
   const std::vector<cv::Point> corners = rectilinear_corners(contour);
   ring.points.reserve(corners.size());
   // Lattice coordinate k is cell corner k / 2 (see the lattice in vectorize_grid).
-  for (const cv::Point& p : corners) ring.points.push_back(grid.corner_to_world(0.5 * p.x, 0.5 * p.y));
+  for (const cv::Point& p : corners)
+    ring.points.push_back(grid.corner_to_world(0.5 * p.x, 0.5 * p.y));
   return ring;
 }
 
@@ -89,7 +92,8 @@ geometry::Ring to_world_ring(const std::vector<cv::Point>& contour, const Occupa
 GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig& config,
                            const std::string& grid_file) {
   GridRegions result;
-  if (grid.width <= 0 || grid.height <= 0) throw geometry::InputError(grid_file, "map is empty (0 cells)");
+  if (grid.width <= 0 || grid.height <= 0)
+    throw geometry::InputError(grid_file, "map is empty (0 cells)");
   cv::Mat mask = free_mask(grid, config, result.free_cells);
   if (result.free_cells == 0)
     throw geometry::InputError(grid_file, "map has no free cell (all occupied or unknown)");
@@ -125,8 +129,9 @@ GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig&
     }
     result.regions.push_back(std::move(polygon));
   }
-  std::stable_sort(result.regions.begin(), result.regions.end(),
-                   [](const auto& a, const auto& b) { return geometry::area(a) > geometry::area(b); });
+  std::stable_sort(result.regions.begin(), result.regions.end(), [](const auto& a, const auto& b) {
+    return geometry::area(a) > geometry::area(b);
+  });
   return result;
 }
 

@@ -53,9 +53,11 @@ std::optional<ImageSize> probe_image_size(const std::string& path) {
     return ImageSize{big_endian32(&header[16]), big_endian32(&header[20])};
   if (got >= 26 && header[0] == 'B' && header[1] == 'M') {
     const std::int32_t w = little_endian32(&header[18]), h = little_endian32(&header[22]);
-    return ImageSize{std::uint64_t(std::abs(std::int64_t(w))), std::uint64_t(std::abs(std::int64_t(h)))};
+    return ImageSize{std::uint64_t(std::abs(std::int64_t(w))),
+                     std::uint64_t(std::abs(std::int64_t(h)))};
   }
-  if (got >= 2 && header[0] == 'P' && (header[1] == '2' || header[1] == '5' || header[1] == '3' || header[1] == '6')) {
+  if (got >= 2 && header[0] == 'P' &&
+      (header[1] == '2' || header[1] == '5' || header[1] == '3' || header[1] == '6')) {
     in.clear();
     in.seekg(2);
     const auto w = netpbm_number(in);

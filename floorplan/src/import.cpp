@@ -15,31 +15,40 @@ namespace fpx::floorplan {
 using geometry::InputError;
 
 std::optional<InputFormat> parse_input_format(const std::string& name) {
-  for (InputFormat f : {InputFormat::kAuto, InputFormat::kRos, InputFormat::kImage, InputFormat::kHouseExpo,
-                        InputFormat::kDxf, InputFormat::kGeoJson, InputFormat::kPlan})
+  for (InputFormat f :
+       {InputFormat::kAuto, InputFormat::kRos, InputFormat::kImage, InputFormat::kHouseExpo,
+        InputFormat::kDxf, InputFormat::kGeoJson, InputFormat::kPlan})
     if (name == to_string(f)) return f;
   return std::nullopt;
 }
 
 const char* to_string(InputFormat format) {
   switch (format) {
-    case InputFormat::kAuto: return "auto";
-    case InputFormat::kRos: return "ros";
-    case InputFormat::kImage: return "image";
-    case InputFormat::kHouseExpo: return "houseexpo";
-    case InputFormat::kDxf: return "dxf";
-    case InputFormat::kGeoJson: return "geojson";
-    case InputFormat::kPlan: return "plan";
+    case InputFormat::kAuto:
+      return "auto";
+    case InputFormat::kRos:
+      return "ros";
+    case InputFormat::kImage:
+      return "image";
+    case InputFormat::kHouseExpo:
+      return "houseexpo";
+    case InputFormat::kDxf:
+      return "dxf";
+    case InputFormat::kGeoJson:
+      return "geojson";
+    case InputFormat::kPlan:
+      return "plan";
   }
   return "?";
 }
 
 InputFormat detect_format(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext == ".yaml" || ext == ".yml") return InputFormat::kRos;
-  if (ext == ".png" || ext == ".pgm" || ext == ".bmp" || ext == ".ppm" || ext == ".tif" || ext == ".tiff" ||
-      ext == ".jpg" || ext == ".jpeg")
+  if (ext == ".png" || ext == ".pgm" || ext == ".bmp" || ext == ".ppm" || ext == ".tif" ||
+      ext == ".tiff" || ext == ".jpg" || ext == ".jpeg")
     return InputFormat::kImage;
   if (ext == ".dxf") return InputFormat::kDxf;
   if (ext == ".geojson") return InputFormat::kGeoJson;
@@ -53,7 +62,8 @@ InputFormat detect_format(const std::string& path) {
     if (head.find("\"fpx-plan\"") != std::string::npos) return InputFormat::kPlan;
     if (head.find("\"verts\"") != std::string::npos) return InputFormat::kHouseExpo;
     if (head.find("\"type\"") != std::string::npos) return InputFormat::kGeoJson;
-    throw InputError(path, "unrecognised JSON: not an fpx plan, HouseExpo or GeoJSON file (use --format)");
+    throw InputError(
+        path, "unrecognised JSON: not an fpx plan, HouseExpo or GeoJSON file (use --format)");
   }
   throw InputError(path, "unknown file type '" + ext + "' (use --format)");
 }
@@ -63,7 +73,8 @@ namespace {
 Plan import_grid(const OccupancyGrid& grid, const ImportConfig& config, const std::string& path,
                  const std::string& format) {
   GridRegions regions = vectorize_grid(grid, config.grid, path);
-  Plan plan = assemble_plan(std::move(regions.regions), {config.start, config.min_other_region_width_m}, path);
+  Plan plan = assemble_plan(std::move(regions.regions),
+                            {config.start, config.min_other_region_width_m}, path);
   plan.source.format = format;
   plan.source.path = path;
   plan.source.resolution_m = grid.resolution_m;
@@ -77,14 +88,16 @@ Plan import_grid(const OccupancyGrid& grid, const ImportConfig& config, const st
 
 Plan import_vector(const VectorInput& input, const ImportConfig& config, const std::string& path,
                    const std::string& format) {
-  Plan plan = assemble_plan(vector_free_regions(input, config.vector, path),
-                            {config.start ? config.start : input.start, config.min_other_region_width_m}, path);
+  Plan plan = assemble_plan(
+      vector_free_regions(input, config.vector, path),
+      {config.start ? config.start : input.start, config.min_other_region_width_m}, path);
   plan.obstacles = input.obstacles;
   plan.rooms = input.rooms;
   plan.source.format = format;
   plan.source.path = path;
   plan.source.notes.insert(plan.source.notes.end(), input.warnings.begin(), input.warnings.end());
-  if (!input.units_note.empty()) plan.source.notes.insert(plan.source.notes.begin(), input.units_note);
+  if (!input.units_note.empty())
+    plan.source.notes.insert(plan.source.notes.begin(), input.units_note);
   return plan;
 }
 
@@ -95,8 +108,10 @@ Plan import_plan(const std::string& path_or_name, const ImportConfig& config) {
   std::string path = path_or_name;
   if (!std::filesystem::exists(path))
     if (auto builtin = builtin_environment_path(path)) path = *builtin;
-  if (!std::filesystem::exists(path)) throw InputError(path, "no such file (nor a built-in environment name)");
-  const InputFormat format = config.format == InputFormat::kAuto ? detect_format(path) : config.format;
+  if (!std::filesystem::exists(path))
+    throw InputError(path, "no such file (nor a built-in environment name)");
+  const InputFormat format =
+      config.format == InputFormat::kAuto ? detect_format(path) : config.format;
   switch (format) {
     case InputFormat::kRos: {
       if (is_environment_yaml(path)) {
@@ -104,7 +119,8 @@ Plan import_plan(const std::string& path_or_name, const ImportConfig& config) {
         ImportConfig inner = config;
         inner.format = InputFormat::kAuto;
         Plan plan = import_plan(environment.plan_path, inner);
-        plan.obstacles.insert(plan.obstacles.end(), environment.obstacles.begin(), environment.obstacles.end());
+        plan.obstacles.insert(plan.obstacles.end(), environment.obstacles.begin(),
+                              environment.obstacles.end());
         plan.source.notes.push_back("environment " + environment.name + " (" + path + ")");
         return plan;
       }
@@ -119,7 +135,8 @@ Plan import_plan(const std::string& path_or_name, const ImportConfig& config) {
         throw InputError(path, "resolution must be a positive finite number");
       if (!metadata.origin.allFinite()) throw InputError(path, "origin must be finite");
       if (!(metadata.free_thresh < metadata.occupied_thresh))
-        throw InputError(path, "thresholds out of order: free_thresh must be below occupied_thresh");
+        throw InputError(path,
+                         "thresholds out of order: free_thresh must be below occupied_thresh");
       return import_grid(load_map_image(path, metadata, config.limits), config, path, "image");
     }
     case InputFormat::kHouseExpo:

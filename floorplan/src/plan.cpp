@@ -22,8 +22,8 @@ PlanSummary summarize(const Plan& plan) {
   return s;
 }
 
-Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions, const RegionSelection& selection,
-                   const std::string& file) {
+Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions,
+                   const RegionSelection& selection, const std::string& file) {
   const std::optional<geometry::Point2>& start = selection.start;
   if (regions.empty()) throw geometry::InputError(file, "no free region found");
   std::size_t chosen = 0;
@@ -58,8 +58,8 @@ Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions, const Region
   }
   if (narrow > 0) {
     std::ostringstream note;
-    note << narrow << " regions narrower than " << selection.min_other_region_width_m << " m dropped ("
-         << narrow_area << " m^2)";
+    note << narrow << " regions narrower than " << selection.min_other_region_width_m
+         << " m dropped (" << narrow_area << " m^2)";
     plan.source.notes.push_back(note.str());
   }
   return plan;

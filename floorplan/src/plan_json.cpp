@@ -92,10 +92,12 @@ std::string plan_to_json(const Plan& plan, int indent) {
   for (const auto& r : plan.other_regions) doc["other_regions"].push_back(polygon_json(r));
   doc["obstacles"] = json::array();
   for (const auto& o : plan.obstacles)
-    doc["obstacles"].push_back({{"footprint", ring_json(o.footprint)}, {"height_m", o.height_m}, {"label", o.label}});
+    doc["obstacles"].push_back(
+        {{"footprint", ring_json(o.footprint)}, {"height_m", o.height_m}, {"label", o.label}});
   doc["rooms"] = json::array();
   for (const auto& r : plan.rooms)
-    doc["rooms"].push_back({{"label", r.label}, {"min", point_json(r.min)}, {"max", point_json(r.max)}});
+    doc["rooms"].push_back(
+        {{"label", r.label}, {"min", point_json(r.min)}, {"max", point_json(r.max)}});
   return doc.dump(indent) + "\n";
 }
 
@@ -121,12 +123,14 @@ Plan plan_from_json(const std::string& text, const std::string& file) {
     if (auto notes = it->find("notes"); notes != it->end() && notes->is_array())
       for (const auto& n : *notes) plan.source.notes.push_back(in.string(n, "source.notes"));
   }
-  if (auto it = doc.find("start"); it != doc.end() && !it->is_null()) plan.start = in.point(*it, "start");
+  if (auto it = doc.find("start"); it != doc.end() && !it->is_null())
+    plan.start = in.point(*it, "start");
   plan.free = in.polygon(in.field(doc, "free", "plan"), "free");
   if (auto it = doc.find("other_regions"); it != doc.end()) {
     if (!it->is_array()) in.fail("other_regions", "expected an array");
     for (std::size_t i = 0; i < it->size(); ++i)
-      plan.other_regions.push_back(in.polygon((*it)[i], "other_regions[" + std::to_string(i) + "]"));
+      plan.other_regions.push_back(
+          in.polygon((*it)[i], "other_regions[" + std::to_string(i) + "]"));
   }
   if (auto it = doc.find("obstacles"); it != doc.end()) {
     if (!it->is_array()) in.fail("obstacles", "expected an array");
@@ -137,7 +141,8 @@ Plan plan_from_json(const std::string& text, const std::string& file) {
       if (!geometry::is_simple(o.footprint)) in.fail(where, "footprint is self-intersecting");
       o.height_m = in.number(in.field((*it)[i], "height_m", where), where + ".height_m");
       if (o.height_m <= 0.0) in.fail(where, "height_m must be positive");
-      if (auto label = (*it)[i].find("label"); label != (*it)[i].end()) o.label = in.string(*label, where);
+      if (auto label = (*it)[i].find("label"); label != (*it)[i].end())
+        o.label = in.string(*label, where);
       plan.obstacles.push_back(std::move(o));
     }
   }

@@ -17,10 +17,10 @@ void ring_path(std::ostream& out, const geometry::Ring& ring) {
   out << "Z ";
 }
 
-void polygon_path(std::ostream& out, const geometry::PolygonWithHoles& p, const char* fill, const char* stroke,
-                  double stroke_width) {
-  out << "<path fill-rule=\"evenodd\" fill=\"" << fill << "\" stroke=\"" << stroke << "\" stroke-width=\""
-      << stroke_width << "\" stroke-linejoin=\"round\" d=\"";
+void polygon_path(std::ostream& out, const geometry::PolygonWithHoles& p, const char* fill,
+                  const char* stroke, double stroke_width) {
+  out << "<path fill-rule=\"evenodd\" fill=\"" << fill << "\" stroke=\"" << stroke
+      << "\" stroke-width=\"" << stroke_width << "\" stroke-linejoin=\"round\" d=\"";
   ring_path(out, p.outer);
   for (const auto& h : p.holes) ring_path(out, h);
   out << "\"/>\n";
@@ -38,10 +38,14 @@ double scale_bar_length(double span) {
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -58,13 +62,14 @@ std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
   const double w = x1 - x0, h = y1 - y0;
   // Thin lines scale with the drawing so small and large plans both read well.
   const double line = std::max(w, h) / 800.0;
-  const double text = std::max(w, h) / 45.0;
+  const double text = std::min(std::max(w, h) / 45.0, w / 36.0);
   const PlanSummary summary = summarize(plan);
 
   std::ostringstream out;
   out << std::setprecision(7);
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w * style.pixels_per_metre << "\" height=\""
-      << h * style.pixels_per_metre << "\" viewBox=\"" << x0 << ' ' << -y1 << ' ' << w << ' ' << h << "\">\n";
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w * style.pixels_per_metre
+      << "\" height=\"" << h * style.pixels_per_metre << "\" viewBox=\"" << x0 << ' ' << -y1 << ' '
+      << w << ' ' << h << "\">\n";
   out << "<rect x=\"" << x0 << "\" y=\"" << -y1 << "\" width=\"" << w << "\" height=\"" << h
       << "\" fill=\"#b8b8b8\"/>\n";
   out << "<g transform=\"scale(1,-1)\">\n";
@@ -73,8 +78,8 @@ std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
   for (const auto& o : plan.obstacles)
     polygon_path(out, {o.footprint, {}}, "#f0a040", "#8a4a00", line);
   if (plan.start)
-    out << "<circle cx=\"" << plan.start->x() << "\" cy=\"" << plan.start->y() << "\" r=\"" << 4 * text / 10
-        << "\" fill=\"#1a9e3a\"/>\n";
+    out << "<circle cx=\"" << plan.start->x() << "\" cy=\"" << plan.start->y() << "\" r=\""
+        << 4 * text / 10 << "\" fill=\"#1a9e3a\"/>\n";
   // Scale bar in the lower left margin.
   const double bar = scale_bar_length(box.max().x() - box.min().x());
   const double bx = box.min().x(), by = box.min().y() - 0.6 * m;
@@ -83,11 +88,12 @@ std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
   out << "</g>\n";
   out << "<g font-family=\"sans-serif\" font-size=\"" << text << "\" fill=\"#000\">\n";
   out << "<text x=\"" << bx + bar + 0.3 * m << "\" y=\"" << -by << "\">" << bar << " m</text>\n";
-  const std::string title =
-      style.title.empty() ? std::filesystem::path(plan.source.path).filename().string() : style.title;
-  out << "<text x=\"" << x0 + 0.5 * m << "\" y=\"" << -(y1 - 0.9 * header) << "\">" << escape(title) << ": "
-      << std::fixed << std::setprecision(1) << summary.free_area_m2 << " m\u00b2 free, " << summary.holes
-      << " holes, " << plan.other_regions.size() << " other regions</text>\n";
+  const std::string title = style.title.empty()
+                                ? std::filesystem::path(plan.source.path).filename().string()
+                                : style.title;
+  out << "<text x=\"" << x0 + 0.5 * m << "\" y=\"" << -(y1 - 0.9 * header) << "\">" << escape(title)
+      << ": " << std::fixed << std::setprecision(1) << summary.free_area_m2 << " m\u00b2 free, "
+      << summary.holes << " holes, " << plan.other_regions.size() << " other regions</text>\n";
   for (const auto& o : plan.obstacles) {
     const Eigen::AlignedBox2d footprint_box = geometry::bounding_box({o.footprint, {}});
     const Eigen::Vector2d c = footprint_box.center();

@@ -16,9 +16,12 @@ using geometry::InputError;
 
 const char* to_string(MapMode mode) {
   switch (mode) {
-    case MapMode::kTrinary: return "trinary";
-    case MapMode::kScale: return "scale";
-    case MapMode::kRaw: return "raw";
+    case MapMode::kTrinary:
+      return "trinary";
+    case MapMode::kScale:
+      return "scale";
+    case MapMode::kRaw:
+      return "raw";
   }
   return "?";
 }
@@ -50,7 +53,8 @@ MapMetadata read_map_yaml(const std::string& yaml_path) {
   try {
     doc = YAML::LoadFile(yaml_path);
   } catch (const YAML::Exception& e) {
-    throw InputError(yaml_path, "malformed YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
+    throw InputError(
+        yaml_path, "malformed YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
   }
   if (!doc.IsMap()) throw InputError(yaml_path, "malformed map YAML: expected a mapping of keys");
   MapMetadata m;
@@ -79,32 +83,42 @@ MapMetadata read_map_yaml(const std::string& yaml_path) {
       }
     }
   }
-  if (doc["occupied_thresh"]) m.occupied_thresh = finite_number(doc["occupied_thresh"], yaml_path, "occupied_thresh");
-  if (doc["free_thresh"]) m.free_thresh = finite_number(doc["free_thresh"], yaml_path, "free_thresh");
-  if (m.occupied_thresh < 0.0 || m.occupied_thresh > 1.0 || m.free_thresh < 0.0 || m.free_thresh > 1.0)
+  if (doc["occupied_thresh"])
+    m.occupied_thresh = finite_number(doc["occupied_thresh"], yaml_path, "occupied_thresh");
+  if (doc["free_thresh"])
+    m.free_thresh = finite_number(doc["free_thresh"], yaml_path, "free_thresh");
+  if (m.occupied_thresh < 0.0 || m.occupied_thresh > 1.0 || m.free_thresh < 0.0 ||
+      m.free_thresh > 1.0)
     throw InputError(yaml_path, "thresholds must lie in [0, 1]");
   if (!(m.free_thresh < m.occupied_thresh))
-    throw InputError(yaml_path, "thresholds out of order: free_thresh " + std::to_string(m.free_thresh) +
-                                    " must be below occupied_thresh " + std::to_string(m.occupied_thresh));
+    throw InputError(yaml_path,
+                     "thresholds out of order: free_thresh " + std::to_string(m.free_thresh) +
+                         " must be below occupied_thresh " + std::to_string(m.occupied_thresh));
   if (doc["mode"]) {
     const std::string mode = doc["mode"].as<std::string>("");
-    if (mode == "trinary") m.mode = MapMode::kTrinary;
-    else if (mode == "scale") m.mode = MapMode::kScale;
-    else if (mode == "raw") m.mode = MapMode::kRaw;
-    else throw InputError(yaml_path, "'mode' must be trinary, scale or raw, not '" + mode + "'");
+    if (mode == "trinary")
+      m.mode = MapMode::kTrinary;
+    else if (mode == "scale")
+      m.mode = MapMode::kScale;
+    else if (mode == "raw")
+      m.mode = MapMode::kRaw;
+    else
+      throw InputError(yaml_path, "'mode' must be trinary, scale or raw, not '" + mode + "'");
   }
   return m;
 }
 
 OccupancyGrid load_map_image(const std::string& image_path, const MapMetadata& metadata,
                              const ImageLimits& limits) {
-  if (!std::filesystem::is_regular_file(image_path)) throw InputError(image_path, "image file not found");
+  if (!std::filesystem::is_regular_file(image_path))
+    throw InputError(image_path, "image file not found");
   if (const auto size = probe_image_size(image_path)) {
-    if (size->width == 0 || size->height == 0) throw InputError(image_path, "image is empty (0 pixels)");
+    if (size->width == 0 || size->height == 0)
+      throw InputError(image_path, "image is empty (0 pixels)");
     if (size->width * size->height > limits.max_pixels)
       throw InputError(image_path, "image has " + std::to_string(size->width * size->height) +
-                                       " pixels, over the limit of " + std::to_string(limits.max_pixels) +
-                                       " (raise --max-pixels)");
+                                       " pixels, over the limit of " +
+                                       std::to_string(limits.max_pixels) + " (raise --max-pixels)");
   }
   cv::Mat image;
   try {
@@ -114,7 +128,8 @@ OccupancyGrid load_map_image(const std::string& image_path, const MapMetadata& m
   }
   if (image.empty()) throw InputError(image_path, "cannot decode image");
   if (std::uint64_t(image.total()) > limits.max_pixels)
-    throw InputError(image_path, "image has " + std::to_string(image.total()) + " pixels, over the limit of " +
+    throw InputError(image_path, "image has " + std::to_string(image.total()) +
+                                     " pixels, over the limit of " +
                                      std::to_string(limits.max_pixels));
   if (image.depth() != CV_8U && image.depth() != CV_16U)
     throw InputError(image_path, "unsupported pixel depth (need 8 or 16 bit)");
@@ -150,19 +165,25 @@ OccupancyGrid load_map_image(const std::string& image_path, const MapMetadata& m
       const int averaged = (metadata.mode == MapMode::kTrinary) ? channels : color_channels;
       double sum = 0.0;
       for (int k = 0; k < averaged; ++k) sum += channel[k];
-      const double shade = sum / averaged / max_value;          // brightness in [0, 1]
+      const double shade = sum / averaged / max_value;           // brightness in [0, 1]
       const double occ = metadata.negate ? shade : 1.0 - shade;  // p = (255 - mean) / 255
       std::int8_t value = OccupancyGrid::kUnknown;
       switch (metadata.mode) {
         case MapMode::kTrinary:
-          if (occ > occ_th) value = OccupancyGrid::kOccupied;
-          else if (occ < free_th) value = OccupancyGrid::kFree;
+          if (occ > occ_th)
+            value = OccupancyGrid::kOccupied;
+          else if (occ < free_th)
+            value = OccupancyGrid::kFree;
           break;
         case MapMode::kScale:
-          if (alpha < max_value) value = OccupancyGrid::kUnknown;
-          else if (occ > occ_th) value = OccupancyGrid::kOccupied;
-          else if (occ < free_th) value = OccupancyGrid::kFree;
-          else value = std::int8_t(std::rint((occ - free_th) / (occ_th - free_th) * 100.0));
+          if (alpha < max_value)
+            value = OccupancyGrid::kUnknown;
+          else if (occ > occ_th)
+            value = OccupancyGrid::kOccupied;
+          else if (occ < free_th)
+            value = OccupancyGrid::kFree;
+          else
+            value = std::int8_t(std::rint((occ - free_th) / (occ_th - free_th) * 100.0));
           break;
         case MapMode::kRaw: {
           const double raw = std::round(shade * 255.0);
@@ -180,7 +201,8 @@ OccupancyGrid load_ros_map(const std::string& yaml_path, const ImageLimits& limi
   const MapMetadata metadata = read_map_yaml(yaml_path);
   const std::string image = resolve_image_path(yaml_path, metadata.image);
   if (!std::filesystem::is_regular_file(image))
-    throw InputError(yaml_path, "image '" + metadata.image + "' not found (looked for " + image + ")");
+    throw InputError(yaml_path,
+                     "image '" + metadata.image + "' not found (looked for " + image + ")");
   return load_map_image(image, metadata, limits);
 }
 

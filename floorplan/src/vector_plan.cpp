@@ -62,7 +62,8 @@ void collect(const PolygonSet& set, std::vector<geometry::PolygonWithHoles>& out
 
 // The region of one bounded face of the wall arrangement, without its
 // dangling edges; those are returned in `dangling`.
-PolygonSet face_region(Arrangement::Face_const_handle face, std::vector<std::pair<Point, Point>>& dangling) {
+PolygonSet face_region(Arrangement::Face_const_handle face,
+                       std::vector<std::pair<Point, Point>>& dangling) {
   PolygonSet region;
   Arrangement& sub = region.arrangement();
   std::vector<Curve> curves;
@@ -73,12 +74,14 @@ PolygonSet face_region(Arrangement::Face_const_handle face, std::vector<std::pai
       // Each dangling edge appears twice in the walk; take it once.
       if (!same_face_both_sides || he->source()->point() < he->target()->point()) {
         curves.push_back(he->curve());
-        if (same_face_both_sides) dangling.emplace_back(he->source()->point(), he->target()->point());
+        if (same_face_both_sides)
+          dangling.emplace_back(he->source()->point(), he->target()->point());
       }
     } while (++he != first);
   };
   add_ccb(face->outer_ccb());
-  for (auto inner = face->inner_ccbs_begin(); inner != face->inner_ccbs_end(); ++inner) add_ccb(*inner);
+  for (auto inner = face->inner_ccbs_begin(); inner != face->inner_ccbs_end(); ++inner)
+    add_ccb(*inner);
   CGAL::insert(sub, curves.begin(), curves.end());
 
   // The face of `sub` on the same side of a boundary halfedge is the copy of `face`.
@@ -89,7 +92,8 @@ PolygonSet face_region(Arrangement::Face_const_handle face, std::vector<std::pai
     // Sub-arrangement edges may be split differently; match by containment of direction.
     const Point hs = he->source()->point(), ht = he->target()->point();
     if (CGAL::collinear(s, t, hs) && CGAL::collinear(s, t, ht) &&
-        CGAL::collinear_are_ordered_along_line(s, hs, t) && CGAL::collinear_are_ordered_along_line(s, ht, t) &&
+        CGAL::collinear_are_ordered_along_line(s, hs, t) &&
+        CGAL::collinear_are_ordered_along_line(s, ht, t) &&
         CGAL::compare_distance_to_point(s, hs, ht) == CGAL::SMALLER) {
       he->face()->set_contained(true);
       break;
@@ -100,13 +104,15 @@ PolygonSet face_region(Arrangement::Face_const_handle face, std::vector<std::pai
   return region;
 }
 
-std::vector<geometry::PolygonWithHoles> regions_from_walls(const std::vector<geometry::Segment2>& walls,
-                                                           const VectorPlanConfig& config,
-                                                           const std::string& file) {
+std::vector<geometry::PolygonWithHoles> regions_from_walls(
+    const std::vector<geometry::Segment2>& walls, const VectorPlanConfig& config,
+    const std::string& file) {
   Arrangement arrangement;
   std::vector<Curve> curves;
   curves.reserve(walls.size());
-  for (const auto& w : walls) curves.emplace_back(geometry::cgal::Segment(geometry::cgal::to_cgal(w.a), geometry::cgal::to_cgal(w.b)));
+  for (const auto& w : walls)
+    curves.emplace_back(
+        geometry::cgal::Segment(geometry::cgal::to_cgal(w.a), geometry::cgal::to_cgal(w.b)));
   CGAL::insert(arrangement, curves.begin(), curves.end());
 
   std::vector<geometry::PolygonWithHoles> regions;
@@ -114,7 +120,8 @@ std::vector<geometry::PolygonWithHoles> regions_from_walls(const std::vector<geo
     if (face->is_unbounded()) continue;
     std::vector<std::pair<Point, Point>> dangling;
     PolygonSet region = face_region(face, dangling);
-    for (const auto& [a, b] : dangling) region.difference(thick_segment(a, b, config.dangling_wall_thickness_m));
+    for (const auto& [a, b] : dangling)
+      region.difference(thick_segment(a, b, config.dangling_wall_thickness_m));
     collect(region, regions);
   }
   if (regions.empty()) throw InputError(file, "walls enclose no area (no closed room)");
@@ -137,7 +144,8 @@ std::vector<geometry::PolygonWithHoles> vector_free_regions(const VectorInput& i
     for (std::size_t i = 0; i < input.free_areas.size(); ++i) {
       geometry::Ring ring = input.free_areas[i];
       if (!geometry::is_simple(ring))
-        throw InputError(file, "free area " + std::to_string(i) + " is self-intersecting or degenerate");
+        throw InputError(file,
+                         "free area " + std::to_string(i) + " is self-intersecting or degenerate");
       CgalPolygon polygon = geometry::cgal::to_cgal(ring);
       if (polygon.orientation() == CGAL::CLOCKWISE) polygon.reverse_orientation();
       free.join(polygon);
@@ -155,8 +163,9 @@ std::vector<geometry::PolygonWithHoles> vector_free_regions(const VectorInput& i
     collect(free, regions);
     if (regions.empty()) throw InputError(file, "free areas are empty after cutting the walls");
   }
-  std::stable_sort(regions.begin(), regions.end(),
-                   [](const auto& a, const auto& b) { return geometry::area(a) > geometry::area(b); });
+  std::stable_sort(regions.begin(), regions.end(), [](const auto& a, const auto& b) {
+    return geometry::area(a) > geometry::area(b);
+  });
   return regions;
 }
 

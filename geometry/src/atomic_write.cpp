@@ -26,7 +26,8 @@ void write_file_atomically(const std::string& path,
   const std::string temporary = path + ".tmp." + std::to_string(::getpid());
   try {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path, std::string("cannot open for writing: ") + std::strerror(errno));
+    if (!out)
+      throw InputError(path, std::string("cannot open for writing: ") + std::strerror(errno));
     writer(out);
     out.flush();
     if (!out) throw InputError(path, "write failed");

@@ -47,7 +47,8 @@ std::size_t vertex_count(const PolygonWithHoles& polygon) {
 }
 
 void normalize_orientation(PolygonWithHoles& polygon) {
-  if (signed_area(polygon.outer) < 0.0) std::reverse(polygon.outer.points.begin(), polygon.outer.points.end());
+  if (signed_area(polygon.outer) < 0.0)
+    std::reverse(polygon.outer.points.begin(), polygon.outer.points.end());
   for (Ring& hole : polygon.holes)
     if (signed_area(hole) > 0.0) std::reverse(hole.points.begin(), hole.points.end());
 }

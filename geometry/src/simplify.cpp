@@ -30,8 +30,8 @@ PolygonWithHoles simplify(const PolygonWithHoles& polygon, double tolerance_m) {
   for (const Ring& hole : polygon.holes) input.add_hole(to_epick(hole));
   // Squared_distance_cost measures the squared distance between removed
   // vertices and the new edge, so the stop threshold is tolerance^2.
-  const CgalPolygonWithHoles output = PS::simplify(input, PS::Squared_distance_cost(),
-                                                   PS::Stop_above_cost_threshold(tolerance_m * tolerance_m));
+  const CgalPolygonWithHoles output = PS::simplify(
+      input, PS::Squared_distance_cost(), PS::Stop_above_cost_threshold(tolerance_m * tolerance_m));
   PolygonWithHoles result;
   result.outer = from_epick(output.outer_boundary());
   for (const CgalPolygon& hole : output.holes()) result.holes.push_back(from_epick(hole));

@@ -42,10 +42,13 @@ std::optional<std::string> find_polygon_problem(const PolygonWithHoles& polygon)
   // Rings must not cross, overlap or touch an edge's interior: one sweep over
   // all edges (shared vertices are allowed, as in CGAL's Polygon_with_holes_2).
   std::vector<cgal::Kernel::Segment_2> edges;
-  for (const Segment2& s : boundary_segments(polygon)) edges.emplace_back(cgal::to_cgal(s.a), cgal::to_cgal(s.b));
+  for (const Segment2& s : boundary_segments(polygon))
+    edges.emplace_back(cgal::to_cgal(s.a), cgal::to_cgal(s.b));
   std::vector<cgal::Kernel::Point_2> crossings;
-  CGAL::compute_intersection_points(edges.begin(), edges.end(), std::back_inserter(crossings), false);
-  if (!crossings.empty()) return "rings intersect each other (a hole crosses or touches another ring)";
+  CGAL::compute_intersection_points(edges.begin(), edges.end(), std::back_inserter(crossings),
+                                    false);
+  if (!crossings.empty())
+    return "rings intersect each other (a hole crosses or touches another ring)";
   // Rings are now disjoint, so one interior point decides containment: the
   // midpoint of a hole's first edge must be inside the outer ring and outside
   // every other hole (exact predicates; bounding boxes prune the pairs).
@@ -65,7 +68,8 @@ std::optional<std::string> find_polygon_problem(const PolygonWithHoles& polygon)
   for (std::size_t i = 0; i < holes.size(); ++i) {
     const Point2 probe = 0.5 * (polygon.holes[i].points[0] + polygon.holes[i].points[1]);
     const Epick::Point_2 q(probe.x(), probe.y());
-    if (outer_epick.bounded_side(q) != CGAL::ON_BOUNDED_SIDE) return "hole " + std::to_string(i) + " is outside the outer ring";
+    if (outer_epick.bounded_side(q) != CGAL::ON_BOUNDED_SIDE)
+      return "hole " + std::to_string(i) + " is outside the outer ring";
     for (std::size_t j = 0; j < holes.size(); ++j) {
       if (i == j || !boxes[j].contains(probe)) continue;
       if (holes[j].bounded_side(q) == CGAL::ON_BOUNDED_SIDE)

@@ -20,16 +20,17 @@ std::string pgm(int w, int h, unsigned char fill, bool border) {
   return s;
 }
 
-std::string yaml(const std::string& image, const std::string& extra = "occupied_thresh: 0.65\nfree_thresh: 0.196\n") {
+std::string yaml(const std::string& image,
+                 const std::string& extra = "occupied_thresh: 0.65\nfree_thresh: 0.196\n") {
   return "image: " + image + "\nresolution: 0.1\norigin: [0.0, 0.0, 0.0]\nnegate: 0\n" + extra;
 }
 
 struct BadCase {
   const char* name;
-  const char* file;     // the input, written to the temp dir (empty: not written)
+  const char* file;  // the input, written to the temp dir (empty: not written)
   std::string content;
   const char* extra_args;
-  const char* expect;   // substring of the message
+  const char* expect;  // substring of the message
   std::string aux_name = "";
   std::string aux_content = "";
 };
@@ -41,7 +42,8 @@ TEST_P(BadInput, OneLineErrorExitTwoNoOutput) {
   TempDir dir(std::string("bad_") + c.name);
   if (!c.content.empty()) dir.write(c.file, c.content);
   if (!c.aux_name.empty()) dir.write(c.aux_name, c.aux_content);
-  const CommandResult r = run_fpx(std::string("import ") + c.file + " " + c.extra_args + " -o out/plan.json", dir.path());
+  const CommandResult r = run_fpx(
+      std::string("import ") + c.file + " " + c.extra_args + " -o out/plan.json", dir.path());
   EXPECT_EQ(r.status, 2) << r.err;
   // Exactly one line, in the documented shape, naming a file.
   const std::regex shape("fpx: error: [^:]+: .+\n");
@@ -59,31 +61,38 @@ const char* kBowTieGeoJson =
         [8.0, 47.001], [8.0, 47.0]]]}}]})";
 const char* kBowTiePlan =
     R"({"format": "fpx-plan", "version": 1, "free": {"outer": [[0,0],[2,2],[2,0],[0,2]], "holes": []}})";
-const char* kDxfNoWalls = "0\nSECTION\n2\nENTITIES\n0\nTEXT\n8\nnotes\n10\n0\n20\n0\n1\nhello\n0\nENDSEC\n0\nEOF\n";
+const char* kDxfNoWalls =
+    "0\nSECTION\n2\nENTITIES\n0\nTEXT\n8\nnotes\n10\n0\n20\n0\n1\nhello\n0\nENDSEC\n0\nEOF\n";
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadInput,
     ::testing::Values(
-        BadCase{"malformed_yaml", "map.yaml", "image: [unclosed\nresolution: 0.1\n", "", "malformed YAML"},
+        BadCase{"malformed_yaml", "map.yaml", "image: [unclosed\nresolution: 0.1\n", "",
+                "malformed YAML"},
         BadCase{"missing_image", "map.yaml", yaml("nothere.pgm"), "", "not found"},
-        BadCase{"thresholds_out_of_order", "map.yaml", yaml("m.pgm", "occupied_thresh: 0.2\nfree_thresh: 0.6\n"),
-                "", "out of order", "m.pgm", pgm(4, 4, 254, true)},
+        BadCase{"thresholds_out_of_order", "map.yaml",
+                yaml("m.pgm", "occupied_thresh: 0.2\nfree_thresh: 0.6\n"), "", "out of order",
+                "m.pgm", pgm(4, 4, 254, true)},
         BadCase{"nan_resolution", "map.yaml",
-                "image: m.pgm\nresolution: .nan\norigin: [0, 0, 0]\nnegate: 0\n", "", "not finite", "m.pgm",
-                pgm(4, 4, 254, true)},
-        BadCase{"inf_origin", "map.yaml", "image: m.pgm\nresolution: 0.1\norigin: [.inf, 0, 0]\nnegate: 0\n", "",
+                "image: m.pgm\nresolution: .nan\norigin: [0, 0, 0]\nnegate: 0\n", "", "not finite",
+                "m.pgm", pgm(4, 4, 254, true)},
+        BadCase{"inf_origin", "map.yaml",
+                "image: m.pgm\nresolution: 0.1\norigin: [.inf, 0, 0]\nnegate: 0\n", "",
                 "not finite", "m.pgm", pgm(4, 4, 254, true)},
         BadCase{"empty_map", "map.yaml", yaml("m.pgm"), "", "empty", "m.pgm", "P5\n0 0\n255\n"},
-        BadCase{"all_occupied", "map.yaml", yaml("m.pgm"), "", "no free cell", "m.pgm", pgm(5, 5, 0, true)},
-        BadCase{"over_pixel_limit", "map.yaml", yaml("m.pgm"), "--max-pixels 100", "over the limit", "m.pgm",
-                pgm(20, 20, 254, true)},
+        BadCase{"all_occupied", "map.yaml", yaml("m.pgm"), "", "no free cell", "m.pgm",
+                pgm(5, 5, 0, true)},
+        BadCase{"over_pixel_limit", "map.yaml", yaml("m.pgm"), "--max-pixels 100", "over the limit",
+                "m.pgm", pgm(20, 20, 254, true)},
         BadCase{"not_an_image", "m.png", "this is not a png", "--resolution 0.05", "cannot decode"},
         BadCase{"image_without_resolution", "m.pgm", pgm(4, 4, 254, true), "", "--resolution"},
         BadCase{"dxf_no_walls", "plan.dxf", kDxfNoWalls, "", "no wall"},
-        BadCase{"self_intersecting_geojson", "plan.geojson", kBowTieGeoJson, "", "self-intersecting"},
+        BadCase{"self_intersecting_geojson", "plan.geojson", kBowTieGeoJson, "",
+                "self-intersecting"},
         BadCase{"self_intersecting_plan", "plan.json", kBowTiePlan, "", "self-intersecting"},
         BadCase{"missing_file", "absent.yaml", "", "", "no such file"},
-        BadCase{"malformed_json", "plan.json", "{\"format\": \"fpx-plan\", ", "", "malformed JSON"}),
+        BadCase{"malformed_json", "plan.json", "{\"format\": \"fpx-plan\", ", "",
+                "malformed JSON"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Cli, HelpOnEveryCommand) {
@@ -101,7 +110,8 @@ TEST(Cli, ImportWritesPlanSvgAndSummaryThatReimport) {
   dir.write("map.yaml", yaml("m.pgm"));
   const CommandResult r = run_fpx("import map.yaml -o out", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* f : {"plan.json", "plan.svg", "summary.json"}) EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
+  for (const char* f : {"plan.json", "plan.svg", "summary.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
   // The plan JSON is itself a plan input, and re-imports to the same bytes.
   const CommandResult again = run_fpx("import out/plan.json -o again.json", dir.path());
   ASSERT_EQ(again.status, 0) << again.err;

@@ -27,8 +27,8 @@ inline std::string read_text(const std::filesystem::path& path) {
 /// Runs `fpx <args>` (args already shell-quoted) in `workdir`.
 inline CommandResult run_fpx(const std::string& args, const std::filesystem::path& workdir) {
   const auto out = workdir / ".stdout", err = workdir / ".stderr";
-  const std::string command = "cd '" + workdir.string() + "' && '" FPX_BINARY "' " + args + " >'" + out.string() +
-                              "' 2>'" + err.string() + "'";
+  const std::string command = "cd '" + workdir.string() + "' && '" FPX_BINARY "' " + args + " >'" +
+                              out.string() + "' 2>'" + err.string() + "'";
   const int raw = std::system(command.c_str());
   CommandResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -43,7 +43,8 @@ inline CommandResult run_fpx(const std::string& args, const std::filesystem::pat
 class TempDir {
  public:
   explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / ("fpx_" + name + "_" + std::to_string(::getpid()))) {
+      : path_(std::filesystem::temp_directory_path() /
+              ("fpx_" + name + "_" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -1,9 +1,10 @@
+#include "fpx/floorplan/environment.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "fpx/floorplan/environment.hpp"
 #include "fpx/floorplan/import.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/validate.hpp"

@@ -1,10 +1,11 @@
+#include "fpx/floorplan/extrude.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
 
-#include "fpx/floorplan/extrude.hpp"
 #include "fpx/geometry/triangulate.hpp"
 
 namespace fpx::floorplan {
@@ -40,8 +41,8 @@ TEST(Extrude, AreasMatchHandComputation) {
   double floor = 0, ceiling = 0, wall = 0, obstacle = 0;
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const auto& t = mesh.triangles[i];
-    const Eigen::Vector3d n =
-        (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+    const Eigen::Vector3d n = (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                                  .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
     const double a = 0.5 * n.norm();
     switch (mesh.surface[i]) {
       case geometry::TriangleMesh::kFloor:
@@ -52,14 +53,18 @@ TEST(Extrude, AreasMatchHandComputation) {
         ceiling += a;
         EXPECT_LT(n.z(), 0.0);
         break;
-      case geometry::TriangleMesh::kWall: wall += a; break;
-      case geometry::TriangleMesh::kObstacle: obstacle += a; break;
+      case geometry::TriangleMesh::kWall:
+        wall += a;
+        break;
+      case geometry::TriangleMesh::kObstacle:
+        obstacle += a;
+        break;
     }
   }
   EXPECT_NEAR(floor, 23.0, 1e-9);
   EXPECT_NEAR(ceiling, 23.0, 1e-9);
-  EXPECT_NEAR(wall, (20.0 + 4.0) * 3.0, 1e-9);      // perimeters 20 m + 4 m, 3 m high
-  EXPECT_NEAR(obstacle, 6.0 * 2.0 + 2.0, 1e-9);     // sides 6 m x 2 m plus a 2 m^2 top
+  EXPECT_NEAR(wall, (20.0 + 4.0) * 3.0, 1e-9);   // perimeters 20 m + 4 m, 3 m high
+  EXPECT_NEAR(obstacle, 6.0 * 2.0 + 2.0, 1e-9);  // sides 6 m x 2 m plus a 2 m^2 top
 }
 
 TEST(Extrude, WallNormalsFaceTheFreeSpace) {
@@ -74,18 +79,21 @@ TEST(Extrude, WallNormalsFaceTheFreeSpace) {
     // A point just in front of each wall is in the room and outside the pillar.
     const bool in_room = probe.x() > 0 && probe.x() < 6 && probe.y() > 0 && probe.y() < 4;
     const bool in_pillar = probe.x() > 2 && probe.x() < 3 && probe.y() > 1 && probe.y() < 2;
-    EXPECT_TRUE(in_room && !in_pillar) << "wall normal points away from free space at " << centre.transpose();
+    EXPECT_TRUE(in_room && !in_pillar)
+        << "wall normal points away from free space at " << centre.transpose();
   }
 }
 
 TEST(Extrude, TextureZonesAssignWallClasses) {
   ExtrudeConfig config;
-  config.texture_zones.push_back({Eigen::AlignedBox2d(Eigen::Vector2d(-1, -1), Eigen::Vector2d(7, 0.5)),
-                                  geometry::TextureClass::kUntextured});
+  config.texture_zones.push_back(
+      {Eigen::AlignedBox2d(Eigen::Vector2d(-1, -1), Eigen::Vector2d(7, 0.5)),
+       geometry::TextureClass::kUntextured});
   const geometry::TriangleMesh mesh = extrude(room_with_pillar(), config);
   int untextured = 0;
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
-    if (mesh.surface[i] == geometry::TriangleMesh::kWall && mesh.texture[i] == geometry::TextureClass::kUntextured)
+    if (mesh.surface[i] == geometry::TriangleMesh::kWall &&
+        mesh.texture[i] == geometry::TextureClass::kUntextured)
       ++untextured;
   EXPECT_EQ(untextured, 2);  // only the bottom wall's quad
 }

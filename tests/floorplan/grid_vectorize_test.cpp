@@ -1,8 +1,9 @@
+#include "fpx/floorplan/grid_vectorize.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "fpx/floorplan/grid_vectorize.hpp"
 #include "fpx/floorplan/import.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/validate.hpp"
@@ -11,7 +12,8 @@
 namespace fpx::floorplan {
 namespace {
 
-OccupancyGrid grid_from_rows(const std::vector<std::string>& rows_top_first, double resolution = 1.0) {
+OccupancyGrid grid_from_rows(const std::vector<std::string>& rows_top_first,
+                             double resolution = 1.0) {
   OccupancyGrid g;
   g.height = int(rows_top_first.size());
   g.width = int(rows_top_first[0].size());
@@ -20,9 +22,9 @@ OccupancyGrid grid_from_rows(const std::vector<std::string>& rows_top_first, dou
   for (int r = 0; r < g.height; ++r)
     for (int x = 0; x < g.width; ++x) {
       const char c = rows_top_first[std::size_t(r)][std::size_t(x)];
-      g.at(x, g.height - 1 - r) = c == '.' ? OccupancyGrid::kFree
-                                : c == '?' ? OccupancyGrid::kUnknown
-                                           : OccupancyGrid::kOccupied;
+      g.at(x, g.height - 1 - r) = c == '.'   ? OccupancyGrid::kFree
+                                  : c == '?' ? OccupancyGrid::kUnknown
+                                             : OccupancyGrid::kOccupied;
     }
   return g;
 }
@@ -127,15 +129,18 @@ TEST_P(RosMapArea, PlanAreaWithinTwoPercentOfFreePixels) {
   const Plan plan = import_plan(path.string());
   double all_free_area = geometry::area(plan.free);
   for (const auto& r : plan.other_regions) all_free_area += geometry::area(r);
-  const double pixel_area = double(grid.count(OccupancyGrid::kFree)) * grid.resolution_m * grid.resolution_m;
+  const double pixel_area =
+      double(grid.count(OccupancyGrid::kFree)) * grid.resolution_m * grid.resolution_m;
   EXPECT_NEAR(all_free_area, pixel_area, 0.02 * pixel_area);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedMaps, RosMapArea,
-                         ::testing::Values("ros1_map_server_tests/testmap.yaml", "nav2_tests/testmap.yaml",
-                                           "nav2_bringup/depot.yaml", "nav2_bringup/tb3_sandbox.yaml",
+                         ::testing::Values("ros1_map_server_tests/testmap.yaml",
+                                           "nav2_tests/testmap.yaml", "nav2_bringup/depot.yaml",
+                                           "nav2_bringup/tb3_sandbox.yaml",
                                            "turtlebot3_world/map.yaml", "aws_small_house/map.yaml",
-                                           "lse_arena/lse_arena.yaml", "explore_bench/blueprints/loop.yaml",
+                                           "lse_arena/lse_arena.yaml",
+                                           "explore_bench/blueprints/loop.yaml",
                                            "grupp_maps/dummy_map_rot.yaml"));
 
 }  // namespace

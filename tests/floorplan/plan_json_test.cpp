@@ -1,9 +1,10 @@
+#include "fpx/floorplan/plan_json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "fpx/floorplan/plan_json.hpp"
 #include "fpx/geometry/input_error.hpp"
 
 namespace fpx::floorplan {
@@ -11,7 +12,8 @@ namespace {
 
 Plan sample_plan() {
   Plan plan;
-  plan.free.outer.points = {{0.1, 0.2}, {10.0 / 3.0, 0.2}, {10.0 / 3.0, 7.123456789012345}, {0.1, 7.0}};
+  plan.free.outer.points = {
+      {0.1, 0.2}, {10.0 / 3.0, 0.2}, {10.0 / 3.0, 7.123456789012345}, {0.1, 7.0}};
   plan.free.holes.push_back({{{1, 1}, {1, 2}, {2, 2}, {2, 1}}});
   plan.other_regions.push_back({{{{20, 20}, {21, 20}, {21, 21}}}, {}});
   plan.obstacles.push_back({{{{2.5, 3}, {3, 3}, {3, 4}, {2.5, 4}}}, 5.5, "shelf"});

@@ -1,6 +1,8 @@
 // Golden tests against map_server's own test maps and expected grids
 // (../shared/data/maps/ros1_map_server_tests, nav2_tests).
 
+#include "fpx/floorplan/ros_map.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <regex>
 #include <sstream>
 
-#include "fpx/floorplan/ros_map.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "test_data.hpp"
 
@@ -16,7 +17,8 @@ namespace fpx::floorplan {
 namespace {
 
 // Parses the first `const char <name>[] = { ... };` array of a test_constants file.
-std::vector<int> expected_grid(const std::filesystem::path& file, const std::string& name_in_namespace = "") {
+std::vector<int> expected_grid(const std::filesystem::path& file,
+                               const std::string& name_in_namespace = "") {
   std::ifstream in(file);
   std::stringstream buffer;
   buffer << in.rdbuf();
@@ -27,12 +29,15 @@ std::vector<int> expected_grid(const std::filesystem::path& file, const std::str
   std::string body = text.substr(start + 27, end - start - 27);
   std::vector<int> values;
   std::regex number("-?[0-9]+");
-  for (auto it = std::sregex_iterator(body.begin(), body.end(), number); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(body.begin(), body.end(), number);
+       it != std::sregex_iterator(); ++it)
     values.push_back(std::stoi(it->str()));
   return values;
 }
 
-std::vector<int> grid_values(const OccupancyGrid& grid) { return {grid.data.begin(), grid.data.end()}; }
+std::vector<int> grid_values(const OccupancyGrid& grid) {
+  return {grid.data.begin(), grid.data.end()};
+}
 
 TEST(RosMap, Ros1TestmapPngMatchesGoldenGrid) {
   FPX_REQUIRE_DATA("maps/ros1_map_server_tests");
@@ -134,7 +139,8 @@ TEST_F(Spectrum, ScaleModeScalesInBetweenValues) {
     const double p = (255.0 - g) / 255.0;
     expected[std::size_t(std::rint((p - 0.196) / (0.65 - 0.196) * 100.0))] += per_gray;
   }
-  for (int v = 0; v <= 100; ++v) EXPECT_EQ(grid.count(std::int8_t(v)), expected[std::size_t(v)]) << "value " << v;
+  for (int v = 0; v <= 100; ++v)
+    EXPECT_EQ(grid.count(std::int8_t(v)), expected[std::size_t(v)]) << "value " << v;
 }
 
 TEST_F(Spectrum, RawModeKeepsGrayValuesUpTo100) {

@@ -1,7 +1,8 @@
+#include "fpx/floorplan/vector_plan.hpp"
+
 #include <gtest/gtest.h>
 
 #include "fpx/floorplan/plan.hpp"
-#include "fpx/floorplan/vector_plan.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/validate.hpp"
 

@@ -21,12 +21,14 @@ struct StartPose {
 };
 
 struct Environment {
-  std::string name;                 ///< e.g. "maze"
-  std::string plan_path;            ///< the floor plan file, resolved to a usable path
-  ExtrudeConfig world;              ///< wall height, textures, texture zones
+  std::string name;                          ///< e.g. "maze"
+  std::string plan_path;                     ///< the floor plan file, resolved to a usable path
+  ExtrudeConfig world;                       ///< wall height, textures, texture zones
   std::vector<ObstacleFootprint> obstacles;  ///< raised obstacles added to the plan (shelves)
-  std::optional<StartPose> start;   ///< default: the plan's start at 1 m, or the free region's centroid
-  std::optional<Eigen::AlignedBox3d> flight_bounds;  ///< default: the plan's bbox, 0.3 m to wall height - 0.3 m
+  std::optional<StartPose>
+      start;  ///< default: the plan's start at 1 m, or the free region's centroid
+  std::optional<Eigen::AlignedBox3d>
+      flight_bounds;  ///< default: the plan's bbox, 0.3 m to wall height - 0.3 m
 };
 
 /// Parses an environment YAML (keys: name, plan, wall_height_m, wall_texture,

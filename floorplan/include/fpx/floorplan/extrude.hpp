@@ -22,7 +22,8 @@ struct ExtrudeConfig {
   double wall_height_m = 3.0;  ///< floor to ceiling [m]
   bool floor = true;           ///< emit the floor
   bool ceiling = true;         ///< emit the ceiling
-  geometry::TextureClass wall_texture = geometry::TextureClass::kTextured;  ///< walls outside any zone
+  geometry::TextureClass wall_texture =
+      geometry::TextureClass::kTextured;  ///< walls outside any zone
   geometry::TextureClass floor_texture = geometry::TextureClass::kSparse;
   geometry::TextureClass ceiling_texture = geometry::TextureClass::kSparse;
   geometry::TextureClass obstacle_texture = geometry::TextureClass::kSparse;

@@ -15,15 +15,17 @@
 namespace fpx::floorplan {
 
 struct GridVectorizeConfig {
-  bool unknown_is_free = false;        ///< unknown cells (-1) count as free; default: obstacles
-  int occupied_min_value = 50;         ///< cells with value >= this are obstacles [0..100]
-  double simplify_tolerance_m = 0.05;  ///< max boundary deviation after simplification [m]; 0 keeps cell edges
+  bool unknown_is_free = false;  ///< unknown cells (-1) count as free; default: obstacles
+  int occupied_min_value = 50;   ///< cells with value >= this are obstacles [0..100]
+  double simplify_tolerance_m =
+      0.05;  ///< max boundary deviation after simplification [m]; 0 keeps cell edges
 };
 
 struct GridRegions {
-  std::vector<geometry::PolygonWithHoles> regions;  ///< every free region (4-connected), largest first
-  std::size_t free_cells = 0;                       ///< cells classified free before vectorization
-  std::size_t pinch_cells_removed = 0;              ///< free cells dropped to split diagonal-only contacts
+  std::vector<geometry::PolygonWithHoles>
+      regions;                          ///< every free region (4-connected), largest first
+  std::size_t free_cells = 0;           ///< cells classified free before vectorization
+  std::size_t pinch_cells_removed = 0;  ///< free cells dropped to split diagonal-only contacts
 };
 
 /// Throws InputError(grid_file, ...) when the grid has no free cell.

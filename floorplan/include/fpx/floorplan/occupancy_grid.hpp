@@ -9,11 +9,12 @@
 namespace fpx::floorplan {
 
 struct OccupancyGrid {
-  int width = 0;                          ///< cells along x
-  int height = 0;                         ///< cells along y
-  double resolution_m = 0.05;             ///< cell size [m]
-  Eigen::Vector3d origin{0.0, 0.0, 0.0};  ///< pose of the lower-left cell's corner: x [m], y [m], yaw [rad]
-  std::vector<std::int8_t> data;          ///< width*height values, row 0 is the bottom row
+  int width = 0;               ///< cells along x
+  int height = 0;              ///< cells along y
+  double resolution_m = 0.05;  ///< cell size [m]
+  Eigen::Vector3d origin{0.0, 0.0,
+                         0.0};    ///< pose of the lower-left cell's corner: x [m], y [m], yaw [rad]
+  std::vector<std::int8_t> data;  ///< width*height values, row 0 is the bottom row
 
   static constexpr std::int8_t kFree = 0;
   static constexpr std::int8_t kOccupied = 100;

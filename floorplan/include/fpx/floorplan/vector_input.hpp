@@ -32,17 +32,17 @@ struct LabelledBox {
 };
 
 struct VectorInput {
-  std::vector<Polyline> walls;                  ///< wall curves (arcs already discretized)
-  std::vector<geometry::Ring> free_areas;       ///< explicit free-space polygons (rooms); unioned
+  std::vector<Polyline> walls;             ///< wall curves (arcs already discretized)
+  std::vector<geometry::Ring> free_areas;  ///< explicit free-space polygons (rooms); unioned
   /// Free-space polygons that have holes (e.g. a GeoJSON Polygon with inner rings: a
   /// courtyard, a solid column). Each one's free space is outer minus its holes; the
   /// result is unioned with free_areas. Hole-free polygons go to free_areas instead.
   std::vector<geometry::PolygonWithHoles> free_polygons;
-  std::vector<ObstacleFootprint> obstacles;     ///< footprints with heights
-  std::vector<LabelledBox> rooms;               ///< room labels (informative)
-  std::optional<geometry::Point2> start;        ///< a start point given by the file itself [m]
-  std::string units_note;                       ///< e.g. "$INSUNITS=4 (mm)"
-  std::vector<std::string> warnings;            ///< what the reader skipped or assumed
+  std::vector<ObstacleFootprint> obstacles;  ///< footprints with heights
+  std::vector<LabelledBox> rooms;            ///< room labels (informative)
+  std::optional<geometry::Point2> start;     ///< a start point given by the file itself [m]
+  std::string units_note;                    ///< e.g. "$INSUNITS=4 (mm)"
+  std::vector<std::string> warnings;         ///< what the reader skipped or assumed
 };
 
 }  // namespace fpx::floorplan

@@ -18,7 +18,8 @@
 namespace fpx::floorplan {
 
 struct VectorPlanConfig {
-  double dangling_wall_thickness_m = 0.05;  ///< thickness given to walls with free space on both sides [m]
+  double dangling_wall_thickness_m =
+      0.05;  ///< thickness given to walls with free space on both sides [m]
 };
 
 /// Free regions, largest first. Throws InputError(file, ...) when there are no

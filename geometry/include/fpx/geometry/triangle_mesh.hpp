@@ -12,10 +12,10 @@ namespace fpx::geometry {
 enum class TextureClass : std::uint8_t { kTextured = 0, kSparse = 1, kUntextured = 2 };
 
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices;       ///< [m]
-  std::vector<Eigen::Vector3i> triangles;      ///< vertex indices, CCW seen from the free side
-  std::vector<TextureClass> texture;           ///< one per triangle
-  std::vector<std::uint8_t> surface;           ///< one per triangle, see SurfaceKind
+  std::vector<Eigen::Vector3d> vertices;   ///< [m]
+  std::vector<Eigen::Vector3i> triangles;  ///< vertex indices, CCW seen from the free side
+  std::vector<TextureClass> texture;       ///< one per triangle
+  std::vector<std::uint8_t> surface;       ///< one per triangle, see SurfaceKind
 
   enum SurfaceKind : std::uint8_t { kFloor = 0, kCeiling = 1, kWall = 2, kObstacle = 3 };
 
