@@ -59,7 +59,7 @@ void add_import_command(CLI::App& app) {
     const floorplan::PlanSummary s = floorplan::summarize(plan);
     std::printf(
         "free area %.2f m^2, wall length %.2f m, %zu holes, %zu vertices, %zu other regions\n",
-        s.free_area_m2, s.wall_length_m, s.holes, s.vertices, plan.other_regions.size());
+        s.reachable_area_m2, s.wall_length_m, s.holes, s.vertices, plan.other_regions.size());
   });
 }
 

@@ -17,7 +17,7 @@ void add_info_command(CLI::App& app) {
   add_import_options(*c, *options);
   c->add_flag(
       "--json", *json,
-      "Print JSON (keys: free_area_m2, bbox, polygons, holes, vertices, wall_length_m, ...)");
+      "Print JSON (keys: free_area_m2 (all free regions), reachable_area_m2, bbox, polygons, holes, vertices, wall_length_m, ...)");
   c->callback([options, json] {
     const floorplan::Plan plan = options->import();
     const nlohmann::json summary = plan_summary_json(plan);
@@ -27,7 +27,8 @@ void add_info_command(CLI::App& app) {
     }
     const auto& bbox = summary["bbox"];
     std::printf("%s (%s)\n", options->input.c_str(), plan.source.format.c_str());
-    std::printf("  free area      %.3f m^2\n", summary["free_area_m2"].get<double>());
+    std::printf("  free area      %.3f m^2 (%.3f m^2 reachable from the start)\n",
+                summary["free_area_m2"].get<double>(), summary["reachable_area_m2"].get<double>());
     std::printf("  wall length    %.3f m\n", summary["wall_length_m"].get<double>());
     std::printf("  bbox           [%.3f, %.3f] - [%.3f, %.3f] m\n", bbox["min"][0].get<double>(),
                 bbox["min"][1].get<double>(), bbox["max"][0].get<double>(),

@@ -15,6 +15,7 @@ inline nlohmann::json plan_summary_json(const floorplan::Plan& plan) {
             {"resolution_m", plan.source.resolution_m},
             {"notes", plan.source.notes}}},
           {"free_area_m2", s.free_area_m2},
+          {"reachable_area_m2", s.reachable_area_m2},
           {"wall_length_m", s.wall_length_m},
           {"bbox",
            {{"min", {s.bbox.min().x(), s.bbox.min().y()}},

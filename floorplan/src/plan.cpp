@@ -11,8 +11,9 @@ namespace fpx::floorplan {
 
 PlanSummary summarize(const Plan& plan) {
   PlanSummary s;
-  s.free_area_m2 = geometry::area(plan.free);
+  s.reachable_area_m2 = geometry::area(plan.free);
   for (const auto& r : plan.other_regions) s.other_regions_area_m2 += geometry::area(r);
+  s.free_area_m2 = s.reachable_area_m2 + s.other_regions_area_m2;
   s.wall_length_m = geometry::boundary_length(plan.free);
   s.bbox = geometry::bounding_box(plan.free);
   s.polygons = 1 + plan.other_regions.size();

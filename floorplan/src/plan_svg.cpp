@@ -92,7 +92,7 @@ std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
                                 ? std::filesystem::path(plan.source.path).filename().string()
                                 : style.title;
   out << "<text x=\"" << x0 + 0.5 * m << "\" y=\"" << -(y1 - 0.9 * header) << "\">" << escape(title)
-      << ": " << std::fixed << std::setprecision(1) << summary.free_area_m2 << " m\u00b2 free, "
+      << ": " << std::fixed << std::setprecision(1) << summary.reachable_area_m2 << " m\u00b2 reachable, "
       << summary.holes << " holes, " << plan.other_regions.size() << " other regions</text>\n";
   for (const auto& o : plan.obstacles) {
     const Eigen::AlignedBox2d footprint_box = geometry::bounding_box({o.footprint, {}});

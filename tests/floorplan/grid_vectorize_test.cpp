@@ -127,21 +127,24 @@ TEST_P(RosMapArea, PlanAreaWithinTwoPercentOfFreePixels) {
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared test data not found: " << path;
   const OccupancyGrid grid = load_ros_map(path.string());
   const Plan plan = import_plan(path.string());
-  double all_free_area = geometry::area(plan.free);
-  for (const auto& r : plan.other_regions) all_free_area += geometry::area(r);
-  const double pixel_area =
-      double(grid.count(OccupancyGrid::kFree)) * grid.resolution_m * grid.resolution_m;
+  const double all_free_area = summarize(plan).free_area_m2;  // what fpx info reports
+  const double pixel_area = double(grid.count(OccupancyGrid::kFree)) * grid.resolution_m * grid.resolution_m;
   EXPECT_NEAR(all_free_area, pixel_area, 0.02 * pixel_area);
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedMaps, RosMapArea,
-                         ::testing::Values("ros1_map_server_tests/testmap.yaml",
-                                           "nav2_tests/testmap.yaml", "nav2_bringup/depot.yaml",
-                                           "nav2_bringup/tb3_sandbox.yaml",
+                         ::testing::Values("ros1_map_server_tests/testmap.yaml", "ros1_map_server_tests/testmap2.yaml",
+                                           "nav2_tests/testmap.yaml", "nav2_tests/TenByTen.yaml",
+                                           "nav2_tests/map_circular.yaml", "nav2_tests/smoothers_world.yaml",
+                                           "nav2_bringup/depot.yaml", "nav2_bringup/tb3_sandbox.yaml",
                                            "turtlebot3_world/map.yaml", "aws_small_house/map.yaml",
-                                           "lse_arena/lse_arena.yaml",
-                                           "explore_bench/blueprints/loop.yaml",
-                                           "grupp_maps/dummy_map_rot.yaml"));
+                                           "lse_arena/lse_arena.yaml", "explore_bench/blueprints/corner.yaml",
+                                           "explore_bench/blueprints/corridor.yaml", "explore_bench/blueprints/loop.yaml",
+                                           "explore_bench/blueprints/loop_with_corridor.yaml",
+                                           "explore_bench/blueprints/room.yaml",
+                                           "explore_bench/blueprints/room_with_corner.yaml",
+                                           "grupp_maps/dummy_map_hires.yaml", "grupp_maps/dummy_map_lores.yaml",
+                                           "grupp_maps/dummy_map_rot.yaml", "grupp_maps/pixel_test.yaml"));
 
 }  // namespace
 }  // namespace fpx::floorplan
