@@ -128,23 +128,38 @@ TEST_P(RosMapArea, PlanAreaWithinTwoPercentOfFreePixels) {
   const OccupancyGrid grid = load_ros_map(path.string());
   const Plan plan = import_plan(path.string());
   const double all_free_area = summarize(plan).free_area_m2;  // what fpx info reports
-  const double pixel_area = double(grid.count(OccupancyGrid::kFree)) * grid.resolution_m * grid.resolution_m;
+  const double pixel_area =
+      double(grid.count(OccupancyGrid::kFree)) * grid.resolution_m * grid.resolution_m;
   EXPECT_NEAR(all_free_area, pixel_area, 0.02 * pixel_area);
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedMaps, RosMapArea,
-                         ::testing::Values("ros1_map_server_tests/testmap.yaml", "ros1_map_server_tests/testmap2.yaml",
-                                           "nav2_tests/testmap.yaml", "nav2_tests/TenByTen.yaml",
-                                           "nav2_tests/map_circular.yaml", "nav2_tests/smoothers_world.yaml",
-                                           "nav2_bringup/depot.yaml", "nav2_bringup/tb3_sandbox.yaml",
-                                           "turtlebot3_world/map.yaml", "aws_small_house/map.yaml",
-                                           "lse_arena/lse_arena.yaml", "explore_bench/blueprints/corner.yaml",
-                                           "explore_bench/blueprints/corridor.yaml", "explore_bench/blueprints/loop.yaml",
-                                           "explore_bench/blueprints/loop_with_corridor.yaml",
-                                           "explore_bench/blueprints/room.yaml",
-                                           "explore_bench/blueprints/room_with_corner.yaml",
-                                           "grupp_maps/dummy_map_hires.yaml", "grupp_maps/dummy_map_lores.yaml",
-                                           "grupp_maps/dummy_map_rot.yaml", "grupp_maps/pixel_test.yaml"));
+INSTANTIATE_TEST_SUITE_P(
+    SharedMaps, RosMapArea,
+    ::testing::Values(
+        "ros1_map_server_tests/testmap.yaml", "ros1_map_server_tests/testmap2.yaml",
+        "nav2_tests/testmap.yaml", "nav2_tests/TenByTen.yaml", "nav2_tests/map_circular.yaml",
+        "nav2_tests/smoothers_world.yaml", "nav2_bringup/depot.yaml",
+        "nav2_bringup/tb3_sandbox.yaml", "turtlebot3_world/map.yaml", "aws_small_house/map.yaml",
+        "lse_arena/lse_arena.yaml", "explore_bench/blueprints/corner.yaml",
+        "explore_bench/blueprints/corridor.yaml", "explore_bench/blueprints/loop.yaml",
+        "explore_bench/blueprints/loop_with_corridor.yaml", "explore_bench/blueprints/room.yaml",
+        "explore_bench/blueprints/room_with_corner.yaml", "grupp_maps/dummy_map_hires.yaml",
+        "grupp_maps/dummy_map_lores.yaml", "grupp_maps/dummy_map_rot.yaml"));
+
+// grupp_maps/pixel_test.yaml is a 5 x 5 image at 10 m per pixel whose free
+// cells touch diagonally: fpx splits each diagonal-only contact by dropping a
+// cell (documented), 4 of 13 cells here, so this map is far outside 2 %.
+TEST(GridVectorize, PixelTestMapDropsItsDiagonalOnlyCells) {
+  const auto path = test::data_dir() / "maps/grupp_maps/pixel_test.yaml";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared test data not found: " << path;
+  const OccupancyGrid grid = load_ros_map(path.string());
+  const GridRegions r = vectorize_grid(grid, GridVectorizeConfig{}, path.string());
+  EXPECT_EQ(grid.count(OccupancyGrid::kFree), 13u);
+  EXPECT_EQ(r.pinch_cells_removed, 4u);
+  double area = 0.0;
+  for (const auto& region : r.regions) area += geometry::area(region);
+  EXPECT_NEAR(area, (13 - 4) * 100.0, 1e-9);
+}
 
 }  // namespace
 }  // namespace fpx::floorplan
