@@ -13,6 +13,7 @@ void add_plot_command(CLI::App& app);
 void add_mesh_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_tsp_command(CLI::App& app);
+void add_coverage_command(CLI::App& app);
 void add_route_command(CLI::App& app);
 
 }  // namespace fpx::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   fpx::cli::add_mesh_command(app);
   fpx::cli::add_eval_command(app);
   fpx::cli::add_tsp_command(app);
+  fpx::cli::add_coverage_command(app);
   fpx::cli::add_route_command(app);
   try {
     app.parse(argc, argv);
