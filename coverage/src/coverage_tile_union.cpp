@@ -18,16 +18,29 @@ using PolygonSet = CGAL::Polygon_set_2<Kernel>;
 using CPolygon = geometry::cgal::Polygon;
 using CPolygonWithHoles = geometry::cgal::PolygonWithHoles;
 
-double exact_area(const PolygonSet& set) {
-  std::vector<CPolygonWithHoles> parts;
-  set.polygons_with_holes(std::back_inserter(parts));
-  Kernel::FT total = 0;
-  for (const auto& p : parts) {
-    total += p.outer_boundary().area();
-    for (auto h = p.holes_begin(); h != p.holes_end(); ++h)
-      total += h->area();  // holes are CW: negative
+// Area of a polygon set read straight off its arrangement: the shoelace sum
+// over the boundary cycles of every contained face, A = 1/2 sum x_i y_{i+1} -
+// x_{i+1} y_i, outer cycles CCW (+) and inner cycles CW (-). The vertices are
+// exact points taken to double, so this is the exact area up to rounding,
+// without copying the set into polygons (the copy dominated the join cost).
+double set_area(const PolygonSet& set) {
+  const auto& arrangement = set.arrangement();
+  double twice = 0.0;
+  auto cycle = [&](auto first) {
+    auto h = first;
+    do {
+      const auto& p = h->source()->point();
+      const auto& q = h->target()->point();
+      twice += CGAL::to_double(p.x()) * CGAL::to_double(q.y()) -
+               CGAL::to_double(q.x()) * CGAL::to_double(p.y());
+    } while (++h != first);
+  };
+  for (auto f = arrangement.faces_begin(); f != arrangement.faces_end(); ++f) {
+    if (!f->contained()) continue;
+    if (!f->is_unbounded()) cycle(f->outer_ccb());
+    for (auto inner = f->inner_ccbs_begin(); inner != f->inner_ccbs_end(); ++inner) cycle(*inner);
   }
-  return CGAL::to_double(total);
+  return 0.5 * twice;
 }
 
 std::vector<geometry::PolygonWithHoles> to_polygons(const PolygonSet& set) {
@@ -142,7 +155,7 @@ double TileUnion::add(const std::vector<geometry::Ring>& pieces) {
       tile.join(batch[k].front());
     else
       tile.join(batch[k].begin(), batch[k].end());
-    const double area = exact_area(tile);
+    const double area = set_area(tile);
     added += area - m.areas[k];
     m.areas[k] = area;
   }
