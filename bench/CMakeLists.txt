@@ -8,3 +8,10 @@ foreach(source ${FPX_BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE FPX_DATA_DIR="${FPX_DATA_DIR}")
   fpx_warnings(${name})
 endforeach()
+
+# render_bench also times OctoMap's castRay against Embree and reads the maze asset.
+if(TARGET render_bench)
+  target_include_directories(render_bench SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
+  target_link_libraries(render_bench PRIVATE ${OCTOMAP_LIBRARIES})
+  target_compile_definitions(render_bench PRIVATE FPX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

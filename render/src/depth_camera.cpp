@@ -73,21 +73,33 @@ DepthImage DepthCamera::render(const Scene& scene, const geometry::SE3& T_W_C) c
   RTCIntersectContext context = make_context(true);
   alignas(64) RTCRayHit16 packet;
   alignas(64) std::array<int, 16> valid;
+  alignas(64) std::array<float, 16> px, py;  // camera-frame x, y of the tile's lanes
+  const float r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
+  const float r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
+  const float r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
+  // Lane j of a tile is pixel (u0 + j % 4, v0 + j / 4). The loops below are
+  // plain fixed-length array loops so that the compiler vectorizes them; the
+  // scalar per-lane version cost a quarter of the render time.
   for (int v0 = 0; v0 < h; v0 += 4)
     for (int u0 = 0; u0 < w; u0 += 4) {
       for (int j = 0; j < 16; ++j) {
-        const int u = u0 + (j & 3), v = v0 + (j >> 2);
-        const bool active = u < w && v < h;
-        valid[std::size_t(j)] = active ? -1 : 0;
-        const float x = xs[std::size_t(active ? u : u0)], y = ys[std::size_t(active ? v : v0)];
-        const Eigen::Vector3f d = R.col(0) * x + R.col(1) * y + R.col(2);
+        const int u = std::min(u0 + (j & 3), w - 1), v = std::min(v0 + (j >> 2), h - 1);
+        valid[std::size_t(j)] = (u0 + (j & 3) < w && v0 + (j >> 2) < h) ? -1 : 0;
+        px[std::size_t(j)] = xs[std::size_t(u)];
+        py[std::size_t(j)] = ys[std::size_t(v)];
+      }
+      for (int j = 0; j < 16; ++j) {
+        // d_W = R (x, y, 1)^T
+        const float x = px[std::size_t(j)], y = py[std::size_t(j)];
+        packet.ray.dir_x[j] = r00 * x + r01 * y + r02;
+        packet.ray.dir_y[j] = r10 * x + r11 * y + r12;
+        packet.ray.dir_z[j] = r20 * x + r21 * y + r22;
+      }
+      for (int j = 0; j < 16; ++j) {
         packet.ray.org_x[j] = o.x();
         packet.ray.org_y[j] = o.y();
         packet.ray.org_z[j] = o.z();
         packet.ray.tnear[j] = 0.0f;
-        packet.ray.dir_x[j] = d.x();
-        packet.ray.dir_y[j] = d.y();
-        packet.ray.dir_z[j] = d.z();
         packet.ray.time[j] = 0.0f;
         packet.ray.tfar[j] = t_far;
         packet.ray.mask[j] = 0xFFFFFFFFu;

@@ -69,6 +69,33 @@ bool segment_ray(const Segment& s, float eps, RTCRay& r) {
   return true;
 }
 
+/// Splits triangle (a, b, c) at the midpoint of its longest edge until no edge
+/// exceeds `max_edge`; appends new vertices to `vertices` and the pieces to `out`.
+void split_triangle(std::vector<Eigen::Vector3f>& vertices, std::array<unsigned, 3> t,
+                    float max_edge, std::vector<std::array<unsigned, 3>>& out, int depth = 0) {
+  float longest = 0.0f;
+  int e = 0;  // edge e runs from t[e] to t[(e + 1) % 3]
+  for (int k = 0; k < 3; ++k) {
+    const float l = (vertices[t[std::size_t(k)]] - vertices[t[std::size_t((k + 1) % 3)]]).norm();
+    if (l > longest) {
+      longest = l;
+      e = k;
+    }
+  }
+  // Depth cap: 2^24 pieces at most per triangle, also for non-finite input.
+  if (!(longest > max_edge) || depth >= 24) {
+    out.push_back(t);
+    return;
+  }
+  const unsigned a = t[std::size_t(e)], b = t[std::size_t((e + 1) % 3)],
+                 c = t[std::size_t((e + 2) % 3)];
+  vertices.push_back(0.5f * (vertices[a] + vertices[b]));
+  const auto m = unsigned(vertices.size() - 1);
+  // Both halves keep the winding of (a, b, c).
+  split_triangle(vertices, {a, m, c}, max_edge, out, depth + 1);
+  split_triangle(vertices, {m, b, c}, max_edge, out, depth + 1);
+}
+
 }  // namespace
 
 Scene::Scene(const geometry::TriangleMesh& mesh, const SceneConfig& config)
@@ -95,18 +122,34 @@ Scene::Scene(const geometry::TriangleMesh& mesh, const SceneConfig& config)
   rtcSetSceneBuildQuality(impl_->scene, to_embree(config.quality));
   rtcSetSceneFlags(impl_->scene, config.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
 
-  if (nt > 0) {
+  // Split long triangles (in float, as Embree stores them) and remember where
+  // every piece came from.
+  std::vector<Eigen::Vector3f> points;
+  points.reserve(nv);
+  for (const Eigen::Vector3d& v : mesh.vertices) points.push_back(v.cast<float>());
+  std::vector<std::array<unsigned, 3>> pieces;
+  pieces.reserve(nt);
+  impl_->original.reserve(nt);
+  const float max_edge =
+      config.max_edge_m > 0.0 ? float(config.max_edge_m) : std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < nt; ++i) {
+    const Eigen::Vector3i& t = mesh.triangles[i];
+    split_triangle(points, {unsigned(t[0]), unsigned(t[1]), unsigned(t[2])}, max_edge, pieces);
+    impl_->original.resize(pieces.size(), std::uint32_t(i));
+  }
+
+  if (!pieces.empty()) {
     RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     rtcSetGeometryBuildQuality(geometry, to_embree(config.quality));
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
+        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), points.size()));
     auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nt));
+        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), pieces.size()));
     check(impl_->device, "rtcSetNewGeometryBuffer");
-    for (std::size_t i = 0; i < nv; ++i)
-      for (int k = 0; k < 3; ++k) vertices[3 * i + k] = float(mesh.vertices[i][k]);
-    for (std::size_t i = 0; i < nt; ++i)
-      for (int k = 0; k < 3; ++k) indices[3 * i + k] = unsigned(mesh.triangles[i][k]);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      for (int k = 0; k < 3; ++k) vertices[3 * i + std::size_t(k)] = points[i][k];
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+      for (int k = 0; k < 3; ++k) indices[3 * i + std::size_t(k)] = pieces[i][std::size_t(k)];
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(impl_->scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -120,6 +163,8 @@ Scene::Scene(Scene&&) noexcept = default;
 Scene& Scene::operator=(Scene&&) noexcept = default;
 
 std::size_t Scene::triangle_count() const { return impl_->texture.size(); }
+
+std::size_t Scene::primitive_count() const { return impl_->original.size(); }
 
 Hit Scene::intersect(const Ray& ray) const {
   RTCIntersectContext context = make_context(true);

@@ -17,6 +17,8 @@ struct Scene::Impl {
   RTCScene scene = nullptr;
   std::vector<geometry::TextureClass> texture;  ///< per triangle
   std::vector<std::uint8_t> surface;            ///< per triangle
+  /// Embree primitive -> mesh triangle (primitives are split triangles).
+  std::vector<std::uint32_t> original;
 
   Impl() = default;
   Impl(const Impl&) = delete;
@@ -30,10 +32,11 @@ struct Scene::Impl {
   Hit make_hit(unsigned geom_id, unsigned prim, float t) const {
     Hit hit;
     if (geom_id == RTC_INVALID_GEOMETRY_ID) return hit;
+    const std::uint32_t tri = original[prim];
     hit.distance = t;
-    hit.triangle = prim;
-    hit.texture = texture[prim];
-    hit.surface = surface[prim];
+    hit.triangle = tri;
+    hit.texture = texture[tri];
+    hit.surface = surface[tri];
     return hit;
   }
 };

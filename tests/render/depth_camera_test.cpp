@@ -87,6 +87,18 @@ TEST(DepthCamera, WallAtKnownDistanceGivesConstantDepthAndPlanarCloud) {
   for (const Vector3f& p : cam) ASSERT_NEAR(p.z(), d, 2e-6);
 }
 
+TEST(DepthCamera, RobustSplitSceneIsWatertight) {
+  // The 100 m wall split into ~1 m pieces: no ray may slip between them.
+  fpx::render::SceneConfig config;
+  config.robust = true;
+  config.max_edge_m = 1.0;
+  const Scene scene(wall_at(2.0), config);
+  ASSERT_GT(scene.primitive_count(), 10000u);
+  const DepthImage image = DepthCamera().render_from_body(scene, SE3::identity());
+  ASSERT_EQ(image.valid_count(), 640u * 480u);
+  for (float z : image.depth) ASSERT_NEAR(z, 2.0, 2e-6);
+}
+
 TEST(DepthCamera, TiltedPlaneMatchesPerPixelIntersection) {
   // Plane n . p = c with a tilted normal; a small odd image so edge tiles are partial.
   const Vector3d n = Vector3d(-1.0, 0.3, 0.2).normalized();

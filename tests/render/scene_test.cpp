@@ -79,68 +79,76 @@ Vector3d random_unit(std::mt19937_64& rng) {
 TEST(Scene, BoxHitsMatchSlabIntersection) {
   const Vector3d lo(1.0, -2.0, 0.5), hi(3.5, 1.0, 2.0);
   const TriangleMesh mesh = box_mesh(lo, hi);
-  const Scene scene(mesh);
-  ASSERT_EQ(scene.triangle_count(), 12u);
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Ray> rays;
-  std::vector<double> truth;
-  std::vector<int> faces;
-  for (int i = 0; i < 2000; ++i) {
-    // Origins on a sphere of radius 10 around the box; half aimed at a point in
-    // the box (hits), half in a random direction (mostly misses).
-    const Vector3d centre = 0.5 * (lo + hi);
-    const Vector3d o = centre + 10.0 * random_unit(rng);
-    Vector3d d;
-    if (i % 2 == 0) {
-      const Vector3d target(lo.x() + u(rng) * (hi.x() - lo.x()),
-                            lo.y() + u(rng) * (hi.y() - lo.y()),
-                            lo.z() + u(rng) * (hi.z() - lo.z()));
-      d = (target - o).normalized();
-    } else {
-      d = random_unit(rng);
-    }
-    Ray ray;
-    ray.origin = o.cast<float>();
-    ray.direction = d.cast<float>();
-    // Truth for the float ray actually cast.
-    int face = -1;
-    truth.push_back(slab(ray.origin.cast<double>(), ray.direction.cast<double>(), lo, hi, &face));
-    faces.push_back(face);
-    rays.push_back(ray);
-  }
-  int hits_seen = 0;
-  for (const CastMethod method :
-       {CastMethod::kStream, CastMethod::kPacket16, CastMethod::kSingle}) {
-    std::vector<Hit> hits(rays.size());
-    scene.intersect(rays, hits, CastOptions{method, false});
-    for (std::size_t i = 0; i < rays.size(); ++i) {
-      if (std::isinf(truth[i])) {
-        EXPECT_FALSE(hits[i].valid()) << i;
-        EXPECT_TRUE(std::isinf(hits[i].distance));
-        continue;
+  // Default scene, and a robust one whose triangles are split to edges <= 0.4 m
+  // (hits must still name the original triangle).
+  fpx::render::SceneConfig split;
+  split.robust = true;
+  split.max_edge_m = 0.4;
+  for (const fpx::render::SceneConfig& config : {fpx::render::SceneConfig{}, split}) {
+    const Scene scene(mesh, config);
+    ASSERT_EQ(scene.triangle_count(), 12u);
+    EXPECT_EQ(scene.primitive_count() > 12u, config.max_edge_m > 0.0);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<Ray> rays;
+    std::vector<double> truth;
+    std::vector<int> faces;
+    for (int i = 0; i < 2000; ++i) {
+      // Origins on a sphere of radius 10 around the box; half aimed at a point in
+      // the box (hits), half in a random direction (mostly misses).
+      const Vector3d centre = 0.5 * (lo + hi);
+      const Vector3d o = centre + 10.0 * random_unit(rng);
+      Vector3d d;
+      if (i % 2 == 0) {
+        const Vector3d target(lo.x() + u(rng) * (hi.x() - lo.x()),
+                              lo.y() + u(rng) * (hi.y() - lo.y()),
+                              lo.z() + u(rng) * (hi.z() - lo.z()));
+        d = (target - o).normalized();
+      } else {
+        d = random_unit(rng);
       }
-      ++hits_seen;
-      ASSERT_TRUE(hits[i].valid()) << i;
-      // Float precision at ~10 m: a few ulps of 10 (1 ulp ~ 1e-6).
-      EXPECT_NEAR(hits[i].distance, truth[i], 2e-5) << i;
-      // Rays grazing an edge may legitimately pick the neighbouring face.
-      const Vector3d p =
-          rays[i].origin.cast<double>() + truth[i] * rays[i].direction.cast<double>();
-      const int face = int(hits[i].triangle) / 2;
-      if (face != faces[i]) {
-        // Then the entry point lies on an edge of both faces.
-        const int k = faces[i] / 2, k2 = face / 2;
-        const double on_k = std::min(std::abs(p[k] - lo[k]), std::abs(p[k] - hi[k]));
-        const double on_k2 = std::min(std::abs(p[k2] - lo[k2]), std::abs(p[k2] - hi[k2]));
-        EXPECT_LT(std::max(on_k, on_k2), 1e-4) << i;
-      }
-      const auto f = std::size_t(hits[i].triangle);
-      EXPECT_EQ(hits[i].texture, mesh.texture[f]);
-      EXPECT_EQ(hits[i].surface, mesh.surface[f]);
+      Ray ray;
+      ray.origin = o.cast<float>();
+      ray.direction = d.cast<float>();
+      // Truth for the float ray actually cast.
+      int face = -1;
+      truth.push_back(slab(ray.origin.cast<double>(), ray.direction.cast<double>(), lo, hi, &face));
+      faces.push_back(face);
+      rays.push_back(ray);
     }
+    int hits_seen = 0;
+    for (const CastMethod method :
+         {CastMethod::kStream, CastMethod::kPacket16, CastMethod::kSingle}) {
+      std::vector<Hit> hits(rays.size());
+      scene.intersect(rays, hits, CastOptions{method, false});
+      for (std::size_t i = 0; i < rays.size(); ++i) {
+        if (std::isinf(truth[i])) {
+          EXPECT_FALSE(hits[i].valid()) << i;
+          EXPECT_TRUE(std::isinf(hits[i].distance));
+          continue;
+        }
+        ++hits_seen;
+        ASSERT_TRUE(hits[i].valid()) << i;
+        // Float precision at ~10 m: a few ulps of 10 (1 ulp ~ 1e-6).
+        EXPECT_NEAR(hits[i].distance, truth[i], 2e-5) << i;
+        // Rays grazing an edge may legitimately pick the neighbouring face.
+        const Vector3d p =
+            rays[i].origin.cast<double>() + truth[i] * rays[i].direction.cast<double>();
+        const int face = int(hits[i].triangle) / 2;
+        if (face != faces[i]) {
+          // Then the entry point lies on an edge of both faces.
+          const int k = faces[i] / 2, k2 = face / 2;
+          const double on_k = std::min(std::abs(p[k] - lo[k]), std::abs(p[k] - hi[k]));
+          const double on_k2 = std::min(std::abs(p[k2] - lo[k2]), std::abs(p[k2] - hi[k2]));
+          EXPECT_LT(std::max(on_k, on_k2), 1e-4) << i;
+        }
+        const auto f = std::size_t(hits[i].triangle);
+        EXPECT_EQ(hits[i].texture, mesh.texture[f]);
+        EXPECT_EQ(hits[i].surface, mesh.surface[f]);
+      }
+    }
+    EXPECT_GT(hits_seen, 3 * 1000);  // every aimed ray hits, with all three methods
   }
-  EXPECT_GT(hits_seen, 3 * 1000);  // every aimed ray hits, with all three methods
 }
 
 TEST(Scene, SingleRayAndMethodsAgree) {

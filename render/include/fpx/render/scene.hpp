@@ -21,9 +21,20 @@ struct SceneConfig {
   /// BVH quality: kHigh (SAH with spatial splits) builds a little slower and
   /// traverses a little faster; the scene is built once, so high is the default.
   BuildQuality quality = BuildQuality::kHigh;
-  /// Embree's RTC_SCENE_FLAG_ROBUST: watertight traversal, a few percent slower.
-  /// Rays through shared edges and vertices then never slip between triangles.
-  bool robust = true;
+  /// Embree's RTC_SCENE_FLAG_ROBUST: watertight traversal (no ray slips
+  /// through a shared edge or vertex). On the maze it costs ~30 % of the packet
+  /// throughput (22.9 vs 31.7 Mrays/s) and changed no pixel of 16 test images (4.9 M rays,
+  /// bench/results/render.md), so it is off by default; turn it on where a
+  /// single leaking ray matters.
+  bool robust = false;
+  /// Triangles with an edge longer than this are split (longest edge first, at
+  /// its midpoint, so the surface is unchanged and stays conforming) before
+  /// the BVH build: the long slivers of a triangulated floor or ceiling have
+  /// bounding boxes spanning the building. Hits still report the original
+  /// triangle index. On the maze it gains only ~4 % (robust) and costs build
+  /// time; without `robust` the extra edges and vertex fans let rays slip
+  /// through (seen in the tests). 0: no split [m].
+  double max_edge_m = 0.0;
   /// Worker threads Embree may use for the BVH build; 0: Embree's default (all).
   int build_threads = 0;
 };
@@ -60,7 +71,8 @@ class Scene {
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
 
-  std::size_t triangle_count() const;
+  std::size_t triangle_count() const;   ///< of the input mesh
+  std::size_t primitive_count() const;  ///< triangles in the BVH after splitting
 
   /// Nearest hit per ray in (0, t_max]; hits.size() must equal rays.size().
   void intersect(std::span<const Ray> rays, std::span<Hit> hits,
