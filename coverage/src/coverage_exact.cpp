@@ -1,6 +1,8 @@
 #include "fpx/coverage/coverage_exact.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "coverage_raster.hpp"
@@ -76,7 +78,7 @@ CoverageResult compute_coverage(const floorplan::Plan& plan, const std::vector<P
   if (!(config.tile_m > 0.0)) throw std::invalid_argument("coverage tile size must be > 0");
   const geometry::VisibilityComputer visibility(plan.free);
   detail::WallIntervals walls(geometry::boundary_segments(plan.free));
-  detail::TileUnion seen(geometry::bounding_box(plan.free), config.tile_m);
+  detail::TileUnion seen(plan.free, config.tile_m);
 
   CoverageResult result;
   result.free_area_m2 = geometry::area(plan.free);
@@ -91,16 +93,26 @@ CoverageResult compute_coverage(const floorplan::Plan& plan, const std::vector<P
   sector.fov_rad = config.sensor.fov_rad;
   sector.max_chord_error_m = config.sensor.max_chord_error_m;
 
+  // A pose that repeats the previous one (turning in place with a 360 deg
+  // sensor, standing still) sees the same polygon: only the heat map counts it.
+  const bool all_around = config.sensor.fov_rad >= 2.0 * M_PI;
+  std::optional<PoseSample> previous;
+  std::vector<geometry::Ring> pieces;
   result.samples.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const PoseSample& s = samples[i];
     CoverageSample out{s.t_s, s.distance_m, 0.0, 0.0, visibility.contains(s.position)};
     if (out.inside) {
-      sector.heading_rad = s.yaw_rad + config.sensor.mount_yaw_rad;
-      const std::vector<geometry::Ring> pieces = visibility.compute(s.position, sector);
-      seen.add(pieces);
-      const auto candidates = walls.near(s.position, config.sensor.range_m);
-      for (const auto& piece : pieces) walls.add(piece, candidates);
+      const bool repeat = previous && previous->position == s.position &&
+                          (all_around || previous->yaw_rad == s.yaw_rad);
+      if (!repeat) {
+        sector.heading_rad = s.yaw_rad + config.sensor.mount_yaw_rad;
+        pieces = visibility.compute(s.position, sector);
+        seen.add(pieces);
+        const auto candidates = walls.near(s.position, config.sensor.range_m);
+        for (const auto& piece : pieces) walls.add(piece, candidates);
+        previous = s;
+      }
       add_to_heat_map(result.heat, pieces);
     } else {
       ++result.poses_outside;

@@ -75,6 +75,8 @@ struct TileUnion::Impl {
   int nx = 1, ny = 1;
   std::vector<PolygonSet> tiles;
   std::vector<double> areas;
+  std::vector<double> capacity;  // area of region ∩ tile [m^2]
+  std::vector<char> full;
   double total = 0.0;
   std::size_t skipped = 0;
 
@@ -99,8 +101,9 @@ struct TileUnion::Impl {
   }
 };
 
-TileUnion::TileUnion(const Eigen::AlignedBox2d& box, double tile_m)
+TileUnion::TileUnion(const geometry::PolygonWithHoles& region, double tile_m)
     : impl_(std::make_unique<Impl>()) {
+  const Eigen::AlignedBox2d box = geometry::bounding_box(region);
   if (!(tile_m > 0.0)) throw std::invalid_argument("tile size must be > 0");
   Impl& m = *impl_;
   m.size = tile_m;
@@ -110,6 +113,17 @@ TileUnion::TileUnion(const Eigen::AlignedBox2d& box, double tile_m)
   m.ny = std::max(1, static_cast<int>(std::ceil((box.max().y() + 1.0 - m.y0) / tile_m)));
   m.tiles.resize(static_cast<std::size_t>(m.nx) * m.ny);
   m.areas.assign(m.tiles.size(), 0.0);
+  m.full.assign(m.tiles.size(), 0);
+  m.capacity.assign(m.tiles.size(), 0.0);
+  PolygonSet whole(geometry::cgal::to_cgal(region));
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      PolygonSet part = whole;
+      part.intersection(m.tile_polygon(i, j));
+      const std::size_t k = static_cast<std::size_t>(j) * m.nx + i;
+      m.capacity[k] = set_area(part);
+      m.full[k] = m.capacity[k] <= 0.0;
+    }
 }
 
 TileUnion::~TileUnion() = default;
@@ -137,6 +151,7 @@ double TileUnion::add(const std::vector<geometry::Ring>& pieces) {
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
         const std::size_t k = static_cast<std::size_t>(j) * m.nx + i;
+        if (m.full[k]) continue;
         const bool inside = box.xmin() >= m.tile_x(i) && box.xmax() <= m.tile_x(i + 1) &&
                             box.ymin() >= m.tile_y(j) && box.ymax() <= m.tile_y(j + 1);
         if (inside) {
@@ -158,6 +173,8 @@ double TileUnion::add(const std::vector<geometry::Ring>& pieces) {
     const double area = set_area(tile);
     added += area - m.areas[k];
     m.areas[k] = area;
+    // Relative slack for the rounding of the pieces' vertices to double.
+    if (area >= m.capacity[k] * (1.0 - 1e-9)) m.full[k] = 1;
   }
   m.total += added;
   return added;
@@ -165,6 +182,9 @@ double TileUnion::add(const std::vector<geometry::Ring>& pieces) {
 
 double TileUnion::area() const { return impl_->total; }
 std::size_t TileUnion::skipped() const { return impl_->skipped; }
+std::size_t TileUnion::full_tiles() const {
+  return static_cast<std::size_t>(std::count(impl_->full.begin(), impl_->full.end(), 1));
+}
 
 namespace {
 

@@ -15,8 +15,12 @@ namespace fpx::coverage::detail {
 
 class TileUnion {
  public:
-  /// Tiles of `tile_m` cover `box` (with a small margin).
-  TileUnion(const Eigen::AlignedBox2d& box, double tile_m);
+  /// Tiles of `tile_m` cover the bounding box of `region` (with a small
+  /// margin). The pieces added later must lie inside `region`: a tile whose
+  /// union already has the area of region ∩ tile is full and later pieces skip
+  /// it (the union cannot grow there), which is what keeps long trajectories
+  /// through already-seen space cheap.
+  TileUnion(const geometry::PolygonWithHoles& region, double tile_m);
   ~TileUnion();
   TileUnion(TileUnion&&) noexcept;
   TileUnion& operator=(TileUnion&&) noexcept;
@@ -28,6 +32,7 @@ class TileUnion {
 
   double area() const;  ///< area of the union [m^2]
   std::size_t skipped() const;
+  std::size_t full_tiles() const;  ///< tiles whose union equals region ∩ tile
 
   /// The union as polygons with holes (exact, rounded to double).
   std::vector<geometry::PolygonWithHoles> merged() const;

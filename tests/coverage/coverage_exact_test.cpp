@@ -175,5 +175,31 @@ TEST(CoverageExact, HeatMapCountsHowOftenEachCellWasSeen) {
   EXPECT_EQ(h.max_count(), 2u);
 }
 
+TEST(CoverageExact, TurningInPlaceAndRevisitingChangeOnlyTheHeatMap) {
+  // A pose repeated (turning in place with an all-around sensor) and a second
+  // pass through already-seen space (full tiles are skipped) must give the
+  // same exact union as a single pass, and the heat map must still count
+  // every pose.
+  const auto plan = room(12, 8, {box(3, 3, 5, 5, false), box(7, 2, 9, 6, false)});
+  auto c = config(3.0, 360.0);
+  c.tile_m = 2.0;
+  c.heat_cell_m = 0.5;
+  const std::vector<PoseSample> once{pose(1, 1), pose(6, 1), pose(11, 1), pose(11, 7),
+                                     pose(6, 7), pose(1, 7)};
+  std::vector<PoseSample> twice;
+  for (int pass = 0; pass < 2; ++pass)
+    for (const auto& p : once) {
+      twice.push_back(p);
+      twice.push_back(pose(p.position.x(), p.position.y(), 1.0));  // turned in place
+    }
+  const auto a = compute_coverage(plan, once, c);
+  const auto b = compute_coverage(plan, twice, c);
+  EXPECT_NEAR(a.seen_area_m2, b.seen_area_m2, 1e-9);
+  EXPECT_NEAR(a.seen_wall_length_m, b.seen_wall_length_m, 1e-9);
+  ASSERT_EQ(a.heat.counts.size(), b.heat.counts.size());
+  for (std::size_t k = 0; k < a.heat.counts.size(); ++k)
+    EXPECT_EQ(b.heat.counts[k], 4 * a.heat.counts[k]);
+}
+
 }  // namespace
 }  // namespace fpx::coverage
