@@ -17,11 +17,25 @@ namespace {
 struct TspOptions {
   std::string input;
   std::string output;
+  std::string tour;
   coverage::TspConfig config;
 };
 
+// --tour: check a given tour against the instance and print its length.
+void evaluate_tour(const TspOptions& o, const coverage::TsplibInstance& instance) {
+  const auto tour = coverage::read_tsplib_tour(o.tour);
+  if (tour.order.size() != instance.dimension)
+    throw geometry::InputError(o.tour, "tour has " + std::to_string(tour.order.size()) +
+                                           " nodes, the instance " +
+                                           std::to_string(instance.dimension));
+  const double length = coverage::tour_length(instance.distances(), tour.order);
+  std::printf("length %lld\n", static_cast<long long>(length + 0.5));
+}
+
 void run_tsp(const TspOptions& o) {
   const auto instance = coverage::read_tsplib(o.input);
+  if (!o.tour.empty()) return evaluate_tour(o, instance);
+  if (o.output.empty()) throw geometry::InputError(o.input, "-o FILE.tour is required (or --tour)");
   const auto result = coverage::solve_tsp_tour(instance.distances(), o.config);
   const long long length = static_cast<long long>(result.length + 0.5);
   const std::string name =
@@ -41,12 +55,16 @@ void add_tsp_command(CLI::App& app) {
       "tsp",
       "Solve a symmetric TSPLIB instance (EUC_2D, CEIL_2D, ATT, GEO, EXPLICIT) by iterated "
       "2-opt/Or-opt local search and write the tour as a TSPLIB TOUR file. Prints the tour "
-      "length (TSPLIB integer distances), the seconds taken and the kicks done.");
+      "length (TSPLIB integer distances), the seconds taken and the kicks done. With --tour, checks and measures a "
+      "given tour instead.");
   cmd->add_option("file", opts->input, "TSPLIB .tsp instance")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", opts->output, "TSPLIB .tour file to write (atomically)")
-      ->required();
+  cmd->add_option("-o,--output", opts->output, "TSPLIB .tour file to write (atomically)");
+  cmd->add_option("--tour", opts->tour,
+                  "Do not solve: read this TSPLIB tour, check that it is a permutation of the "
+                  "instance's nodes and print its length")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--max-iterations", opts->config.max_iterations,
                   "Double-bridge kicks of the iterated local search; deterministic stopping "
                   "rule (0 = local search only)")

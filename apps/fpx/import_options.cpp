@@ -39,6 +39,10 @@ void add_import_options(CLI::App& c, ImportOptions& o) {
   c.add_option("--simplify", o.simplify,
                "Boundary simplification tolerance [m] (default 0.05; 0 = exact cell edges)")
       ->group(raster);
+  c.add_option("--min-passage-width", o.min_passage_width,
+               "Close free passages narrower than this before tracing (opening with a disc) [m] "
+               "(default 0 = off; e.g. 0.2 removes SLAM slits inside clutter)")
+      ->group(raster);
   c.add_option("--max-pixels", o.max_pixels,
                "Refuse images with more pixels than this (default 200000000)")
       ->group(raster);
@@ -89,6 +93,9 @@ floorplan::ImportConfig ImportOptions::config() const {
   config.grid.occupied_min_value = occupied_min;
   if (!std::isfinite(simplify) || simplify < 0) throw InputError(input, "--simplify must be >= 0");
   config.grid.simplify_tolerance_m = simplify;
+  if (!std::isfinite(min_passage_width) || min_passage_width < 0)
+    throw InputError(input, "--min-passage-width must be >= 0");
+  config.grid.min_passage_width_m = min_passage_width;
   config.limits.max_pixels = max_pixels;
   config.dxf.layers = layers;
   config.dxf.units = units;

@@ -24,6 +24,7 @@ struct ImportOptions {
   std::string unknown = "occupied";
   int occupied_min = 50;
   double simplify = 0.05;
+  double min_passage_width = 0.0;
   std::uint64_t max_pixels = 200'000'000;
   std::vector<std::string> layers;
   std::string units;

@@ -1,6 +1,7 @@
 #include "fpx/floorplan/grid_vectorize.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "fpx/geometry/input_error.hpp"
@@ -97,6 +98,21 @@ GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig&
   cv::Mat mask = free_mask(grid, config, result.free_cells);
   if (result.free_cells == 0)
     throw geometry::InputError(grid_file, "map has no free cell (all occupied or unknown)");
+  if (config.min_passage_width_m > 0.0) {
+    // Opening = erosion then dilation: keeps exactly the union of all discs
+    // of diameter d that fit in the free space.
+    const int k = std::max(2, static_cast<int>(std::lround(config.min_passage_width_m /
+                                                           grid.resolution_m)));
+    const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, {k, k});
+    cv::Mat opened;
+    // Outside the grid is not free: a constant 0 border.
+    cv::morphologyEx(mask, opened, cv::MORPH_OPEN, disc, {-1, -1}, 1, cv::BORDER_CONSTANT,
+                     cv::Scalar(0));
+    result.narrow_cells_removed = static_cast<std::size_t>(cv::countNonZero(mask - opened));
+    mask = opened;
+    if (cv::countNonZero(mask) == 0)
+      throw geometry::InputError(grid_file, "no free space is wider than --min-passage-width");
+  }
   result.pinch_cells_removed = split_diagonal_contacts(mask);
 
   // Lattice of cell centres, edges and corners: cell (x, y) is lattice point

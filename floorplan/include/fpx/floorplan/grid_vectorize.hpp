@@ -19,6 +19,12 @@ struct GridVectorizeConfig {
   int occupied_min_value = 50;   ///< cells with value >= this are obstacles [0..100]
   double simplify_tolerance_m =
       0.05;  ///< max boundary deviation after simplification [m]; 0 keeps cell edges
+  /// Free passages narrower than this are closed before tracing: a
+  /// morphological opening of the free cells with a disc of this diameter
+  /// (OpenCV elliptic kernel of round(d / resolution) cells, at least 2).
+  /// Removes the slits and one-cell strips that SLAM maps leave inside
+  /// clutter and along the map border, which no sensor can look into. [m]; 0 = off
+  double min_passage_width_m = 0.0;
 };
 
 struct GridRegions {
@@ -26,6 +32,7 @@ struct GridRegions {
       regions;                          ///< every free region (4-connected), largest first
   std::size_t free_cells = 0;           ///< cells classified free before vectorization
   std::size_t pinch_cells_removed = 0;  ///< free cells dropped to split diagonal-only contacts
+  std::size_t narrow_cells_removed = 0;  ///< free cells closed by min_passage_width_m
 };
 
 /// Throws InputError(grid_file, ...) when the grid has no free cell.
