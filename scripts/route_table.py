@@ -14,22 +14,23 @@ import subprocess
 import time
 from pathlib import Path
 
+# (map, import options, route-only options)
+CLEAN = ["--min-passage-width", "0.4"]
 MAPS = [
-    ("turtlebot3_world/map.yaml", []),
-    ("aws_small_house/map.yaml", []),
-    ("aws_small_house/map.yaml", ["--min-passage-width", "0.3"]),
-    ("nav2_bringup/depot.yaml", []),
-    ("nav2_bringup/depot.yaml", ["--min-passage-width", "0.3"]),
-    ("explore_bench/blueprints/loop.yaml", []),
-    ("explore_bench/blueprints/room.yaml", []),
-    ("ipa/office_a.png", ["--resolution", "0.05"]),
+    ("turtlebot3_world/map.yaml", [], []),
+    ("aws_small_house/map.yaml", [], []),
+    ("aws_small_house/map.yaml", CLEAN, ["--robot-radius", "0.2"]),
+    ("nav2_bringup/depot.yaml", [], []),
+    ("nav2_bringup/depot.yaml", CLEAN, ["--robot-radius", "0.2"]),
+    ("explore_bench/blueprints/loop.yaml", [], []),
+    ("explore_bench/blueprints/room.yaml", [], []),
+    ("ipa/office_a.png", ["--resolution", "0.05"], []),
 ]
 SENSOR = ["--sensor-range", "5", "--fov", "360"]
 COVERAGE_SENSOR = ["--range", "5", "--fov", "360"]
 
 
 def run(cmd):
-    start = time.process_time()
     t0 = time.time()
     done = subprocess.run(cmd, capture_output=True, text=True)
     if done.returncode != 0:
@@ -48,11 +49,11 @@ def main():
     print("| map | import | method | route length m | viewpoints | wall coverage | area coverage "
           "| coverable walls | route s | coverage s |")
     print("| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
-    for index, (name, options) in enumerate(MAPS):
+    for index, (name, options, route_options) in enumerate(MAPS):
         plan = str(Path(args.data) / "maps" / name)
         for method in ("seed", "visibility"):
             stem = out / f"{index}_{method}"
-            route_s = run([args.fpx, "route", plan, *options, "--method", method, *SENSOR,
+            route_s = run([args.fpx, "route", plan, *options, *route_options, "--method", method, *SENSOR,
                            "-o", f"{stem}.json", "--tum", f"{stem}.tum"])
             coverage_s = run([args.fpx, "coverage", plan, *options, "--trajectory", f"{stem}.tum",
                               *COVERAGE_SENSOR, "-o", f"{stem}_coverage"])
@@ -63,7 +64,7 @@ def main():
             if stats.get("dropped_unreachable"):
                 viewpoints += f" ({stats['dropped_unreachable']} dropped)"
             coverable = route.get("coverable_wall_fraction")
-            print(f"| {name} | {' '.join(options) or 'default'} | {method} "
+            print(f"| {name} | {' '.join(options + route_options) or 'default'} | {method} "
                   f"| {route['length_m']:.1f} | {viewpoints} "
                   f"| {100 * report['wall_fraction']:.2f} % | {100 * report['area_fraction']:.2f} % "
                   f"| {'-' if coverable is None else f'{100 * coverable:.2f} %'} "

@@ -82,6 +82,7 @@ nlohmann::ordered_json route_json(const coverage::RouteResult& r, const RouteOpt
     stats["fly_over_obstacles"] = o.fly_over_obstacles;
   } else {
     stats["candidates"] = r.candidates;
+    stats["sample_candidates"] = r.sample_candidates;
     stats["candidate_spacing_m"] = o.candidate_spacing;
     stats["wall_sample_spacing_m"] = o.wall_spacing;
   }

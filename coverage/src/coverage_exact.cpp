@@ -132,6 +132,7 @@ CoverageResult compute_coverage(const floorplan::Plan& plan, const std::vector<P
   result.wall_fraction = result.samples.empty() ? 0.0 : result.samples.back().wall_fraction;
   result.seen = seen.merged();
   result.seen_walls = walls.seen_segments();
+  result.unseen_walls = walls.unseen_segments();
   for (auto& polygon : seen.subtract_from(plan.free)) {
     const double a = geometry::area(polygon);
     if (a < config.min_unseen_area_m2) continue;

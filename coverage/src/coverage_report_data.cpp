@@ -1,5 +1,6 @@
 // report.json, coverage.csv and heatmap.csv.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -48,6 +49,17 @@ std::string coverage_report_json(const CoverageReport& report) {
   for (const UnseenRegion& u : r.unseen_regions)
     regions.push_back({{"area_m2", u.area_m2}, {"centroid", {u.centroid.x(), u.centroid.y()}}});
   j["unseen_regions"] = regions;
+  // Unseen wall pieces, longest first: [[x0, y0], [x1, y1]] in plan metres.
+  std::vector<geometry::Segment2> unseen = r.unseen_walls;
+  std::stable_sort(unseen.begin(), unseen.end(), [](const auto& a, const auto& b) {
+    return (a.b - a.a).norm() > (b.b - b.a).norm();
+  });
+  nlohmann::ordered_json walls = nlohmann::ordered_json::array();
+  for (const auto& s : unseen)
+    if ((s.b - s.a).norm() >= 1e-6)
+      walls.push_back({{"from", {s.a.x(), s.a.y()}}, {"to", {s.b.x(), s.b.y()}},
+                       {"length_m", (s.b - s.a).norm()}});
+  j["unseen_walls"] = walls;
   j["sensor"] = {{"range_m", report.sensor.range_m},
                  {"fov_deg", report.sensor.fov_rad * kDegree},
                  {"mount_yaw_deg", report.sensor.mount_yaw_rad * kDegree},

@@ -95,4 +95,20 @@ std::vector<geometry::Segment2> WallIntervals::seen_segments() const {
   return out;
 }
 
+std::vector<geometry::Segment2> WallIntervals::unseen_segments() const {
+  std::vector<geometry::Segment2> out;
+  for (const Wall& w : walls_) {
+    double from = 0.0;
+    auto gap = [&](double to) {
+      if (to > from) out.push_back({w.segment.a + from * w.direction, w.segment.a + to * w.direction});
+    };
+    for (const auto& [t0, t1] : w.seen) {
+      gap(t0);
+      from = std::max(from, t1);
+    }
+    gap(w.length);
+  }
+  return out;
+}
+
 }  // namespace fpx::coverage::detail

@@ -26,6 +26,8 @@ class WallIntervals {
   double total_length() const { return total_; }
   double seen_length() const { return seen_; }
   std::vector<geometry::Segment2> seen_segments() const;
+  /// The complement: wall portions no pose saw.
+  std::vector<geometry::Segment2> unseen_segments() const;
 
  private:
   double mark(std::size_t wall, double t0, double t1);

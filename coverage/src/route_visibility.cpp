@@ -32,7 +32,7 @@ RouteResult plan_visibility_route(const floorplan::Plan& plan, const geometry::P
   vp.robot_radius_m = config.robot_radius_m;
   vp.candidate_spacing_m = config.candidate_spacing_m;
   const auto candidates = viewpoint_candidates(plan.free, *reachable, vp);
-  const ViewpointSelection selection = select_viewpoints(walls, candidates, start, vp);
+  const ViewpointSelection selection = select_viewpoints(walls, candidates, start, vp, reachable);
 
   RouteResult result;
   result.method = RouteMethod::kVisibility;
@@ -40,6 +40,7 @@ RouteResult plan_visibility_route(const floorplan::Plan& plan, const geometry::P
   result.wall_length_m = selection.wall_length_m;
   result.coverable_wall_fraction = selection.coverable_fraction;
   result.candidates = selection.candidates;
+  result.sample_candidates = selection.sample_candidates;
   result.graph_nodes = graph.nodes().size();
   result.graph_edges = graph.edge_count();
   result.turn_at_viewpoints = config.sensor.fov_rad < 2.0 * std::numbers::pi;

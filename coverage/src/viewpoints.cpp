@@ -121,6 +121,17 @@ bool WallVisibility::in_fov(std::size_t index, const Point2& position, double he
   return std::abs(wrap(std::atan2(d.y(), d.x()) - heading_rad)) <= 0.5 * sensor_.fov_rad;
 }
 
+bool WallVisibility::sees(const Point2& position, std::size_t index) const {
+  const WallSample& s = samples_[index];
+  const Point2 ray = position - s.position;
+  const double dist = ray.norm();
+  if (dist > sensor_.range_m) return false;
+  if (sensor_.max_incidence_rad < std::numbers::pi / 2.0 &&
+      ray.dot(s.normal) < std::cos(sensor_.max_incidence_rad) * dist)
+    return false;
+  return visibility_->visible(position, s.position);
+}
+
 std::vector<std::size_t> WallVisibility::seen(const ViewPose& pose) const {
   auto out = seen_all_around(pose.position);
   if (all_around(sensor_)) return out;
@@ -174,14 +185,56 @@ std::vector<Point2> viewpoint_candidates(const geometry::PolygonWithHoles& free_
   return out;
 }
 
-ViewpointSelection select_viewpoints(const WallVisibility& walls,
-                                     const std::vector<Point2>& candidates,
+namespace {
+
+// Targeted candidates for the samples that `coverable` marks unseen; marks the
+// samples each added candidate sees. Rays within +-75 deg of the sample's
+// normal, distances from just past the robot radius out to the range.
+struct SeenFrom {
+  Point2 position;
+  std::vector<std::size_t> samples;  // seen all around
+};
+
+std::vector<SeenFrom> sample_targeted_candidates(const WallVisibility& walls,
+                                                 const geometry::PolygonWithHoles& reachable,
+                                                 const ViewpointConfig& config,
+                                                 std::vector<bool>& coverable) {
+  const double r = config.robot_radius_m;
+  std::vector<double> distances;
+  for (double d : {r + 0.05, r + 0.25, r + 0.5, 1.0, 1.5, 2.0, 3.0, 4.0})
+    if (d < config.sensor.range_m) distances.push_back(d);
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  std::vector<SeenFrom> out;
+  const auto& samples = walls.samples();
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (coverable[i]) continue;
+    const WallSample& s = samples[i];
+    bool found = false;
+    for (double d : distances) {
+      for (double a : {0.0, 20.0, -20.0, 40.0, -40.0, 60.0, -60.0, 75.0, -75.0}) {
+        const Eigen::Rotation2Dd turn(a * kDeg);
+        const Point2 c = s.position + d * (turn * s.normal);
+        if (!geometry::contains(reachable, c) || !walls.sees(c, i)) continue;
+        out.push_back({c, walls.seen_all_around(c)});
+        for (std::size_t j : out.back().samples) coverable[j] = true;
+        found = true;
+        break;
+      }
+      if (found) break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+ViewpointSelection select_viewpoints(const WallVisibility& walls, std::vector<Point2> candidates,
                                      const std::optional<Point2>& start,
-                                     const ViewpointConfig& config) {
+                                     const ViewpointConfig& config,
+                                     const geometry::PolygonWithHoles* reachable) {
   ViewpointSelection result;
   result.samples = walls.samples();
   result.wall_length_m = walls.total_length_m();
-  result.candidates = candidates.size();
   const std::size_t m = result.samples.size();
   result.coverable.assign(m, false);
   std::vector<bool> covered(m, false);
@@ -191,8 +244,24 @@ ViewpointSelection select_viewpoints(const WallVisibility& walls,
   const std::vector<double> headings = candidate_headings(config);
   std::vector<ViewPose> poses;
   std::vector<std::vector<std::uint32_t>> sets;
+  std::vector<std::vector<std::size_t>> around_of;
+  around_of.reserve(candidates.size());
   for (const Point2& c : candidates) {
-    const auto around = walls.seen_all_around(c);
+    around_of.push_back(walls.seen_all_around(c));
+    for (auto i : around_of.back()) result.coverable[i] = true;
+  }
+  if (reachable != nullptr && config.sample_candidates) {
+    auto extra = sample_targeted_candidates(walls, *reachable, config, result.coverable);
+    result.sample_candidates = extra.size();
+    for (auto& seen : extra) {
+      candidates.push_back(seen.position);
+      around_of.push_back(std::move(seen.samples));
+    }
+  }
+  result.candidates = candidates.size();
+  for (std::size_t ci = 0; ci < candidates.size(); ++ci) {
+    const Point2& c = candidates[ci];
+    const auto& around = around_of[ci];
     for (double h : headings) {
       std::vector<std::uint32_t> set;
       for (std::size_t i : around)

@@ -73,6 +73,35 @@ TEST(GridVectorize, DiagonalContactIsSplitAndStaysValid) {
   EXPECT_DOUBLE_EQ(geometry::area(r.regions[0]), 1.0);
 }
 
+TEST(GridVectorize, MinPassageWidthClosesSlitsAndSplitsAtNarrowDoors) {
+  // Two 6 x 6 rooms joined by a one-cell door, a one-cell slit into the wall
+  // of the left room, and a one-cell strip along the top border. A 2-cell
+  // disc (the kernel for 2 m at 1 m cells) fits in both rooms but in none of
+  // the one-cell features.
+  const auto g = grid_from_rows({"...............",  //
+                                 "###############",  //
+                                 "#......#......#",  //
+                                 "#......#......#",  //
+                                 "#.............#",  //
+                                 "#......#......#",  //
+                                 "#......#......#",  //
+                                 "#......#......#",  //
+                                 "###.###########",  //
+                                 "###.###########"});
+  const GridRegions raw = vectorize_grid(g, exact(), "t");
+  ASSERT_EQ(raw.regions.size(), 2u);  // the rooms (with door and slit), the strip
+  EXPECT_DOUBLE_EQ(geometry::area(raw.regions[0]), 72 + 1 + 2);
+  GridVectorizeConfig c = exact();
+  c.min_passage_width_m = 2.0;
+  const GridRegions opened = vectorize_grid(g, c, "t");
+  ASSERT_EQ(opened.regions.size(), 2u);  // two rooms; door, slit and strip gone
+  EXPECT_DOUBLE_EQ(geometry::area(opened.regions[0]), 36);
+  EXPECT_DOUBLE_EQ(geometry::area(opened.regions[1]), 36);
+  EXPECT_EQ(opened.narrow_cells_removed, 1u + 2u + 15u);
+  c.min_passage_width_m = 7.0;  // no room is that wide
+  EXPECT_THROW(vectorize_grid(g, c, "t"), geometry::InputError);
+}
+
 TEST(GridVectorize, UnknownCellsAreObstaclesUnlessConfigured) {
   const auto g = grid_from_rows({"#####", "#.?.#", "#####"});
   EXPECT_EQ(vectorize_grid(g, exact(), "t").regions.size(), 2u);

@@ -63,6 +63,7 @@ struct CoverageResult {
   std::vector<CoverageSample> samples;  // one per pose sample, in order
   std::vector<geometry::PolygonWithHoles> seen;  // the seen region (exact union, rounded) [m]
   std::vector<geometry::Segment2> seen_walls;    // seen portions of the walls [m]
+  std::vector<geometry::Segment2> unseen_walls;  // the rest of the walls [m]
   std::vector<UnseenRegion> unseen_regions;      // largest first, >= min_unseen_area_m2
   HeatMap heat;
 };

@@ -69,6 +69,7 @@ struct RouteResult {
   std::size_t graph_edges = 0;  ///< [count]
   std::size_t dropped_unreachable = 0;  ///< samples or viewpoints not reachable from the start
   std::size_t candidates = 0;           ///< visibility: candidate positions [count]
+  std::size_t sample_candidates = 0;    ///< visibility: of which targeted at missed samples [count]
   double tsp_length_m = 0.0;            ///< TSP path length over graph distances (seed: costs) [m]
   double seconds = 0.0;                 ///< wall-clock time [s]
 };

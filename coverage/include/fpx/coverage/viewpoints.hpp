@@ -61,6 +61,8 @@ class WallVisibility {
   /// True when the sample at `index` lies within the fov of a sensor at
   /// `position` facing `heading_rad` (angle test only).
   bool in_fov(std::size_t index, const geometry::Point2& position, double heading_rad) const;
+  /// The range, incidence and line-of-sight tests for one sample.
+  bool sees(const geometry::Point2& position, std::size_t index) const;
 
  private:
   const geometry::VisibilityComputer* visibility_;
@@ -86,6 +88,12 @@ struct ViewpointConfig {
   /// Headings tried per candidate when fov < 2 pi: max(this, ceil(4 pi / fov))
   /// evenly spaced, so neighbouring headings overlap by at least half the fov [count].
   std::size_t min_headings = 4;
+  /// Wall samples that no lattice or corner candidate sees (pockets, the
+  /// inner faces of notches) get targeted candidates: points on rays from the
+  /// sample within +-75 deg of its normal, at distances from just beyond the
+  /// robot radius to the sensor range; the first one in the reachable space
+  /// that sees the sample is added.
+  bool sample_candidates = true;
 };
 
 struct ViewpointSelection {
@@ -95,6 +103,7 @@ struct ViewpointSelection {
   double wall_length_m = 0.0;        ///< total boundary length [m]
   double coverable_fraction = 0.0;   ///< coverable wall length / wall length [-]
   std::size_t candidates = 0;        ///< candidate positions tried [count]
+  std::size_t sample_candidates = 0;  ///< of which targeted at samples the others missed [count]
   std::size_t poses = 0;             ///< candidate poses (positions x headings) [count]
 };
 
@@ -109,11 +118,14 @@ std::vector<geometry::Point2> viewpoint_candidates(const geometry::PolygonWithHo
 /// not-yet-covered wall length (lazy evaluation; ties to the lower index) until
 /// every coverable sample is covered, then drops poses that became redundant
 /// (latest first). With fov >= 2 pi the samples seen from `start` (where every
-/// route begins) count as covered before the first pick.
+/// route begins) count as covered before the first pick. When `reachable` is
+/// given and config.sample_candidates is set, samples no candidate sees get
+/// targeted candidates in it first (see ViewpointConfig::sample_candidates).
 ViewpointSelection select_viewpoints(const WallVisibility& walls,
-                                     const std::vector<geometry::Point2>& candidates,
+                                     std::vector<geometry::Point2> candidates,
                                      const std::optional<geometry::Point2>& start,
-                                     const ViewpointConfig& config);
+                                     const ViewpointConfig& config,
+                                     const geometry::PolygonWithHoles* reachable = nullptr);
 
 /// Wall length fraction seen from any of `poses` [-] (heading of each used when fov < 2 pi).
 double seen_wall_fraction(const WallVisibility& walls, const std::vector<ViewPose>& poses);
