@@ -1,5 +1,6 @@
 file(GLOB FPX_EXPLORER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 fpx_module(explorer
   SOURCES ${FPX_EXPLORER_SOURCES}
-  PUBLIC_DEPS fpx::geometry
-  PRIVATE_DEPS Ceres::ceres)
+  PUBLIC_DEPS fpx::geometry fpx::floorplan fpx::render fpx::evaluation
+  PRIVATE_DEPS Ceres::ceres ${OCTOMAP_LIBRARIES})
+target_include_directories(fpx_explorer SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -15,6 +15,7 @@
 #include "fpx/coverage/coverage_report.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "import_options.hpp"
+#include "progress_bar.hpp"
 
 namespace fpx::cli {
 
@@ -41,26 +42,6 @@ struct CoverageOptions {
   double scale = 20.0;
 };
 
-// A one-line bar redrawn in place: "coverage [#####.....]  52% 1234/2371".
-class ProgressBar {
- public:
-  void operator()(std::size_t done, std::size_t total) {
-    const int percent = total ? static_cast<int>(100 * done / total) : 100;
-    if (percent == last_ && done != total) return;
-    last_ = percent;
-    char bar[41];
-    const int filled = percent * 40 / 100;
-    for (int i = 0; i < 40; ++i) bar[i] = i < filled ? '#' : '.';
-    bar[40] = '\0';
-    std::fprintf(stderr, "\rcoverage [%s] %3d%% %zu/%zu", bar, percent, done, total);
-    if (done == total) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  }
-
- private:
-  int last_ = -1;
-};
-
 void run_coverage(const CoverageOptions& o) {
   const floorplan::Plan plan = o.plan.import();
   auto bad = [&](const std::string& what) { throw geometry::InputError(o.trajectory, what); };
@@ -83,7 +64,7 @@ void run_coverage(const CoverageOptions& o) {
   config.sensor.max_chord_error_m = o.chord_error_m;
   config.min_unseen_area_m2 = o.min_unseen_area_m2;
   config.heat_cell_m = o.heat_cell_m;
-  if (o.progress || ::isatty(STDERR_FILENO)) config.progress = ProgressBar{};
+  if (o.progress || ::isatty(STDERR_FILENO)) config.progress = ProgressBar{"coverage"};
   const coverage::CoverageResult result = coverage::compute_coverage(plan, samples, config);
   if (result.poses_outside == result.samples.size())
     bad("all " + std::to_string(result.samples.size()) +

@@ -1,5 +1,6 @@
 // fpx mesh PLAN -o world.obj|ply: the plan extruded to a 3D triangle mesh.
 
+#include <cmath>
 #include <iostream>
 
 #include "commands.hpp"
@@ -12,20 +13,24 @@ namespace fpx::cli {
 void add_mesh_command(CLI::App& app) {
   auto options = std::make_shared<ImportOptions>();
   auto output = std::make_shared<std::string>();
-  auto extrude = std::make_shared<floorplan::ExtrudeConfig>();
+  auto wall_height = std::make_shared<double>(0.0);
   auto no_ceiling = std::make_shared<bool>(false);
   CLI::App* c = app.add_subcommand(
       "mesh", "Extrude a plan to a 3D mesh: floor, walls, ceiling, obstacles (OBJ or PLY)");
   add_import_options(*c, *options);
   c->add_option("-o,--output", *output, "Output mesh, .obj or .ply")->required();
-  c->add_option("--wall-height", extrude->wall_height_m, "Wall height [m] (default 3)");
+  c->add_option("--wall-height", *wall_height,
+                "Wall height [m] (default: the environment's, 3 for a plain plan)");
   c->add_flag("--no-ceiling", *no_ceiling, "Leave the ceiling out (to look inside)");
-  c->callback([options, output, extrude, no_ceiling] {
-    if (!(extrude->wall_height_m > 0.0))
+  c->callback([options, output, wall_height, no_ceiling] {
+    if (*wall_height < 0.0 || !std::isfinite(*wall_height))
       throw geometry::InputError(options->input, "--wall-height must be positive");
-    extrude->ceiling = !*no_ceiling;
-    const floorplan::Plan plan = options->import();
-    const geometry::TriangleMesh mesh = floorplan::extrude(plan, *extrude);
+    // An environment brings its wall height, textures and obstacles.
+    const floorplan::EnvironmentPlan env = options->import_environment();
+    floorplan::ExtrudeConfig extrude = env.environment.world;
+    if (*wall_height != 0.0) extrude.wall_height_m = *wall_height;
+    extrude.ceiling = !*no_ceiling;
+    const geometry::TriangleMesh mesh = floorplan::extrude(env.plan, extrude);
     floorplan::write_mesh(mesh, *output);
     std::cout << "wrote " << *output << ": " << mesh.vertices.size() << " vertices, "
               << mesh.triangles.size() << " triangles, " << mesh.area() << " m^2\n";

@@ -33,7 +33,7 @@ struct RouteOptions {
   bool fly_over_obstacles = false;
   double obstacle_cost = 2.0;
   double candidate_spacing = 0.5;
-  double wall_spacing = 0.25;
+  double wall_spacing = 0.1;
   std::string output;
   std::string tum;
   double speed = 1.0;

@@ -15,5 +15,6 @@ void add_eval_command(CLI::App& app);
 void add_tsp_command(CLI::App& app);
 void add_coverage_command(CLI::App& app);
 void add_route_command(CLI::App& app);
+void add_simulate_command(CLI::App& app);
 
 }  // namespace fpx::cli

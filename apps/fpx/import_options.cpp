@@ -8,10 +8,10 @@ namespace fpx::cli {
 
 using geometry::InputError;
 
-void add_import_options(CLI::App& c, ImportOptions& o) {
-  c.add_option("plan", o.input,
-               "Floor plan: ROS map YAML, image (PNG/PGM/BMP), HouseExpo JSON, DXF, GeoJSON or fpx "
-               "plan JSON")
+void add_import_options(CLI::App& c, ImportOptions& o, const std::string& plan_name) {
+  c.add_option(plan_name, o.input,
+               "Floor plan or environment: maze|warehouse, an environment YAML, a ROS map YAML, "
+               "image (PNG/PGM/BMP), HouseExpo JSON, DXF, GeoJSON or fpx plan JSON")
       ->required();
   c.add_option("--format", o.format,
                "Input format: auto|ros|image|houseexpo|dxf|geojson|plan (default: by extension)");
@@ -114,5 +114,9 @@ floorplan::ImportConfig ImportOptions::config() const {
 }
 
 floorplan::Plan ImportOptions::import() const { return floorplan::import_plan(input, config()); }
+
+floorplan::EnvironmentPlan ImportOptions::import_environment() const {
+  return floorplan::import_environment(input, config());
+}
 
 }  // namespace fpx::cli

@@ -34,9 +34,13 @@ struct ImportOptions {
   /// The validated configuration; throws InputError(input, ...) on bad values.
   floorplan::ImportConfig config() const;
   floorplan::Plan import() const;
+  /// The plan with its environment (defaults for a plain plan file).
+  floorplan::EnvironmentPlan import_environment() const;
 };
 
-/// Adds the positional PLAN and the import options to `command`.
-void add_import_options(CLI::App& command, ImportOptions& options);
+/// Adds the PLAN argument (positional `plan`, or an option such as "--env")
+/// and the import options to `command`.
+void add_import_options(CLI::App& command, ImportOptions& options,
+                        const std::string& plan_name = "plan");
 
 }  // namespace fpx::cli

@@ -11,15 +11,17 @@
 
 namespace fpx::explorer {
 
-std::vector<Landmark> sample_landmarks(const geometry::TriangleMesh& mesh,
-                                       const LandmarkConfig& config, std::mt19937_64& rng) {
+namespace {
+
+// One layer: every triangle with its class density times `factor`.
+void sample_layer(const geometry::TriangleMesh& mesh, const LandmarkConfig& config, double factor,
+                  double max_range, std::mt19937_64& rng, std::vector<Landmark>& out) {
   using geometry::TextureClass;
-  std::vector<Landmark> out;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const TextureClass tc = t < mesh.texture.size() ? mesh.texture[t] : TextureClass::kTextured;
-    const double density = tc == TextureClass::kTextured ? config.density_textured
-                           : tc == TextureClass::kSparse ? config.density_sparse
-                                                         : config.density_untextured;
+    const double density = factor * (tc == TextureClass::kTextured ? config.density_textured
+                                     : tc == TextureClass::kSparse ? config.density_sparse
+                                                                   : config.density_untextured);
     if (!(density > 0.0)) continue;
     const Eigen::Vector3i& tri = mesh.triangles[t];
     const Eigen::Vector3d& a = mesh.vertices[std::size_t(tri(0))];
@@ -39,9 +41,21 @@ std::vector<Landmark> sample_landmarks(const geometry::TriangleMesh& mesh,
       lm.id = static_cast<std::uint32_t>(out.size());
       lm.position = (1.0 - su) * a + su * (1.0 - v) * b + su * v * c;
       lm.normal = normal;
+      lm.max_range = max_range;
       out.push_back(lm);
     }
   }
+}
+
+}  // namespace
+
+
+std::vector<Landmark> sample_landmarks(const geometry::TriangleMesh& mesh,
+                                       const LandmarkConfig& config, std::mt19937_64& rng) {
+  std::vector<Landmark> out;
+  sample_layer(mesh, config, 1.0, std::numeric_limits<double>::infinity(), rng, out);
+  if (config.fine_density_factor > 0.0)
+    sample_layer(mesh, config, config.fine_density_factor, config.fine_max_range_m, rng, out);
   return out;
 }
 

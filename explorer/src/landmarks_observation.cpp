@@ -61,7 +61,7 @@ void LandmarkObserver::observe(const geometry::SE3& T_W_B, std::mt19937_64& rng,
     const Landmark& lm = landmarks[i];
     const Eigen::Vector3d d_W = lm.position - c_W;
     const double d2 = d_W.squaredNorm();
-    if (d2 > r2max || d2 < r2min) continue;
+    if (d2 > r2max || d2 < r2min || d2 > lm.max_range * lm.max_range) continue;
     const Eigen::Vector3d p_C = R_C_W * d_W;
     if (p_C.z() <= 0.0 || std::abs(p_C.x()) > tan_half_h_ * p_C.z() ||
         std::abs(p_C.y()) > tan_half_v_ * p_C.z())
@@ -72,7 +72,8 @@ void LandmarkObserver::observe(const geometry::SE3& T_W_B, std::mt19937_64& rng,
     if (cos_alpha < cos_max_grazing_) continue;
     const double alpha = std::acos(std::min(1.0, cos_alpha));
     const double p = config_.detection_probability_max *
-                     (1.0 - config_.detection_distance_falloff * dist / cam.max_range) *
+                     (1.0 - config_.detection_distance_falloff * dist /
+                                std::min(cam.max_range, lm.max_range)) *
                      (1.0 - config_.detection_angle_falloff * alpha / config_.max_grazing_angle);
     if (!(detail::uniform01(rng) < p)) continue;
     candidates_.push_back({lm.id, T_B_W * lm.position, dist});

@@ -10,13 +10,6 @@
 namespace fpx::explorer {
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t& state) {
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
 Eigen::Matrix3d rot_z(double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
@@ -26,10 +19,10 @@ Eigen::Matrix3d rot_z(double yaw) {
 OdometryRngs OdometryRngs::from_seed(std::uint64_t seed) {
   std::uint64_t s = seed;
   OdometryRngs r;
-  r.observation.seed(splitmix64(s));
-  r.drift.seed(splitmix64(s));
-  r.measurement.seed(splitmix64(s));
-  r.loop_closure.seed(splitmix64(s));
+  r.observation.seed(detail::splitmix64(s));
+  r.drift.seed(detail::splitmix64(s));
+  r.measurement.seed(detail::splitmix64(s));
+  r.loop_closure.seed(detail::splitmix64(s));
   return r;
 }
 

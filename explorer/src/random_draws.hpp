@@ -10,6 +10,15 @@
 
 namespace fpx::explorer::detail {
 
+/// splitmix64 (Steele, Lea, Flood 2014): advances `state` and returns a
+/// well-mixed 64-bit value; used to derive independent generator seeds.
+inline std::uint64_t splitmix64(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
 /// Uniform in [0, 1): the top 53 bits of one engine output times 2^-53.
 inline double uniform01(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;

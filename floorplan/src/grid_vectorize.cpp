@@ -103,11 +103,23 @@ GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig&
     // of diameter d that fit in the free space.
     const int k = std::max(2, static_cast<int>(std::lround(config.min_passage_width_m /
                                                            grid.resolution_m)));
-    const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, {k, k});
-    cv::Mat opened;
-    // Outside the grid is not free: a constant 0 border.
-    cv::morphologyEx(mask, opened, cv::MORPH_OPEN, disc, {-1, -1}, 1, cv::BORDER_CONSTANT,
-                     cv::Scalar(0));
+    // Disc kernel: the cells whose centres lie within k/2 of the k x k
+    // window's centre (OpenCV's small ellipses are crosses, which let
+    // one-cell passages through).
+    cv::Mat disc(k, k, CV_8U);
+    for (int r = 0; r < k; ++r)
+      for (int q = 0; q < k; ++q) {
+        const double dx = q + 0.5 - 0.5 * k, dy = r + 0.5 - 0.5 * k;
+        disc.at<std::uint8_t>(r, q) = dx * dx + dy * dy <= 0.25 * k * k ? 1 : 0;
+      }
+    // Erode with the kernel anchored at (a, a), dilate with the reflected
+    // anchor (k-1-a): OpenCV does not reflect the kernel, and an even kernel
+    // would otherwise shift the result by a cell. Outside the grid is not free.
+    const int a = k / 2;
+    cv::Mat eroded, opened;
+    cv::erode(mask, eroded, disc, {a, a}, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::dilate(eroded, opened, disc, {k - 1 - a, k - 1 - a}, 1, cv::BORDER_CONSTANT,
+               cv::Scalar(0));
     result.narrow_cells_removed = static_cast<std::size_t>(cv::countNonZero(mask - opened));
     mask = opened;
     if (cv::countNonZero(mask) == 0)

@@ -107,13 +107,37 @@ Plan import_vector(const VectorInput& input, const ImportConfig& config, const s
 
 }  // namespace
 
-Plan import_plan(const std::string& path_or_name, const ImportConfig& config) {
-  // A built-in environment name ("maze", "warehouse") works wherever a plan file does.
+namespace {
+
+// A built-in environment name ("maze", "warehouse") works wherever a plan file does.
+std::string resolve_input_path(const std::string& path_or_name) {
   std::string path = path_or_name;
   if (!std::filesystem::exists(path))
     if (auto builtin = builtin_environment_path(path)) path = *builtin;
   if (!std::filesystem::exists(path))
     throw InputError(path, "no such file (nor a built-in environment name)");
+  return path;
+}
+
+}  // namespace
+
+EnvironmentPlan import_environment(const std::string& path_or_name, const ImportConfig& config) {
+  const std::string path = resolve_input_path(path_or_name);
+  const InputFormat format =
+      config.format == InputFormat::kAuto ? detect_format(path) : config.format;
+  EnvironmentPlan out;
+  if (format == InputFormat::kRos && is_environment_yaml(path)) {
+    out.environment = read_environment(path);
+  } else {
+    out.environment.name = std::filesystem::path(path).stem().string();
+    out.environment.plan_path = path;
+  }
+  out.plan = import_plan(path, config);
+  return out;
+}
+
+Plan import_plan(const std::string& path_or_name, const ImportConfig& config) {
+  const std::string path = resolve_input_path(path_or_name);
   const InputFormat format =
       config.format == InputFormat::kAuto ? detect_format(path) : config.format;
   switch (format) {

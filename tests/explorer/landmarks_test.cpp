@@ -29,6 +29,7 @@ TriangleMesh square(double side, TextureClass t) {
 TEST(SampleLandmarks, CountsFollowDensityPerTextureClass) {
   std::mt19937_64 rng(1);
   LandmarkConfig cfg;
+  cfg.fine_density_factor = 0.0;  // the coarse layer alone
   // Each triangle has area 50 m^2: counts are exactly floor(50 rho) per triangle.
   EXPECT_EQ(sample_landmarks(square(10, TextureClass::kTextured), cfg, rng).size(), 300u);
   EXPECT_EQ(sample_landmarks(square(10, TextureClass::kSparse), cfg, rng).size(), 30u);
@@ -41,10 +42,20 @@ TEST(SampleLandmarks, CountsFollowDensityPerTextureClass) {
   EXPECT_NEAR(total / 2000.0, 0.3, 0.05);
 }
 
+TEST(SampleLandmarks, FineLayerHasItsDensityAndRange) {
+  std::mt19937_64 rng(4);
+  LandmarkConfig cfg;  // 3/m^2 coarse, 8 x 3/m^2 fine within 1.5 m
+  const auto lms = sample_landmarks(square(10, TextureClass::kTextured), cfg, rng);
+  ASSERT_EQ(lms.size(), 300u + 2400u);
+  for (std::size_t i = 0; i < lms.size(); ++i)
+    EXPECT_EQ(lms[i].max_range, i < 300 ? std::numeric_limits<double>::infinity() : 1.5);
+}
+
 TEST(SampleLandmarks, UniformOnSurfaceWithNormals) {
   std::mt19937_64 rng(2);
   LandmarkConfig one;
   one.density_textured = 1.0;
+  one.fine_density_factor = 0.0;
   const auto lms = sample_landmarks(square(100, TextureClass::kTextured), one, rng);
   ASSERT_EQ(lms.size(), 10000u);
   int quadrant[4] = {0, 0, 0, 0};
@@ -129,6 +140,13 @@ TEST_F(ObserverFixture, FrustumRangeGrazingAndOcclusion) {
       Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ())),
       Eigen::Vector3d::Zero());
   EXPECT_EQ(seen(lms, los, yawed), (std::vector<std::uint32_t>{1}));
+}
+
+TEST_F(ObserverFixture, FineLandmarksOnlyWithinTheirRange) {
+  const Eigen::Vector3d n(-1, 0, 0);
+  std::vector<Landmark> lms = {{0, {1.4, 0, 0}, n, 1.5}, {1, {1.6, 0, 0}, n, 1.5}, {2, {4, 0, 0}, n}};
+  const test::BoxLineOfSight los({});
+  EXPECT_EQ(seen(lms, los), (std::vector<std::uint32_t>{0, 2}));
 }
 
 TEST_F(ObserverFixture, DetectionProbabilityMatchesModel) {

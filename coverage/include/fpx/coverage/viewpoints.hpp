@@ -79,7 +79,7 @@ class WallVisibility {
 
 struct ViewpointConfig {
   SensorModel sensor;
-  double wall_sample_spacing_m = 0.25;  ///< distance between wall samples [m]
+  double wall_sample_spacing_m = 0.1;  ///< distance between wall samples [m]
   double robot_radius_m = 0.3;          ///< candidates keep this clearance from walls [m]
   double candidate_spacing_m = 0.5;     ///< lattice pitch of the grid candidates [m]
   /// Extra candidates off each reflex corner of the plan (where the view around

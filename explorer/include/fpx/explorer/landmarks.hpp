@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -16,12 +17,21 @@ struct LandmarkConfig {
   double density_textured = 3.0;    ///< landmarks per m^2 on TextureClass::kTextured [1/m^2]
   double density_sparse = 0.3;      ///< landmarks per m^2 on TextureClass::kSparse [1/m^2]
   double density_untextured = 0.0;  ///< landmarks per m^2 on TextureClass::kUntextured [1/m^2]
+  /// Fine texture: a second layer of `fine_density_factor` times the density,
+  /// detectable only within `fine_max_range_m`. A real tracker finds features
+  /// at the scale the image shows, so a wall 0.5 m in front of the camera
+  /// still gives a full set; area density alone would leave 1-2 (and a
+  /// spurious divergence at every close approach). 0 disables the layer [-].
+  double fine_density_factor = 8.0;
+  double fine_max_range_m = 1.5;  ///< [m]
 };
 
 struct Landmark {
   std::uint32_t id = 0;                                ///< index in the landmark vector [-]
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m], world frame
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   ///< unit surface normal, towards free space
+  /// Detectable up to this camera distance (fine texture); infinity: up to the camera range [m].
+  double max_range = std::numeric_limits<double>::infinity();
 };
 
 /// Area-weighted sampling: triangle t of area A_t and density rho_t gets

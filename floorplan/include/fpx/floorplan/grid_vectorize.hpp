@@ -21,7 +21,7 @@ struct GridVectorizeConfig {
       0.05;  ///< max boundary deviation after simplification [m]; 0 keeps cell edges
   /// Free passages narrower than this are closed before tracing: a
   /// morphological opening of the free cells with a disc of this diameter
-  /// (OpenCV elliptic kernel of round(d / resolution) cells, at least 2).
+  /// (a disc kernel of round(d / resolution) cells, at least 2).
   /// Removes the slits and one-cell strips that SLAM maps leave inside
   /// clutter and along the map border, which no sensor can look into. [m]; 0 = off
   double min_passage_width_m = 0.0;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "fpx/floorplan/dxf_reader.hpp"
+#include "fpx/floorplan/environment.hpp"
 #include "fpx/floorplan/geojson_reader.hpp"
 #include "fpx/floorplan/grid_vectorize.hpp"
 #include "fpx/floorplan/plan.hpp"
@@ -43,5 +44,17 @@ InputFormat detect_format(const std::string& path);
 
 /// Imports any supported file into a plan. Throws InputError on bad input.
 Plan import_plan(const std::string& path, const ImportConfig& config = {});
+
+/// A plan with the environment it lives in.
+struct EnvironmentPlan {
+  Environment environment;
+  Plan plan;  ///< with the environment's obstacles
+};
+
+/// An environment name ("maze"), an environment YAML, or any plan file (which
+/// then gets the default environment: 3 m walls, textured, start and flight
+/// bounds from the plan).
+EnvironmentPlan import_environment(const std::string& path_or_name,
+                                   const ImportConfig& config = {});
 
 }  // namespace fpx::floorplan

@@ -1,0 +1,71 @@
+#pragma once
+// The agent's voxel map: an OctoMap occupancy octree fed with depth points
+// placed at the agent's *estimated* camera pose (so drift bends the map, as it
+// does on a real robot). OctoMap stays behind a pimpl: this header does not
+// include it.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+namespace fpx::explorer {
+
+struct VoxelMapConfig {
+  double resolution_m = 0.15;  ///< leaf voxel edge [m]
+  /// Rays are integrated up to this length; a point farther away only clears
+  /// the free space up to it (how no-return pixels are inserted) [m].
+  double max_range_m = 5.0;
+  double prob_hit = 0.7;         ///< occupancy probability of an endpoint update [-]
+  double prob_miss = 0.4;        ///< occupancy probability of a traversed-voxel update [-]
+  double clamping_min = 0.1192;  ///< lower clamping threshold (OctoMap's default) [-]
+  double clamping_max = 0.971;   ///< upper clamping threshold (OctoMap's default) [-]
+  double occupancy_threshold = 0.5;  ///< above: occupied, below: free [-]
+  /// OctoMap's discretized insertion (one ray per endpoint voxel): 5-10x
+  /// faster at the cost of sub-voxel endpoint accuracy.
+  bool discretize = true;
+};
+
+enum class VoxelState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+
+struct VoxelCounts {
+  std::size_t occupied = 0;  ///< leaf voxels (at map resolution) above the threshold [-]
+  std::size_t free = 0;      ///< leaf voxels below it [-]
+  double occupied_volume_m3 = 0.0;
+  double free_volume_m3 = 0.0;
+};
+
+class VoxelMap {
+ public:
+  /// Throws std::invalid_argument for a non-positive resolution or range, or
+  /// probabilities outside (0, 1).
+  explicit VoxelMap(const VoxelMapConfig& config = {});
+  ~VoxelMap();
+  VoxelMap(VoxelMap&&) noexcept;
+  VoxelMap& operator=(VoxelMap&&) noexcept;
+
+  /// Integrates one scan: rays from `origin_W` to every point (world frame).
+  void insert(const Eigen::Vector3d& origin_W, std::span<const Eigen::Vector3f> points_W);
+
+  VoxelState state(const Eigen::Vector3d& p_W) const;
+  /// Occupancy probability at p_W, or -1 when the voxel is unknown.
+  double probability(const Eigen::Vector3d& p_W) const;
+  VoxelCounts counts() const;
+  std::size_t memory_bytes() const;  ///< OctoMap's own estimate [bytes]
+  std::size_t scans() const;         ///< scans inserted so far [-]
+  const VoxelMapConfig& config() const { return config_; }
+
+  /// Writes the maximum-likelihood octree in OctoMap's binary format (.bt),
+  /// atomically (temporary file, then rename). Throws std::runtime_error.
+  void write_binary(const std::string& path) const;
+  /// The .bt bytes (as octomap's writeBinary produces them).
+  std::string binary() const;
+
+ private:
+  struct Impl;
+  VoxelMapConfig config_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fpx::explorer

@@ -1,0 +1,106 @@
+#include "fpx/explorer/run_log.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "fpx/evaluation/trajectory_io.hpp"
+#include "fpx/geometry/atomic_write.hpp"
+
+namespace fpx::explorer {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// A pose as {"t": [x, y, z], "q": [qx, qy, qz, qw]} (TUM's quaternion order).
+Json pose_json(const geometry::SE3& T) {
+  const auto& q = T.rotation;
+  return Json{{"t", {T.translation.x(), T.translation.y(), T.translation.z()}},
+              {"q", {q.x(), q.y(), q.z(), q.w()}}};
+}
+
+const char* kind_name(OdometryEvent::Kind kind) {
+  switch (kind) {
+    case OdometryEvent::Kind::kLoopClosure:
+      return "loop_closure";
+    case OdometryEvent::Kind::kDivergence:
+      return "divergence";
+  }
+  return "unknown";
+}
+
+}  // namespace
+
+std::string format_keyframes_json(const std::vector<Keyframe>& keyframes) {
+  Json list = Json::array();
+  for (const Keyframe& k : keyframes) {
+    Json measurements = Json::array();
+    for (const LandmarkMeasurement& m : k.measurements)
+      measurements.push_back({m.landmark_id, m.p_B.x(), m.p_B.y(), m.p_B.z(), m.sigma});
+    list.push_back(Json{{"id", k.id},
+                        {"tick", k.tick},
+                        {"time", k.time},
+                        {"T_O_B", pose_json(k.T_O_B)},
+                        {"T_W_B", pose_json(k.T_W_B)},
+                        {"measurements", std::move(measurements)},
+                        {"truth", {{"T_W_B", pose_json(k.truth.T_W_B)}}}});
+  }
+  Json doc{{"format", "fpx-keyframes"},
+           {"version", 1},
+           {"measurement_fields", {"landmark_id", "x_B", "y_B", "z_B", "sigma"}},
+           {"keyframes", std::move(list)}};
+  return doc.dump(1) + "\n";
+}
+
+std::string format_events_jsonl(const std::vector<OdometryEvent>& odometry,
+                                const std::vector<CollisionEvent>& collisions) {
+  std::vector<std::pair<std::int64_t, Json>> events;
+  for (const OdometryEvent& e : odometry) {
+    Json j{{"kind", kind_name(e.kind)}, {"tick", e.tick}, {"time", e.time}, {"keyframe", e.keyframe}};
+    if (e.kind == OdometryEvent::Kind::kLoopClosure) {
+      j["matched_keyframe"] = e.matched_keyframe;
+      j["shared_landmarks"] = e.shared_landmarks;
+      j["inliers"] = e.inliers;
+      j["correction_m"] = e.correction_translation;
+      j["correction_yaw_rad"] = e.correction_yaw;
+    }
+    events.emplace_back(e.tick, std::move(j));
+  }
+  for (const CollisionEvent& c : collisions)
+    events.emplace_back(c.tick, Json{{"kind", "collision"},
+                                     {"tick", c.tick},
+                                     {"time", c.time},
+                                     {"position", {c.position.x(), c.position.y(), c.position.z()}},
+                                     {"duration_s", c.duration_s}});
+  std::stable_sort(events.begin(), events.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::string out;
+  for (const auto& [tick, j] : events) out += j.dump() + "\n";
+  return out;
+}
+
+void write_run_logs(const std::string& dir, const SimulationResult& result) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path d(dir);
+  evaluation::write_tum((d / "gt.tum").string(), result.ground_truth);
+  evaluation::write_tum((d / "est.tum").string(), result.estimate);
+  geometry::write_file_atomically((d / "keyframes.json").string(),
+                                  format_keyframes_json(result.keyframes));
+  geometry::write_file_atomically((d / "events.jsonl").string(),
+                                  format_events_jsonl(result.odometry_events, result.collisions));
+  std::string tracking = "t,tracked_landmarks,position_error_m\n";
+  for (std::size_t i = 0; i < result.tracked.size(); ++i) {
+    char line[96];
+    const double error =
+        (result.ground_truth.poses[i].translation - result.estimate.poses[i].translation).norm();
+    std::snprintf(line, sizeof line, "%.3f,%u,%.6f\n", result.ground_truth.stamps[i],
+                  unsigned{result.tracked[i]}, error);
+    tracking += line;
+  }
+  geometry::write_file_atomically((d / "tracking.csv").string(), tracking);
+  result.map->write_binary((d / "map.bt").string());
+}
+
+}  // namespace fpx::explorer

@@ -1,0 +1,250 @@
+#include "fpx/explorer/simulation.hpp"
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+#include <stdexcept>
+
+#include "fpx/explorer/pose_graph.hpp"
+#include "fpx/explorer/scene_line_of_sight.hpp"
+#include "random_draws.hpp"
+
+namespace fpx::explorer {
+
+namespace {
+
+geometry::SE3 body_pose(const Waypoint& w) {
+  return {Eigen::Quaterniond(Eigen::AngleAxisd(w.yaw, Eigen::Vector3d::UnitZ())), w.position};
+}
+
+// Every `period_s` of simulated time as a whole number of ticks (>= 1).
+std::int64_t every_ticks(double rate_hz, double dt) {
+  if (!(rate_hz > 0.0)) throw std::invalid_argument("rates must be > 0");
+  return std::max<std::int64_t>(1, std::llround(1.0 / (rate_hz * dt)));
+}
+
+// The 26 directions of the 3x3x3 neighbourhood, unit length.
+std::array<Eigen::Vector3f, 26> probe_directions() {
+  std::array<Eigen::Vector3f, 26> out;
+  std::size_t k = 0;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x != 0 || y != 0 || z != 0)
+          out[k++] = Eigen::Vector3f(float(x), float(y), float(z)).normalized();
+  return out;
+}
+
+// Depth image -> world points placed with the estimated camera pose; pixels
+// without a return become points just past the map's max range along their
+// ray (OctoMap then only clears free space up to max range).
+std::size_t image_points(const render::DepthCamera& camera, const render::DepthImage& image,
+                         const geometry::SE3& T_W_C_est, const MappingConfig& config,
+                         std::vector<Eigen::Vector3f>& out) {
+  out.clear();
+  const Eigen::Matrix3f R = T_W_C_est.rotation_matrix().cast<float>();
+  const Eigen::Vector3f t = T_W_C_est.translation.cast<float>();
+  const float beyond = static_cast<float>(config.voxels.max_range_m * 1.05);
+  for (int v = 0; v < image.height; ++v)
+    for (int u = 0; u < image.width; ++u) {
+      const float z = image.at(u, v);
+      const Eigen::Vector3f d = camera.pixel_direction(u, v);
+      Eigen::Vector3f p_C;
+      if (z > 0.0f) {
+        p_C = z * d;
+      } else if (config.clear_no_return) {
+        p_C = beyond * d.normalized();
+      } else {
+        continue;
+      }
+      out.push_back(R * p_C + t);
+    }
+  return out.size();
+}
+
+// Scans inserted into the map in submission order, on a worker thread when
+// enabled (a bounded queue keeps the memory flat).
+class ScanInserter {
+ public:
+  ScanInserter(VoxelMap& map, bool background) : map_(map) {
+    if (background) worker_ = std::thread([this] { run(); });
+  }
+  ~ScanInserter() { finish(); }
+  ScanInserter(const ScanInserter&) = delete;
+  ScanInserter& operator=(const ScanInserter&) = delete;
+
+  void submit(const Eigen::Vector3d& origin, std::vector<Eigen::Vector3f> points) {
+    if (!worker_.joinable()) {
+      map_.insert(origin, points);
+      return;
+    }
+    std::unique_lock lock(mutex_);
+    space_.wait(lock, [&] { return queue_.size() < kMaxQueued; });
+    queue_.push_back({origin, std::move(points)});
+    ready_.notify_one();
+  }
+  /// Waits until every submitted scan is in the map.
+  void finish() {
+    if (!worker_.joinable()) return;
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    ready_.notify_one();
+    worker_.join();
+  }
+
+ private:
+  struct Scan {
+    Eigen::Vector3d origin;
+    std::vector<Eigen::Vector3f> points;
+  };
+  static constexpr std::size_t kMaxQueued = 4;
+
+  void run() {
+    while (true) {
+      Scan scan;
+      {
+        std::unique_lock lock(mutex_);
+        ready_.wait(lock, [&] { return done_ || !queue_.empty(); });
+        if (queue_.empty()) return;  // done and drained
+        scan = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      space_.notify_one();
+      map_.insert(scan.origin, scan.points);
+    }
+  }
+
+  VoxelMap& map_;
+  std::mutex mutex_;
+  std::condition_variable ready_, space_;
+  std::deque<Scan> queue_;
+  bool done_ = false;
+  std::thread worker_;
+};
+
+}  // namespace
+
+SimulationResult simulate_flight(const World& world, const std::vector<Waypoint>& waypoints,
+                                 const SimulationConfig& config_in, std::uint64_t seed,
+                                 const SimulationProgress& progress) {
+  if (waypoints.empty()) throw std::invalid_argument("simulate_flight: no waypoint");
+  if (!(config_in.dt > 0.0)) throw std::invalid_argument("simulate_flight: dt must be > 0");
+  SimulationConfig config = config_in;
+  config.kinematics.dt = config.dt;
+  config.odometry.dt = config.dt;
+  const std::int64_t map_every = every_ticks(config.mapping.rate_hz, config.dt);
+  const std::int64_t log_every = every_ticks(config.log_rate_hz, config.dt);
+  const std::int64_t max_ticks = std::llround(config.max_duration_s / config.dt);
+
+  std::uint64_t seeds = seed;
+  const OdometryRngs rngs = OdometryRngs::from_seed(detail::splitmix64(seeds));
+  std::mt19937_64 depth_noise(detail::splitmix64(seeds));
+
+  const render::Scene& scene = world.scene();
+  const SceneLineOfSight line_of_sight(scene);
+  const geometry::SE3 T_W_B_start = body_pose(waypoints.front());
+  WaypointFollower follower(config.kinematics, waypoints.front());
+  OdometrySimulator odometry(config.odometry, world.landmarks(), line_of_sight, rngs, T_W_B_start);
+  const render::DepthCamera camera(config.mapping.camera);
+  const geometry::SE3 T_B_C = config.mapping.camera.T_B_C;
+  const bool noisy = config.mapping.camera.noise_stddev_m > 0.0 ||
+                     config.mapping.camera.noise_stddev_per_m2 > 0.0;
+
+  SimulationResult result;
+  result.map = std::make_unique<VoxelMap>(config.mapping.voxels);
+  result.stats.waypoints = waypoints.size();
+  std::vector<Eigen::Vector3f> points;
+  ScanInserter inserter(*result.map, config.mapping.background_insertion);
+
+  auto integrate = [&](const geometry::SE3& T_W_B_true, const geometry::SE3& T_W_B_est) {
+    const geometry::SE3 T_W_C_true = T_W_B_true * T_B_C;
+    const render::DepthImage image =
+        noisy ? camera.render(scene, T_W_C_true, depth_noise) : camera.render(scene, T_W_C_true);
+    const geometry::SE3 T_W_C_est = T_W_B_est * T_B_C;
+    result.stats.rays += image_points(camera, image, T_W_C_est, config.mapping, points);
+    inserter.submit(T_W_C_est.translation, std::move(points));
+    points = {};
+    ++result.stats.scans;
+  };
+  std::size_t tracked_now = 0;
+  auto log_poses = [&](std::int64_t tick, const geometry::SE3& T_true, const geometry::SE3& T_est) {
+    const double t = static_cast<double>(tick) * config.dt;
+    result.ground_truth.push_back(t, T_true);
+    result.estimate.push_back(t, T_est);
+    result.tracked.push_back(static_cast<std::uint16_t>(std::min<std::size_t>(tracked_now, 65535)));
+  };
+
+  // Collision probes: 26 segments of the collision radius around the centre.
+  const auto directions = probe_directions();
+  std::array<render::Segment, 26> probes;
+  std::array<std::uint8_t, 26> hit{};
+  const float radius = static_cast<float>(config.collision_radius_m);
+  bool in_contact = false;
+
+  integrate(T_W_B_start, odometry.estimate());
+  log_poses(0, T_W_B_start, odometry.estimate());
+  std::size_t next = 1;
+  double tracked_sum = 0.0;
+  Eigen::Vector3d last_position = T_W_B_start.translation;
+  while (true) {
+    if (follower.idle()) {
+      result.stats.waypoints_flown = next;  // the start and every segment finished so far
+      if (next >= waypoints.size()) break;
+      Waypoint target = waypoints[next++];
+      if (config.follow == FollowMode::kEstimate) {
+        // Drift D = T_W_B_true T_W_B_est^-1 (yaw and translation only).
+        const geometry::SE3 D = follower.state().T_W_B * odometry.estimate().inverse();
+        target.position = D * target.position;
+        target.yaw += yaw_of(D.rotation_matrix());
+      }
+      follower.push(target);
+    }
+    if (follower.state().tick >= max_ticks) {
+      result.stats.timed_out = true;
+      break;
+    }
+    const MavState& state = follower.step();
+    const OdometryStep step = odometry.step(state.tick, state.T_W_B);
+    tracked_sum += static_cast<double>(step.n_tracked);
+    tracked_now = step.n_tracked;
+    result.stats.distance_m += (state.T_W_B.translation - last_position).norm();
+    last_position = state.T_W_B.translation;
+
+    const Eigen::Vector3f c = state.T_W_B.translation.cast<float>();
+    for (std::size_t k = 0; k < directions.size(); ++k) probes[k] = {c, c + radius * directions[k]};
+    scene.occluded(probes, hit, {0.0f});
+    const bool contact = std::any_of(hit.begin(), hit.end(), [](std::uint8_t h) { return h; });
+    if (contact) {
+      ++result.stats.collision_ticks;
+      if (!in_contact)
+        result.collisions.push_back(
+            {state.tick, static_cast<double>(state.tick) * config.dt, state.T_W_B.translation, 0.0});
+      result.collisions.back().duration_s += config.dt;
+    }
+    in_contact = contact;
+
+    if (state.tick % map_every == 0) integrate(state.T_W_B, step.T_W_B_est);
+    if (state.tick % log_every == 0) log_poses(state.tick, state.T_W_B, step.T_W_B_est);
+    if (progress && state.tick % 200 == 0)
+      progress(static_cast<double>(state.tick) * config.dt, next - 1, waypoints.size());
+  }
+  inserter.finish();
+  const MavState& last = follower.state();
+  if (last.tick % log_every != 0) log_poses(last.tick, last.T_W_B, odometry.estimate());
+  result.stats.ticks = last.tick;
+  result.stats.duration_s = static_cast<double>(last.tick) * config.dt;
+  result.stats.mean_tracked = last.tick > 0 ? tracked_sum / static_cast<double>(last.tick) : 0.0;
+  result.keyframes = odometry.keyframes();
+  result.odometry_events = odometry.events();
+  result.diverged = odometry.diverged();
+  if (progress) progress(result.stats.duration_s, result.stats.waypoints_flown, waypoints.size());
+  return result;
+}
+
+}  // namespace fpx::explorer
