@@ -27,15 +27,18 @@ std::int64_t every_ticks(double rate_hz, double dt) {
   return std::max<std::int64_t>(1, std::llround(1.0 / (rate_hz * dt)));
 }
 
-// The 26 directions of the 3x3x3 neighbourhood, unit length.
-std::array<Eigen::Vector3f, 26> probe_directions() {
-  std::array<Eigen::Vector3f, 26> out;
+// 13 axes of the 3x3x3 neighbourhood (one of each +-pair), unit length. The
+// collision probes are diameters along them, so a surface through the centre
+// is hit too.
+std::array<Eigen::Vector3f, 13> probe_axes() {
+  std::array<Eigen::Vector3f, 13> out;
   std::size_t k = 0;
   for (int x = -1; x <= 1; ++x)
     for (int y = -1; y <= 1; ++y)
-      for (int z = -1; z <= 1; ++z)
-        if (x != 0 || y != 0 || z != 0)
-          out[k++] = Eigen::Vector3f(float(x), float(y), float(z)).normalized();
+      for (int z = -1; z <= 1; ++z) {
+        const bool first_of_pair = x > 0 || (x == 0 && (y > 0 || (y == 0 && z > 0)));
+        if (first_of_pair) out[k++] = Eigen::Vector3f(float(x), float(y), float(z)).normalized();
+      }
   return out;
 }
 
@@ -180,10 +183,10 @@ SimulationResult simulate_flight(const World& world, const std::vector<Waypoint>
     result.tracked.push_back(static_cast<std::uint16_t>(std::min<std::size_t>(tracked_now, 65535)));
   };
 
-  // Collision probes: 26 segments of the collision radius around the centre.
-  const auto directions = probe_directions();
-  std::array<render::Segment, 26> probes;
-  std::array<std::uint8_t, 26> hit{};
+  // Collision probes: 13 diameters of the collision sphere.
+  const auto axes = probe_axes();
+  std::array<render::Segment, 13> probes;
+  std::array<std::uint8_t, 13> hit{};
   const float radius = static_cast<float>(config.collision_radius_m);
   bool in_contact = false;
 
@@ -217,7 +220,8 @@ SimulationResult simulate_flight(const World& world, const std::vector<Waypoint>
     last_position = state.T_W_B.translation;
 
     const Eigen::Vector3f c = state.T_W_B.translation.cast<float>();
-    for (std::size_t k = 0; k < directions.size(); ++k) probes[k] = {c, c + radius * directions[k]};
+    for (std::size_t k = 0; k < axes.size(); ++k)
+      probes[k] = {c - radius * axes[k], c + radius * axes[k]};
     scene.occluded(probes, hit, {0.0f});
     const bool contact = std::any_of(hit.begin(), hit.end(), [](std::uint8_t h) { return h; });
     if (contact) {

@@ -64,7 +64,7 @@ struct SimulationConfig {
   MappingConfig mapping;
   FollowMode follow = FollowMode::kTruth;
   /// The MAV is a sphere of this radius for collision checks against the
-  /// true world (26 probe rays per tick) [m].
+  /// true world (13 probe diameters per tick) [m].
   double collision_radius_m = 0.2;
   double log_rate_hz = 10.0;       ///< gt/est trajectory samples per simulated second [1/s]
   double max_duration_s = 14400.0;  ///< stop after this much simulated time [s]

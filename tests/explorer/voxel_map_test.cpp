@@ -1,0 +1,138 @@
+// The OctoMap wrapper against a room with known geometry: scans rendered
+// with Embree from the room's centre must mark its walls occupied, its inside
+// free and the space behind the walls unknown; the .bt file must open with
+// octomap's own reader and hold the same tree.
+
+#include "fpx/explorer/voxel_map.hpp"
+
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+
+#include <filesystem>
+#include <numbers>
+
+#include "box_world.hpp"
+#include "fpx/render/depth_camera.hpp"
+
+namespace fpx::explorer {
+namespace {
+
+// 6 x 4 x 3 m room, walls inward, shifted by half a 0.1 m voxel so that no
+// wall lies on a voxel boundary (where float rounding picks the side).
+constexpr double kShift = 0.05;
+const test::Box kRoom{{kShift, kShift, kShift}, {6 + kShift, 4 + kShift, 3 + kShift}};
+Eigen::Vector3d at(double x, double y, double z) {
+  return {x + kShift, y + kShift, z + kShift};
+}
+
+VoxelMap scanned_room(const VoxelMapConfig& config) {
+  geometry::TriangleMesh mesh;
+  test::add_box_faces(mesh, kRoom, true, geometry::TextureClass::kTextured,
+                      geometry::TextureClass::kTextured);
+  const render::Scene scene(mesh);
+  render::DepthCameraConfig cc;
+  cc.width = 160;
+  cc.height = 120;
+  cc.max_range_m = 8.0;
+  const render::DepthCamera camera(cc);
+  VoxelMap map(config);
+  // Turn on the spot at the centre, 1.5 m up: 16 headings.
+  for (int k = 0; k < 16; ++k) {
+    const double yaw = k * std::numbers::pi / 8.0;
+    const geometry::SE3 T_W_B(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())),
+                              at(3.0, 2.0, 1.5));
+    const geometry::SE3 T_W_C = T_W_B * cc.T_B_C;
+    const render::DepthImage image = camera.render(scene, T_W_C);
+    const auto points = camera.to_points(image, T_W_C);
+    map.insert(T_W_C.translation, points);
+  }
+  return map;
+}
+
+class RoomMap : public ::testing::TestWithParam<bool> {};
+
+TEST_P(RoomMap, WallsOccupiedInsideFreeBehindUnknown) {
+  VoxelMapConfig config;
+  config.resolution_m = 0.1;
+  config.max_range_m = 8.0;
+  config.discretize = GetParam();
+  const VoxelMap map = scanned_room(config);
+  EXPECT_EQ(map.scans(), 16u);
+  // Points 2 cm inside each wall (in the voxel the wall's surface falls in),
+  // at mid height, away from the edges: occupied.
+  int walls = 0, occupied = 0;
+  for (double s = 0.3; s <= 5.7; s += 0.2) {
+    for (const Eigen::Vector3d& p : {at(s, 0.02, 1.5), at(s, 3.98, 1.5)}) {
+      ++walls;
+      occupied += map.state(p) == VoxelState::kOccupied;
+    }
+  }
+  for (double s = 0.3; s <= 3.7; s += 0.2) {
+    for (const Eigen::Vector3d& p : {at(0.02, s, 1.5), at(5.98, s, 1.5)}) {
+      ++walls;
+      occupied += map.state(p) == VoxelState::kOccupied;
+    }
+  }
+  EXPECT_GE(occupied, walls * 95 / 100) << occupied << " of " << walls;
+  // Inside, 0.3 m or more from every surface and within the camera's
+  // vertical view: free.
+  int inside = 0, free = 0;
+  for (double x = 0.35; x < 5.7; x += 0.3)
+    for (double y = 0.35; y < 3.7; y += 0.3) {
+      ++inside;
+      free += map.state(at(x, y, 1.5)) == VoxelState::kFree;
+    }
+  EXPECT_GE(free, inside * 95 / 100) << free << " of " << inside;
+  // Behind the walls: never reached by a ray.
+  for (const Eigen::Vector3d& p : {at(-0.5, 2, 1.5), at(6.5, 2, 1.5),
+                                  at(3, -0.5, 1.5), at(3, 4.5, 1.5)})
+    EXPECT_EQ(map.state(p), VoxelState::kUnknown) << p.transpose();
+  // The free volume cannot exceed the room's (and the walls' shell fits in
+  // the occupied count): 6 x 4 x 3 = 72 m^3 of inside.
+  const VoxelCounts counts = map.counts();
+  EXPECT_LE(counts.free_volume_m3, 72.0 + 1e-9);
+  EXPECT_GT(counts.free_volume_m3, 20.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Insertion, RoomMap, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "discretized" : "exact"; });
+
+TEST(VoxelMap, BinaryFileOpensWithOctomapsReader) {
+  VoxelMapConfig config;
+  config.max_range_m = 8.0;
+  const VoxelMap map = scanned_room(config);
+  const auto path = std::filesystem::temp_directory_path() / "fpx_voxel_map_test.bt";
+  map.write_binary(path.string());
+  octomap::OcTree tree(0.1);
+  ASSERT_TRUE(tree.readBinary(path.string()));
+  EXPECT_DOUBLE_EQ(tree.getResolution(), config.resolution_m);
+  // Binary files keep the maximum-likelihood state: compare leaf counts and
+  // a few lookups.
+  std::size_t occupied = 0, free = 0;
+  const unsigned depth = tree.getTreeDepth();
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    const std::size_t n = std::size_t{1} << (3 * (depth - it.getDepth()));
+    (tree.isNodeOccupied(*it) ? occupied : free) += n;
+  }
+  const VoxelCounts counts = map.counts();
+  EXPECT_EQ(occupied, counts.occupied);
+  EXPECT_EQ(free, counts.free);
+  for (const Eigen::Vector3d& p : {at(3, 0.02, 1.5), at(3, 2, 1.5)}) {
+    const octomap::OcTreeNode* node = tree.search(p.x(), p.y(), p.z());
+    ASSERT_NE(node, nullptr);
+    EXPECT_EQ(tree.isNodeOccupied(node), map.state(p) == VoxelState::kOccupied);
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(VoxelMap, RejectsBadConfig) {
+  VoxelMapConfig c;
+  c.resolution_m = 0.0;
+  EXPECT_THROW(VoxelMap{c}, std::invalid_argument);
+  c = {};
+  c.prob_hit = 1.0;
+  EXPECT_THROW(VoxelMap{c}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace fpx::explorer
