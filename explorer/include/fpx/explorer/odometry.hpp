@@ -30,7 +30,7 @@ struct DriftConfig {
   double sigma_position_per_sqrt_m = 0.01;     ///< s_pd [m/sqrt(m)]
   double sigma_position_per_sqrt_rad = 0.005;  ///< s_pr [m/sqrt(rad)]
   double sigma_yaw_per_sqrt_m = 0.002;         ///< s_yd [rad/sqrt(m)]
-  double sigma_yaw_per_sqrt_rad = 0.005;       ///< s_yr [rad/sqrt(rad)]
+  double sigma_yaw_per_sqrt_rad = 0.002;       ///< s_yr [rad/sqrt(rad)]
   double vertical_ratio = 0.5;                 ///< sigma_z / sigma_xy [-]
   double few_landmarks_gain = 20.0;            ///< k [-]
 };
