@@ -13,8 +13,21 @@ struct VoxelMap::Impl {
   explicit Impl(double resolution) : tree(resolution) {}
   octomap::OcTree tree;
   octomap::Pointcloud scratch;
+  mutable octomap::KeyRay ray;  // scratch for the const queries (single-threaded use)
   std::size_t scans = 0;
 };
+
+namespace {
+
+std::uint64_t pack(const octomap::OcTreeKey& k) {
+  return (std::uint64_t{k[0]} << 32) | (std::uint64_t{k[1]} << 16) | std::uint64_t{k[2]};
+}
+
+octomap::point3d point(const Eigen::Vector3d& p) {
+  return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
+}
+
+}  // namespace
 
 VoxelMap::VoxelMap(const VoxelMapConfig& config) : config_(config) {
   auto probability = [](double p) { return p > 0.0 && p < 1.0; };
@@ -77,6 +90,74 @@ VoxelCounts VoxelMap::counts() const {
   c.occupied_volume_m3 = static_cast<double>(c.occupied) * leaf;
   c.free_volume_m3 = static_cast<double>(c.free) * leaf;
   return c;
+}
+
+std::size_t VoxelMap::trace_unknown(const Eigen::Vector3d& origin, const Eigen::Vector3d& end,
+                                    bool frontier_only, std::vector<std::uint64_t>& out) const {
+  const auto& tree = impl_->tree;
+  auto& ray = impl_->ray;
+  if (!tree.computeRayKeys(point(origin), point(end), ray)) return 0;
+  std::size_t visited = 0;
+  auto occupied = [&](const octomap::OcTreeKey& k) {
+    const octomap::OcTreeNode* n = tree.search(k);
+    return n != nullptr && tree.isNodeOccupied(n);
+  };
+  // computeRayKeys excludes the end voxel; walk it too.
+  octomap::OcTreeKey end_key;
+  const bool has_end = tree.coordToKeyChecked(point(end), end_key);
+  auto visit = [&](const octomap::OcTreeKey& k) {
+    ++visited;
+    const octomap::OcTreeNode* n = tree.search(k);
+    if (n != nullptr) return !tree.isNodeOccupied(n);  // known: continue through free
+    if (!frontier_only) {
+      out.push_back(pack(k));
+      return true;
+    }
+    for (int axis = 0; axis < 3; ++axis)
+      for (int step : {-1, 1}) {
+        octomap::OcTreeKey q = k;
+        q[axis] = static_cast<octomap::key_type>(q[axis] + step);
+        if (occupied(q)) {
+          out.push_back(pack(k));
+          return true;
+        }
+      }
+    return true;
+  };
+  bool first = true;
+  for (const auto& k : ray) {
+    if (first) {  // the origin's voxel
+      first = false;
+      continue;
+    }
+    if (!visit(k)) return visited;
+  }
+  if (has_end && !first) visit(end_key);
+  return visited;
+}
+
+bool VoxelMap::segment_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+  const auto& tree = impl_->tree;
+  auto& ray = impl_->ray;
+  auto free = [&](const octomap::OcTreeKey& k) {
+    const octomap::OcTreeNode* n = tree.search(k);
+    return n != nullptr && !tree.isNodeOccupied(n);
+  };
+  octomap::OcTreeKey a, b;
+  if (!tree.coordToKeyChecked(point(from), a) || !tree.coordToKeyChecked(point(to), b)) return false;
+  if (!free(a) || !free(b)) return false;
+  if (!tree.computeRayKeys(point(from), point(to), ray)) return false;
+  for (const auto& k : ray)
+    if (!free(k)) return false;
+  return true;
+}
+
+Eigen::Vector3d VoxelMap::key_centre(std::uint64_t packed) const {
+  const auto& tree = impl_->tree;
+  const auto k0 = static_cast<octomap::key_type>(packed >> 32);
+  const auto k1 = static_cast<octomap::key_type>((packed >> 16) & 0xFFFF);
+  const auto k2 = static_cast<octomap::key_type>(packed & 0xFFFF);
+  return {tree.keyToCoord(k0), tree.keyToCoord(k1), tree.keyToCoord(k2)};
 }
 
 std::size_t VoxelMap::memory_bytes() const { return impl_->tree.memoryUsage(); }

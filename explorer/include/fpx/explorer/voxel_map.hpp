@@ -9,6 +9,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace fpx::explorer {
 
@@ -52,6 +53,20 @@ class VoxelMap {
   /// Occupancy probability at p_W, or -1 when the voxel is unknown.
   double probability(const Eigen::Vector3d& p_W) const;
   VoxelCounts counts() const;
+
+  /// Walks the voxels on the segment origin -> end (the origin's voxel
+  /// excluded) and appends the packed keys (see pack) of the unknown voxels to
+  /// `out`, stopping after the first occupied voxel (the view is blocked
+  /// there). With `frontier_only`, only unknown voxels that have an occupied
+  /// face neighbour count (unseen space next to a seen surface). Returns the
+  /// number of voxels visited.
+  std::size_t trace_unknown(const Eigen::Vector3d& origin, const Eigen::Vector3d& end,
+                            bool frontier_only, std::vector<std::uint64_t>& out) const;
+  /// True when every voxel touched by the segment is known free (the
+  /// endpoints' voxels included). Unknown counts as blocked.
+  bool segment_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+  /// The centre of the voxel of a packed key [m].
+  Eigen::Vector3d key_centre(std::uint64_t packed) const;
   std::size_t memory_bytes() const;  ///< OctoMap's own estimate [bytes]
   std::size_t scans() const;         ///< scans inserted so far [-]
   const VoxelMapConfig& config() const { return config_; }

@@ -1,0 +1,122 @@
+// View gain against an independent brute-force ray march, and the yaw choice
+// in a half-explored room.
+
+#include "fpx/explorer/view_gain.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <tuple>
+
+namespace fpx::explorer {
+namespace {
+
+// A map at 0.5 m: a scan from (0.25, 0.25, 1.25) towards +x makes a free
+// corridor with an occupied voxel at its end; everything else is unknown.
+VoxelMap corridor_map() {
+  VoxelMapConfig c;
+  c.resolution_m = 0.5;
+  c.max_range_m = 20.0;
+  c.discretize = false;
+  VoxelMap map(c);
+  std::vector<Eigen::Vector3f> points;
+  for (float dy = -0.2f; dy <= 0.2f; dy += 0.1f) points.emplace_back(3.1f, 0.25f + dy, 1.25f);
+  map.insert({0.25, 0.25, 1.25}, points);
+  return map;
+}
+
+// Brute force: march every ray in 0.5 mm steps, voxel = floor(p / res).
+std::size_t brute_force_section(const VoxelMap& map, const Eigen::Vector3d& origin,
+                                const std::vector<Eigen::Vector3d>& dirs, double range,
+                                bool frontier) {
+  const double r = map.config().resolution_m;
+  auto key = [&](const Eigen::Vector3d& p) {
+    return std::make_tuple(int(std::floor(p.x() / r)), int(std::floor(p.y() / r)),
+                           int(std::floor(p.z() / r)));
+  };
+  auto centre = [&](std::tuple<int, int, int> k) {
+    return Eigen::Vector3d((std::get<0>(k) + 0.5) * r, (std::get<1>(k) + 0.5) * r,
+                           (std::get<2>(k) + 0.5) * r);
+  };
+  std::set<std::tuple<int, int, int>> seen;
+  for (const auto& d : dirs) {
+    const auto start = key(origin);
+    for (double t = 0.0; t <= range; t += 0.0005) {
+      const auto k = key(origin + t * d);
+      if (k == start) continue;
+      const VoxelState s = map.state(centre(k));
+      if (s == VoxelState::kOccupied) break;
+      if (s == VoxelState::kFree) continue;
+      bool counts = !frontier;
+      for (int axis = 0; axis < 3 && !counts; ++axis)
+        for (int step : {-1, 1}) {
+          auto q = k;
+          if (axis == 0) std::get<0>(q) += step;
+          if (axis == 1) std::get<1>(q) += step;
+          if (axis == 2) std::get<2>(q) += step;
+          if (map.state(centre(q)) == VoxelState::kOccupied) counts = true;
+        }
+      if (counts) seen.insert(k);
+    }
+  }
+  return seen.size();
+}
+
+TEST(ViewGain, MatchesABruteForceRayMarch) {
+  const VoxelMap map = corridor_map();
+  for (const GainKind kind : {GainKind::kNaive, GainKind::kFrontier}) {
+    ViewGainConfig c;
+    c.kind = kind;
+    c.yaw_sections = 4;
+    c.sections_per_view = 1;
+    c.max_range_m = 4.0;
+    c.ray_spacing_rad = 0.1;
+    c.vertical_fov_rad = 0.2;  // two rows, +-0.05 rad
+    const ViewGainEvaluator gain(map, c);
+    const Eigen::Vector3d at(0.3, 0.2, 1.3);  // off the voxel centre: no ray along a voxel edge
+    const ViewGain g = gain.evaluate(at);
+    // Rebuild the same rays per section and take the best one by brute force.
+    std::size_t best = 0;
+    const double width = 2.0 * std::numbers::pi / 4;
+    const int per = int(std::lround(width / c.ray_spacing_rad));
+    for (int s = 0; s < 4; ++s) {
+      std::vector<Eigen::Vector3d> dirs;
+      for (int i = 0; i < per; ++i)
+        for (int j = 0; j < 2; ++j) {
+          const double az = (s + (i + 0.5) / per) * width, el = ((j + 0.5) / 2 - 0.5) * 0.2;
+          dirs.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+        }
+      best = std::max(best, brute_force_section(map, at, dirs, 4.0, kind == GainKind::kFrontier));
+    }
+    // OctoMap's DDA runs in float: where a ray passes within float rounding
+    // of a voxel edge it may take the other neighbour than the double march.
+    EXPECT_NEAR(double(g.voxels), double(best), 0.05 * double(best) + 1.0)
+        << (kind == GainKind::kNaive ? "naive" : "frontier");
+    EXPECT_GT(best, kind == GainKind::kNaive ? 50u : 0u);
+    EXPECT_NEAR(g.gain_m3, double(g.voxels) * 0.125, 1e-12);
+  }
+}
+
+TEST(ViewGain, BestYawFacesTheUnexploredSide) {
+  // Scan the +x half-space all around it from the origin: the best view then
+  // looks towards -x.
+  VoxelMapConfig c;
+  c.resolution_m = 0.25;
+  VoxelMap map(c);
+  std::vector<Eigen::Vector3f> points;
+  for (int i = -40; i <= 40; ++i)
+    for (int j = -10; j <= 10; ++j) {
+      const double az = i * std::numbers::pi / 180.0, el = j * std::numbers::pi / 90.0;
+      points.emplace_back(float(4.0 * std::cos(el) * std::cos(az)),
+                          float(4.0 * std::cos(el) * std::sin(az)), float(4.0 * std::sin(el)));
+    }
+  map.insert(Eigen::Vector3d::Zero(), points);
+  const ViewGainEvaluator gain(map, {});
+  const ViewGain g = gain.evaluate({0.1, 0.1, 0.1});
+  EXPECT_GT(std::abs(g.yaw_rad), 0.5 * std::numbers::pi) << g.yaw_rad;
+  EXPECT_GT(g.voxels, 100u);
+}
+
+}  // namespace
+}  // namespace fpx::explorer
