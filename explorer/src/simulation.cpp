@@ -90,7 +90,13 @@ class ScanInserter {
     queue_.push_back({origin, std::move(points)});
     ready_.notify_one();
   }
-  /// Waits until every submitted scan is in the map.
+  /// Waits until every submitted scan is in the map (the worker keeps running).
+  void drain() {
+    if (!worker_.joinable()) return;
+    std::unique_lock lock(mutex_);
+    space_.wait(lock, [&] { return queue_.empty() && !busy_; });
+  }
+  /// Waits until every submitted scan is in the map and stops the worker.
   void finish() {
     if (!worker_.joinable()) return;
     {
@@ -117,9 +123,14 @@ class ScanInserter {
         if (queue_.empty()) return;  // done and drained
         scan = std::move(queue_.front());
         queue_.pop_front();
+        busy_ = true;
       }
-      space_.notify_one();
       map_.insert(scan.origin, scan.points);
+      {
+        std::lock_guard lock(mutex_);
+        busy_ = false;
+      }
+      space_.notify_all();
     }
   }
 
@@ -128,90 +139,66 @@ class ScanInserter {
   std::condition_variable ready_, space_;
   std::deque<Scan> queue_;
   bool done_ = false;
+  bool busy_ = false;  // a scan is being inserted
   std::thread worker_;
 };
 
 }  // namespace
 
-SimulationResult simulate_flight(const World& world, const std::vector<Waypoint>& waypoints,
-                                 const SimulationConfig& config_in, std::uint64_t seed,
-                                 const SimulationProgress& progress) {
-  if (waypoints.empty()) throw std::invalid_argument("simulate_flight: no waypoint");
-  if (!(config_in.dt > 0.0)) throw std::invalid_argument("simulate_flight: dt must be > 0");
-  SimulationConfig config = config_in;
-  config.kinematics.dt = config.dt;
-  config.odometry.dt = config.dt;
-  const std::int64_t map_every = every_ticks(config.mapping.rate_hz, config.dt);
-  const std::int64_t log_every = every_ticks(config.log_rate_hz, config.dt);
-  const std::int64_t max_ticks = std::llround(config.max_duration_s / config.dt);
+struct FlightSimulator::Impl {
+  Impl(const World& world_in, const SimulationConfig& config_in, std::uint64_t seed,
+       const Waypoint& start)
+      : world(world_in),
+        config(normalized(config_in)),
+        map_every(every_ticks(config.mapping.rate_hz, config.dt)),
+        log_every(every_ticks(config.log_rate_hz, config.dt)),
+        seeds(seed),
+        line_of_sight(world.scene()),
+        T_W_B_start(body_pose(start)),
+        follower(config.kinematics, start),
+        odometry(config.odometry, world.landmarks(), line_of_sight,
+                 OdometryRngs::from_seed(detail::splitmix64(seeds)), T_W_B_start),
+        depth_noise(detail::splitmix64(seeds)),
+        camera(config.mapping.camera),
+        T_B_C(config.mapping.camera.T_B_C),
+        noisy(config.mapping.camera.noise_stddev_m > 0.0 ||
+              config.mapping.camera.noise_stddev_per_m2 > 0.0),
+        axes(probe_axes()),
+        radius(static_cast<float>(config.collision_radius_m)) {
+    result.map = std::make_unique<VoxelMap>(config.mapping.voxels);
+    inserter = std::make_unique<ScanInserter>(*result.map, config.mapping.background_insertion);
+    last_position = T_W_B_start.translation;
+    integrate(T_W_B_start, odometry.estimate());
+    log_poses(0, T_W_B_start, odometry.estimate());
+  }
 
-  std::uint64_t seeds = seed;
-  const OdometryRngs rngs = OdometryRngs::from_seed(detail::splitmix64(seeds));
-  std::mt19937_64 depth_noise(detail::splitmix64(seeds));
+  static SimulationConfig normalized(SimulationConfig c) {
+    if (!(c.dt > 0.0)) throw std::invalid_argument("simulation: dt must be > 0");
+    c.kinematics.dt = c.dt;
+    c.odometry.dt = c.dt;
+    return c;
+  }
 
-  const render::Scene& scene = world.scene();
-  const SceneLineOfSight line_of_sight(scene);
-  const geometry::SE3 T_W_B_start = body_pose(waypoints.front());
-  WaypointFollower follower(config.kinematics, waypoints.front());
-  OdometrySimulator odometry(config.odometry, world.landmarks(), line_of_sight, rngs, T_W_B_start);
-  const render::DepthCamera camera(config.mapping.camera);
-  const geometry::SE3 T_B_C = config.mapping.camera.T_B_C;
-  const bool noisy = config.mapping.camera.noise_stddev_m > 0.0 ||
-                     config.mapping.camera.noise_stddev_per_m2 > 0.0;
-
-  SimulationResult result;
-  result.map = std::make_unique<VoxelMap>(config.mapping.voxels);
-  result.stats.waypoints = waypoints.size();
-  std::vector<Eigen::Vector3f> points;
-  ScanInserter inserter(*result.map, config.mapping.background_insertion);
-
-  auto integrate = [&](const geometry::SE3& T_W_B_true, const geometry::SE3& T_W_B_est) {
+  void integrate(const geometry::SE3& T_W_B_true, const geometry::SE3& T_W_B_est) {
     const geometry::SE3 T_W_C_true = T_W_B_true * T_B_C;
+    const render::Scene& scene = world.scene();
     const render::DepthImage image =
         noisy ? camera.render(scene, T_W_C_true, depth_noise) : camera.render(scene, T_W_C_true);
     const geometry::SE3 T_W_C_est = T_W_B_est * T_B_C;
     result.stats.rays += image_points(camera, image, T_W_C_est, config.mapping, points);
-    inserter.submit(T_W_C_est.translation, std::move(points));
+    inserter->submit(T_W_C_est.translation, std::move(points));
     points = {};
     ++result.stats.scans;
-  };
-  std::size_t tracked_now = 0;
-  auto log_poses = [&](std::int64_t tick, const geometry::SE3& T_true, const geometry::SE3& T_est) {
+  }
+
+  void log_poses(std::int64_t tick, const geometry::SE3& T_true, const geometry::SE3& T_est) {
     const double t = static_cast<double>(tick) * config.dt;
     result.ground_truth.push_back(t, T_true);
     result.estimate.push_back(t, T_est);
     result.tracked.push_back(static_cast<std::uint16_t>(std::min<std::size_t>(tracked_now, 65535)));
-  };
+  }
 
-  // Collision probes: 13 diameters of the collision sphere.
-  const auto axes = probe_axes();
-  std::array<render::Segment, 13> probes;
-  std::array<std::uint8_t, 13> hit{};
-  const float radius = static_cast<float>(config.collision_radius_m);
-  bool in_contact = false;
-
-  integrate(T_W_B_start, odometry.estimate());
-  log_poses(0, T_W_B_start, odometry.estimate());
-  std::size_t next = 1;
-  double tracked_sum = 0.0;
-  Eigen::Vector3d last_position = T_W_B_start.translation;
-  while (true) {
-    if (follower.idle()) {
-      result.stats.waypoints_flown = next;  // the start and every segment finished so far
-      if (next >= waypoints.size()) break;
-      Waypoint target = waypoints[next++];
-      if (config.follow == FollowMode::kEstimate) {
-        // Drift D = T_W_B_true T_W_B_est^-1 (yaw and translation only).
-        const geometry::SE3 D = follower.state().T_W_B * odometry.estimate().inverse();
-        target.position = D * target.position;
-        target.yaw += yaw_of(D.rotation_matrix());
-      }
-      follower.push(target);
-    }
-    if (follower.state().tick >= max_ticks) {
-      result.stats.timed_out = true;
-      break;
-    }
+  void tick() {
     const MavState& state = follower.step();
     const OdometryStep step = odometry.step(state.tick, state.T_W_B);
     tracked_sum += static_cast<double>(step.n_tracked);
@@ -222,7 +209,7 @@ SimulationResult simulate_flight(const World& world, const std::vector<Waypoint>
     const Eigen::Vector3f c = state.T_W_B.translation.cast<float>();
     for (std::size_t k = 0; k < axes.size(); ++k)
       probes[k] = {c - radius * axes[k], c + radius * axes[k]};
-    scene.occluded(probes, hit, {0.0f});
+    world.scene().occluded(probes, hit, {0.0f});
     const bool contact = std::any_of(hit.begin(), hit.end(), [](std::uint8_t h) { return h; });
     if (contact) {
       ++result.stats.collision_ticks;
@@ -235,19 +222,117 @@ SimulationResult simulate_flight(const World& world, const std::vector<Waypoint>
 
     if (state.tick % map_every == 0) integrate(state.T_W_B, step.T_W_B_est);
     if (state.tick % log_every == 0) log_poses(state.tick, state.T_W_B, step.T_W_B_est);
-    if (progress && state.tick % 200 == 0)
-      progress(static_cast<double>(state.tick) * config.dt, next - 1, waypoints.size());
   }
-  inserter.finish();
-  const MavState& last = follower.state();
-  if (last.tick % log_every != 0) log_poses(last.tick, last.T_W_B, odometry.estimate());
+
+  const World& world;
+  const SimulationConfig config;
+  const std::int64_t map_every, log_every;
+  std::uint64_t seeds;
+  const SceneLineOfSight line_of_sight;
+  const geometry::SE3 T_W_B_start;
+  WaypointFollower follower;
+  OdometrySimulator odometry;
+  std::mt19937_64 depth_noise;
+  const render::DepthCamera camera;
+  const geometry::SE3 T_B_C;
+  const bool noisy;
+  const std::array<Eigen::Vector3f, 13> axes;
+  const float radius;
+  std::array<render::Segment, 13> probes;
+  std::array<std::uint8_t, 13> hit{};
+  bool in_contact = false;
+  SimulationResult result;
+  std::unique_ptr<ScanInserter> inserter;
+  std::vector<Eigen::Vector3f> points;
+  std::size_t tracked_now = 0;
+  double tracked_sum = 0.0;
+  Eigen::Vector3d last_position = Eigen::Vector3d::Zero();
+  bool finished = false;
+};
+
+FlightSimulator::FlightSimulator(const World& world, const SimulationConfig& config,
+                                 std::uint64_t seed, const Waypoint& start)
+    : impl_(std::make_unique<Impl>(world, config, seed, start)) {}
+
+FlightSimulator::~FlightSimulator() {
+  if (impl_ && impl_->inserter) impl_->inserter->finish();
+}
+
+bool FlightSimulator::idle() const { return impl_->follower.idle(); }
+
+void FlightSimulator::command(const Waypoint& target_in) {
+  Waypoint target = target_in;
+  if (impl_->config.follow == FollowMode::kEstimate) {
+    // Drift D = T_W_B_true T_W_B_est^-1 (yaw and translation only).
+    const geometry::SE3 D = impl_->follower.state().T_W_B * impl_->odometry.estimate().inverse();
+    target.position = D * target.position;
+    target.yaw += yaw_of(D.rotation_matrix());
+  }
+  impl_->follower.push(target);
+}
+
+void FlightSimulator::tick() { impl_->tick(); }
+
+std::int64_t FlightSimulator::ticks() const { return impl_->follower.state().tick; }
+double FlightSimulator::time() const {
+  return static_cast<double>(ticks()) * impl_->config.dt;
+}
+geometry::SE3 FlightSimulator::estimate() const { return impl_->odometry.estimate(); }
+const geometry::SE3& FlightSimulator::true_pose() const {
+  return impl_->follower.state().T_W_B;
+}
+double FlightSimulator::distance_m() const { return impl_->result.stats.distance_m; }
+std::size_t FlightSimulator::collisions() const { return impl_->result.collisions.size(); }
+const OdometrySimulator& FlightSimulator::odometry() const { return impl_->odometry; }
+const SimulationConfig& FlightSimulator::config() const { return impl_->config; }
+
+const VoxelMap& FlightSimulator::map() {
+  impl_->inserter->drain();
+  return *impl_->result.map;
+}
+
+SimulationResult FlightSimulator::finish() {
+  Impl& m = *impl_;
+  m.inserter->finish();
+  const MavState& last = m.follower.state();
+  if (last.tick % m.log_every != 0) m.log_poses(last.tick, last.T_W_B, m.odometry.estimate());
+  SimulationResult result = std::move(m.result);
   result.stats.ticks = last.tick;
-  result.stats.duration_s = static_cast<double>(last.tick) * config.dt;
-  result.stats.mean_tracked = last.tick > 0 ? tracked_sum / static_cast<double>(last.tick) : 0.0;
-  result.keyframes = odometry.keyframes();
-  result.odometry_events = odometry.events();
-  result.diverged = odometry.diverged();
-  if (progress) progress(result.stats.duration_s, result.stats.waypoints_flown, waypoints.size());
+  result.stats.duration_s = static_cast<double>(last.tick) * m.config.dt;
+  result.stats.mean_tracked =
+      last.tick > 0 ? m.tracked_sum / static_cast<double>(last.tick) : 0.0;
+  result.keyframes = m.odometry.keyframes();
+  result.odometry_events = m.odometry.events();
+  result.diverged = m.odometry.diverged();
+  return result;
+}
+
+SimulationResult simulate_flight(const World& world, const std::vector<Waypoint>& waypoints,
+                                 const SimulationConfig& config, std::uint64_t seed,
+                                 const SimulationProgress& progress) {
+  if (waypoints.empty()) throw std::invalid_argument("simulate_flight: no waypoint");
+  FlightSimulator sim(world, config, seed, waypoints.front());
+  const std::int64_t max_ticks = std::llround(sim.config().max_duration_s / sim.config().dt);
+  std::size_t next = 1, flown = 1;
+  bool timed_out = false;
+  while (true) {
+    if (sim.idle()) {
+      flown = next;  // the start and every segment finished so far
+      if (next >= waypoints.size()) break;
+      sim.command(waypoints[next++]);
+    }
+    if (sim.ticks() >= max_ticks) {
+      timed_out = true;
+      break;
+    }
+    sim.tick();
+    if (progress && sim.ticks() % 200 == 0) progress(sim.time(), next - 1, waypoints.size());
+  }
+  SimulationResult result = sim.finish();
+  result.stats.waypoints = waypoints.size();
+  result.stats.waypoints_flown = flown;
+  result.stats.timed_out = timed_out;
+  if (progress) progress(result.stats.duration_s, flown, waypoints.size());
   return result;
 }
 

@@ -102,6 +102,44 @@ struct SimulationResult {
   SimulationStats stats;
 };
 
+/// The simulation core, one tick at a time: the MAV, the odometry/SLAM
+/// model, the agent's map and the collision checks. Planners drive it through
+/// command(); `simulate_flight` drives it from a list of waypoints.
+class FlightSimulator {
+ public:
+  /// Starts at rest at `start` (true pose = estimate).
+  FlightSimulator(const World& world, const SimulationConfig& config, std::uint64_t seed,
+                  const Waypoint& start);
+  ~FlightSimulator();
+  FlightSimulator(const FlightSimulator&) = delete;
+  FlightSimulator& operator=(const FlightSimulator&) = delete;
+
+  /// True when the MAV rests and no command is queued.
+  bool idle() const;
+  /// Queues a waypoint; with FollowMode::kEstimate it is in the agent's frame
+  /// and mapped through the current drift.
+  void command(const Waypoint& target);
+  void tick();
+
+  std::int64_t ticks() const;
+  double time() const;                ///< simulated [s]
+  geometry::SE3 estimate() const;     ///< agent knowledge: the online SLAM estimate
+  const VoxelMap& map();              ///< agent knowledge (waits for queued scans)
+  /// Ground truth: for the simulator, the evaluator and labelled oracle planners only.
+  const geometry::SE3& true_pose() const;
+  double distance_m() const;          ///< true path length so far [m]
+  std::size_t collisions() const;     ///< contact episodes so far [-]
+  const OdometrySimulator& odometry() const;
+  const SimulationConfig& config() const;
+
+  /// Ends the run (waits for the map) and hands over the logs.
+  SimulationResult finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// (simulated seconds so far, waypoints reached, waypoints in all).
 using SimulationProgress = std::function<void(double, std::size_t, std::size_t)>;
 
