@@ -16,5 +16,6 @@ void add_tsp_command(CLI::App& app);
 void add_coverage_command(CLI::App& app);
 void add_route_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
+void add_explore_command(CLI::App& app);
 
 }  // namespace fpx::cli

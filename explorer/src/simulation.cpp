@@ -184,6 +184,7 @@ struct FlightSimulator::Impl {
     const render::Scene& scene = world.scene();
     const render::DepthImage image =
         noisy ? camera.render(scene, T_W_C_true, depth_noise) : camera.render(scene, T_W_C_true);
+    if (observer) observer(T_W_C_true, image, camera);
     const geometry::SE3 T_W_C_est = T_W_B_est * T_B_C;
     result.stats.rays += image_points(camera, image, T_W_C_est, config.mapping, points);
     inserter->submit(T_W_C_est.translation, std::move(points));
@@ -247,7 +248,7 @@ struct FlightSimulator::Impl {
   std::size_t tracked_now = 0;
   double tracked_sum = 0.0;
   Eigen::Vector3d last_position = Eigen::Vector3d::Zero();
-  bool finished = false;
+  FlightSimulator::ScanObserver observer;
 };
 
 FlightSimulator::FlightSimulator(const World& world, const SimulationConfig& config,
@@ -272,6 +273,9 @@ void FlightSimulator::command(const Waypoint& target_in) {
 }
 
 void FlightSimulator::tick() { impl_->tick(); }
+void FlightSimulator::set_scan_observer(ScanObserver observer) {
+  impl_->observer = std::move(observer);
+}
 
 std::int64_t FlightSimulator::ticks() const { return impl_->follower.state().tick; }
 double FlightSimulator::time() const {
@@ -289,6 +293,12 @@ const SimulationConfig& FlightSimulator::config() const { return impl_->config; 
 const VoxelMap& FlightSimulator::map() {
   impl_->inserter->drain();
   return *impl_->result.map;
+}
+
+void FlightSimulator::clear_start(const Eigen::Vector3d& half_m) {
+  impl_->inserter->drain();
+  const Eigen::Vector3d c = impl_->T_W_B_start.translation;
+  impl_->result.map->mark_free(c - half_m, c + half_m);
 }
 
 SimulationResult FlightSimulator::finish() {

@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -60,6 +61,19 @@ void VoxelMap::insert(const Eigen::Vector3d& origin_W, std::span<const Eigen::Ve
   impl_->tree.insertPointCloud(cloud, origin, config_.max_range_m, /*lazy_eval=*/false,
                                config_.discretize);
   ++impl_->scans;
+}
+
+void VoxelMap::mark_free(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  auto& tree = impl_->tree;
+  const double r = config_.resolution_m;
+  for (double x = std::floor(lo.x() / r) * r + 0.5 * r; x <= hi.x(); x += r)
+    for (double y = std::floor(lo.y() / r) * r + 0.5 * r; y <= hi.y(); y += r)
+      for (double z = std::floor(lo.z() / r) * r + 0.5 * r; z <= hi.z(); z += r) {
+        if (x < lo.x() || y < lo.y() || z < lo.z()) continue;
+        octomap::OcTreeKey key;
+        if (!tree.coordToKeyChecked(x, y, z, key)) continue;
+        tree.updateNode(key, static_cast<float>(tree.getClampingThresMinLog() - 1.0), false);
+      }
 }
 
 VoxelState VoxelMap::state(const Eigen::Vector3d& p_W) const {

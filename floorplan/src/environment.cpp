@@ -1,14 +1,16 @@
 #include "fpx/floorplan/environment.hpp"
 
-#include <yaml-cpp/yaml.h>
-
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <set>
+#include <yaml-cpp/yaml.h>
 
 #include "fpx/floorplan/ros_map.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/validate.hpp"
 
 namespace fpx::floorplan {
 
@@ -164,10 +166,51 @@ Eigen::AlignedBox3d flight_bounds(const Environment& environment, const Plan& pl
           Eigen::Vector3d(b.max().x(), b.max().y(), environment.world.wall_height_m - margin)};
 }
 
+namespace {
+
+// Distance from p to the nearest boundary segment of the region [m].
+double clearance(const std::vector<geometry::Segment2>& walls, const geometry::Point2& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& w : walls) {
+    const geometry::Point2 d = w.b - w.a;
+    const double l2 = d.squaredNorm();
+    const double t = l2 > 0.0 ? std::clamp((p - w.a).dot(d) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (w.a + t * d - p).norm());
+  }
+  return best;
+}
+
+}  // namespace
+
 StartPose start_pose(const Environment& environment, const Plan& plan) {
   if (environment.start) return *environment.start;
   StartPose start;
-  if (plan.start) start.position = {plan.start->x(), plan.start->y(), 1.0};
+  if (plan.start) {
+    start.position = {plan.start->x(), plan.start->y(), 1.0};
+    return start;
+  }
+  // No start given: the free region's centroid when it is inside with 0.6 m
+  // to spare, else the point of a 0.25 m lattice with the most clearance
+  // (ties: the one nearest the centroid).
+  const auto walls = geometry::boundary_segments(plan.free);
+  const Eigen::AlignedBox2d box = geometry::bounding_box(plan.free);
+  const geometry::Point2 centre = box.center();
+  geometry::Point2 best = centre;
+  if (!(geometry::contains(plan.free, centre) && clearance(walls, centre) >= 0.6)) {
+    double best_clearance = -1.0, best_distance = 0.0;
+    for (double y = box.min().y() + 0.125; y < box.max().y(); y += 0.25)
+      for (double x = box.min().x() + 0.125; x < box.max().x(); x += 0.25) {
+        const geometry::Point2 p(x, y);
+        if (!geometry::contains(plan.free, p)) continue;
+        const double c = clearance(walls, p), d = (p - centre).norm();
+        if (c > best_clearance + 1e-9 || (std::abs(c - best_clearance) <= 1e-9 && d < best_distance)) {
+          best_clearance = c;
+          best_distance = d;
+          best = p;
+        }
+      }
+  }
+  start.position = {best.x(), best.y(), 1.0};
   return start;
 }
 

@@ -98,7 +98,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Cli, HelpOnEveryCommand) {
   TempDir dir("help");
   for (const char* command :
-       {"", "import", "info", "plot", "mesh", "tsp", "route", "coverage", "simulate", "eval"}) {
+       {"", "import", "info", "plot", "mesh", "tsp", "route", "coverage", "simulate", "explore", "eval"}) {
     const CommandResult r = run_fpx(std::string(command) + " --help", dir.path());
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;

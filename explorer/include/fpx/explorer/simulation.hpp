@@ -125,12 +125,22 @@ class FlightSimulator {
   double time() const;                ///< simulated [s]
   geometry::SE3 estimate() const;     ///< agent knowledge: the online SLAM estimate
   const VoxelMap& map();              ///< agent knowledge (waits for queued scans)
+  /// The agent marks the box of half-size `half_m` around its start free (its
+  /// own body space, which the camera cannot see).
+  void clear_start(const Eigen::Vector3d& half_m);
   /// Ground truth: for the simulator, the evaluator and labelled oracle planners only.
   const geometry::SE3& true_pose() const;
   double distance_m() const;          ///< true path length so far [m]
   std::size_t collisions() const;     ///< contact episodes so far [-]
   const OdometrySimulator& odometry() const;
   const SimulationConfig& config() const;
+
+  /// Called with every depth image and the true camera pose it was rendered
+  /// from (evaluation side: observed-area bookkeeping).
+  using ScanObserver = std::function<void(const geometry::SE3& T_W_C_true,
+                                          const render::DepthImage& image,
+                                          const render::DepthCamera& camera)>;
+  void set_scan_observer(ScanObserver observer);
 
   /// Ends the run (waits for the map) and hands over the logs.
   SimulationResult finish();

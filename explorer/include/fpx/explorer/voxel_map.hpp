@@ -49,6 +49,11 @@ class VoxelMap {
   /// Integrates one scan: rays from `origin_W` to every point (world frame).
   void insert(const Eigen::Vector3d& origin_W, std::span<const Eigen::Vector3f> points_W);
 
+  /// Marks every voxel whose centre lies in the axis-aligned box free (as a
+  /// miss-saturated update): the space the MAV's own body occupies at the
+  /// start, which its camera cannot look into but which is known empty.
+  void mark_free(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
+
   VoxelState state(const Eigen::Vector3d& p_W) const;
   /// Occupancy probability at p_W, or -1 when the voxel is unknown.
   double probability(const Eigen::Vector3d& p_W) const;

@@ -26,7 +26,7 @@ struct Environment {
   ExtrudeConfig world;                       ///< wall height, textures, texture zones
   std::vector<ObstacleFootprint> obstacles;  ///< raised obstacles added to the plan (shelves)
   std::optional<StartPose>
-      start;  ///< default: the plan's start at 1 m, or the free region's centroid
+      start;  ///< default: the plan's start at 1 m, else the bbox centre if free with 0.6 m clearance, else the free lattice point with the most clearance
   std::optional<Eigen::AlignedBox3d>
       flight_bounds;  ///< default: the plan's bbox, 0.3 m to wall height - 0.3 m
 };

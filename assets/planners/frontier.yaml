@@ -1,0 +1,9 @@
+# Nearest-frontier baseline: the cheapest reachable node whose frontier gain
+# passes min_gain_m3.
+name: frontier
+tree: rrt_star
+value: nearest_frontier
+cost: time
+gain: frontier
+min_gain_m3: 0.1
+expansions_per_s: 20

@@ -1,0 +1,9 @@
+# RH-NBVP (Bircher et al. 2016): a local RRT rebuilt after every executed
+# segment, exponential discount of the naive gain by the cost.
+name: rh-nbvp
+tree: rrt
+value: exponential_discount
+cost: time
+gain: naive
+discount_lambda: 0.5
+expansions_per_s: 20

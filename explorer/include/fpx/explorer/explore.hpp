@@ -1,0 +1,41 @@
+#pragma once
+// One exploration run: a planner drives the simulation core for a simulated
+// duration. The planner sees the agent's estimate and map only (and, for the
+// labelled oracle presets, the true pose through ReferencePose).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fpx/explorer/planner.hpp"
+#include "fpx/explorer/simulation.hpp"
+
+namespace fpx::explorer {
+
+struct ExploreConfig {
+  SimulationConfig simulation;
+  PlannerConfig planner;
+  double duration_s = 1800.0;      ///< simulated [s]
+  double observed_cell_m = 0.1;    ///< observed-area grid [m]
+};
+
+struct ExploreResult {
+  SimulationResult simulation;
+  PlannerStats planner;
+  /// Per simulated second: fraction of the plan's free area observed [-].
+  std::vector<double> observed_fraction;
+};
+
+/// (simulated seconds, observed fraction).
+using ExploreProgress = std::function<void(double, double)>;
+
+ExploreResult explore(const World& world, const ExploreConfig& config, std::uint64_t seed,
+                      const ExploreProgress& progress = {});
+
+/// Reads a planner preset YAML (keys of PlannerConfig, enums by name, angles
+/// in _deg); unknown keys are errors that list the valid ones (InputError).
+PlannerConfig read_planner_preset(const std::string& path);
+/// A built-in preset name (assets/planners/<name>.yaml) or a YAML path.
+PlannerConfig load_planner_preset(const std::string& name_or_path);
+
+}  // namespace fpx::explorer

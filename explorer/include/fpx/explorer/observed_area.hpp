@@ -1,0 +1,34 @@
+#pragma once
+// Evaluation side: how much of the plan's free area the camera has observed.
+// The plan is rasterized (cell centres inside the free region); each depth
+// ray marks the cells its horizontal projection crosses from the camera up
+// to its hit (or the camera range when it has no return). Ground truth in,
+// a coverage curve out; no agent reads it.
+
+#include <cstdint>
+#include <vector>
+
+#include "fpx/floorplan/plan.hpp"
+#include "fpx/render/depth_camera.hpp"
+
+namespace fpx::explorer {
+
+class ObservedArea {
+ public:
+  /// `cell_m` > 0; `stride` keeps every stride-th pixel in u and v.
+  ObservedArea(const floorplan::Plan& plan, double cell_m = 0.1, int stride = 2);
+  void add_scan(const geometry::SE3& T_W_C, const render::DepthImage& image,
+                const render::DepthCamera& camera);
+  double fraction() const;  ///< observed free cells / free cells [-]
+  std::size_t free_cells() const { return free_cells_; }
+
+ private:
+  Eigen::Vector2d origin_;
+  double cell_;
+  int stride_;
+  int cols_ = 0, rows_ = 0;
+  std::vector<std::uint8_t> state_;  // 0 blocked, 1 free unseen, 2 free seen
+  std::size_t free_cells_ = 0, seen_cells_ = 0;
+};
+
+}  // namespace fpx::explorer

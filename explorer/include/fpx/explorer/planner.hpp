@@ -1,0 +1,142 @@
+#pragma once
+// Exploration planners in the structure of mav_active_3d_planning, typed: a
+// trajectory generator grows a tree of view nodes in the agent's own map, a
+// gain evaluator scores each node's view, a cost computer its branch, a value
+// computer combines them, a selector picks the next segment, an updater
+// refreshes the tree near the agent, and a back tracker acts when nothing is
+// worth doing. Everything is in the agent's estimated frame; the only ground
+// truth a planner may see comes through ReferencePose, and the oracle
+// variants (dap, dap-tsp) say so.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fpx/explorer/kinematics.hpp"
+#include "fpx/explorer/view_gain.hpp"
+#include "fpx/explorer/voxel_map.hpp"
+
+namespace fpx::explorer {
+
+enum class TreeKind : std::uint8_t {
+  kRrtRebuild,  ///< RH-NBVP: a fresh RRT from the current pose after every executed segment
+  kRrtStar,     ///< AEP / RCP / DAP: persistent RRT*, re-rooted at the reached node, rewired
+};
+enum class ValueKind : std::uint8_t {
+  kGlobalNormalized,     ///< RCP: max over the subtree of sum(gain) / sum(cost) from the root
+  kLinear,               ///< gain - cost_weight * cost, best node anywhere
+  kExponentialDiscount,  ///< RH-NBVP: gain * exp(-lambda * cost), best node anywhere
+  kNearestFrontier,      ///< baseline: the cheapest node whose gain passes min_gain
+};
+enum class CostKind : std::uint8_t {
+  kTime,        ///< segment time at v_max (translation) and the yaw rate (rotation) [s]
+  kDrift,       ///< (1 - lambda) c_time + lambda c_pose_err (oracle: reads the true pose)
+  kTourDistance,  ///< distance to the next unvisited floor-plan tour vertex (+ drift for dap-tsp)
+};
+
+struct PlannerConfig {
+  std::string name = "rcp";  ///< preset name, for logs
+  TreeKind tree = TreeKind::kRrtStar;
+  ValueKind value = ValueKind::kGlobalNormalized;
+  CostKind cost = CostKind::kTime;
+  ViewGainConfig gain;  ///< naive or frontier, yaw-optimized
+  double extension_range_m = 1.5;   ///< max edge length [m]
+  double rewire_range_m = 1.6;      ///< RRT* neighbourhood radius [m]
+  int rewire_neighbours = 20;       ///< RRT* neighbours considered [-]
+  double sampling_radius_m = 5.0;   ///< semilocal sampling around the agent [m]
+  double clearance_m = 0.4;         ///< segments keep this from unknown/occupied voxels [m]
+  double min_height_m = 0.5;        ///< node height limits [m]
+  double max_height_m = 2.5;        ///< [m]
+  int expansions_per_s = 20;        ///< planning budget: tree expansions per simulated second [1/s]
+  int max_nodes = 400;              ///< tree size cap (oldest far nodes are not kept beyond it) [-]
+  double update_radius_m = 5.0;     ///< the updater recomputes gains within this of the agent [m]
+  double discount_lambda = 0.5;     ///< kExponentialDiscount: lambda [1/s]
+  double cost_weight = 0.1;         ///< kLinear: weight of the cost [m^3/s]
+  double min_gain_m3 = 0.05;        ///< a node is worth visiting above this gain [m^3]
+  double drift_lambda = 0.5;        ///< kDrift: weight of the pose-error cost [-]
+  double drift_beta = 1.0;          ///< kDrift: weight of theta^2 in c_pose_err [m/rad^2]
+  double v_max = 1.0;               ///< for the time cost [m/s]
+  double yaw_rate_max = 1.57;       ///< for the time cost [rad/s]
+};
+
+/// The reference pose of drift-aware costs: the true pose (oracle dap) or,
+/// later, a floor-plan localization estimate (dafp). Returns the reference
+/// position and yaw of the agent now.
+struct ReferencePose {
+  virtual ~ReferencePose() = default;
+  virtual Waypoint now() const = 0;
+  virtual bool is_oracle() const = 0;
+};
+
+struct PlannerNode {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m], agent frame
+  double yaw = 0.0;                                    ///< best view yaw [rad]
+  double gain = 0.0;                                   ///< [m^3]
+  double edge_cost = 0.0;   ///< cost of the edge from the parent
+  double path_cost = 0.0;   ///< sum of edge costs from the root
+  double path_gain = 0.0;   ///< sum of gains from the root (root excluded)
+  double value = 0.0;       ///< value computer's score
+  int parent = -1;
+  std::vector<int> children;
+  bool gain_valid = false;
+};
+
+struct PlannerStats {
+  std::size_t expansions = 0;      ///< samples tried [-]
+  std::size_t nodes_added = 0;     ///< [-]
+  std::size_t rewirings = 0;       ///< RRT* parent changes [-]
+  std::size_t gain_evaluations = 0;
+  std::size_t voxels_traced = 0;
+  std::size_t segments = 0;        ///< segments executed [-]
+  std::size_t backtracks = 0;      ///< rotations or reversals [-]
+};
+
+class Planner {
+ public:
+  /// `reference` may be null unless cost == kDrift (then it must be given).
+  Planner(const PlannerConfig& config, std::uint64_t seed,
+          std::shared_ptr<const ReferencePose> reference = nullptr);
+
+  /// Grows the tree by `expansions` samples around `agent` in `map`.
+  void expand(const VoxelMap& map, const Waypoint& agent, int expansions);
+  /// Recomputes gains near the agent and all values; then picks the next
+  /// waypoint to fly to (agent frame), or a back-tracking move.
+  Waypoint next(const VoxelMap& map, const Waypoint& agent);
+
+  const std::vector<PlannerNode>& nodes() const { return nodes_; }
+  /// Replaces the tree (node 0 the root; parents, children and edge costs
+  /// given); path sums are recomputed. For tests and warm starts.
+  void set_tree(std::vector<PlannerNode> nodes);
+  const PlannerStats& stats() const { return stats_; }
+  const PlannerConfig& config() const { return config_; }
+
+  /// The edge cost between two poses (time, plus the drift terms) [-].
+  double edge_cost(const Waypoint& from, const Waypoint& to) const;
+  /// Values of every node given the gains and costs (the value computer).
+  void compute_values();
+  /// The node the selector would move towards: the root child on the way to
+  /// the best-valued node (-1 when the tree has no child).
+  int best_child() const;
+
+ private:
+  void reset_root(const Waypoint& agent);
+  bool free_segment(const VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  void evaluate_gain(const VoxelMap& map, int node);
+  void update_path_sums(int node);
+  void reroot(int new_root);
+
+  PlannerConfig config_;
+  std::mt19937_64 rng_;
+  std::shared_ptr<const ReferencePose> reference_;
+  std::unique_ptr<ViewGainEvaluator> gain_;
+  const VoxelMap* gain_map_ = nullptr;
+  std::vector<PlannerNode> nodes_;  // node 0 is the root
+  std::vector<Waypoint> executed_;  // for reversing when stuck
+  int rotations_left_ = 4;
+  PlannerStats stats_;
+};
+
+}  // namespace fpx::explorer

@@ -1,0 +1,63 @@
+#include "fpx/explorer/observed_area.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "fpx/geometry/validate.hpp"
+
+namespace fpx::explorer {
+
+ObservedArea::ObservedArea(const floorplan::Plan& plan, double cell_m, int stride)
+    : cell_(cell_m), stride_(stride) {
+  if (!(cell_m > 0.0) || stride < 1) throw std::invalid_argument("observed area: bad cell or stride");
+  const Eigen::AlignedBox2d box = geometry::bounding_box(plan.free);
+  origin_ = box.min();
+  cols_ = static_cast<int>(std::ceil(box.sizes().x() / cell_m)) + 1;
+  rows_ = static_cast<int>(std::ceil(box.sizes().y() / cell_m)) + 1;
+  state_.assign(static_cast<std::size_t>(cols_) * rows_, 0);
+  for (int r = 0; r < rows_; ++r)
+    for (int c = 0; c < cols_; ++c) {
+      const geometry::Point2 p = origin_ + cell_m * geometry::Point2(c + 0.5, r + 0.5);
+      if (geometry::contains(plan.free, p)) {
+        state_[static_cast<std::size_t>(r) * cols_ + c] = 1;
+        ++free_cells_;
+      }
+    }
+}
+
+void ObservedArea::add_scan(const geometry::SE3& T_W_C, const render::DepthImage& image,
+                            const render::DepthCamera& camera) {
+  const Eigen::Matrix3d R = T_W_C.rotation_matrix();
+  const Eigen::Vector2d o = T_W_C.translation.head<2>();
+  const double max_range = camera.config().max_range_m;
+  for (int v = 0; v < image.height; v += stride_)
+    for (int u = 0; u < image.width; u += stride_) {
+      const Eigen::Vector3d d_C = camera.pixel_direction(u, v).cast<double>();
+      const float z = image.at(u, v);
+      // World point of the hit (z-depth along the optical axis), or the ray
+      // cut at the range.
+      const Eigen::Vector3d d_W = R * d_C;
+      const Eigen::Vector3d end =
+          T_W_C.translation + (z > 0.0f ? double(z) : max_range / d_C.norm()) * d_W;
+      const Eigen::Vector2d e = end.head<2>();
+      const double length = (e - o).norm();
+      const int steps = static_cast<int>(length / (0.5 * cell_)) + 1;
+      for (int k = 0; k <= steps; ++k) {
+        const Eigen::Vector2d p = o + (double(k) / steps) * (e - o);
+        const int c = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_));
+        const int r = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
+        if (c < 0 || r < 0 || c >= cols_ || r >= rows_) break;
+        std::uint8_t& s = state_[static_cast<std::size_t>(r) * cols_ + c];
+        if (s == 1) {
+          s = 2;
+          ++seen_cells_;
+        }
+      }
+    }
+}
+
+double ObservedArea::fraction() const {
+  return free_cells_ ? static_cast<double>(seen_cells_) / static_cast<double>(free_cells_) : 0.0;
+}
+
+}  // namespace fpx::explorer

@@ -1,0 +1,340 @@
+#include "fpx/explorer/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include "random_draws.hpp"
+
+namespace fpx::explorer {
+
+namespace {
+
+double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+}  // namespace
+
+Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
+                 std::shared_ptr<const ReferencePose> reference)
+    : config_(config), rng_(seed), reference_(std::move(reference)) {
+  if (config.cost == CostKind::kDrift && !reference_)
+    throw std::invalid_argument("planner " + config.name + ": a drift cost needs a reference pose");
+  if (!(config.extension_range_m > 0.0) || !(config.sampling_radius_m > 0.0) ||
+      config.expansions_per_s < 0 || config.max_nodes < 2 || !(config.v_max > 0.0) ||
+      !(config.yaw_rate_max > 0.0))
+    throw std::invalid_argument("planner " + config.name + ": ranges, budget and speeds must be > 0");
+}
+
+double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
+  const double t = std::max((to.position - from.position).norm() / config_.v_max,
+                            std::abs(wrap(to.yaw - from.yaw)) / config_.yaw_rate_max);
+  if (config_.cost != CostKind::kDrift || !reference_) return t;
+  // c = (1 - lambda) c_time + lambda c_pose_err, c_pose_err = |x_est - x_ref| + beta theta^2,
+  // with the agent's current error (accumulated edge by edge along a branch).
+  const Waypoint ref = reference_->now();
+  const double theta = std::abs(wrap(executed_.empty() ? 0.0 : executed_.back().yaw - ref.yaw));
+  const double position = executed_.empty() ? 0.0 : (executed_.back().position - ref.position).norm();
+  const double pose_error = position + config_.drift_beta * theta * theta;
+  return (1.0 - config_.drift_lambda) * t + config_.drift_lambda * pose_error;
+}
+
+bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b) const {
+  // The segment and two copies offset by the clearance to either side must
+  // run through known free space, and the end must keep the clearance ahead.
+  if (!map.segment_free(a, b)) return false;
+  const Eigen::Vector3d d = b - a;
+  Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(d);
+  if (side.norm() < 1e-9) side = Eigen::Vector3d::UnitX();
+  side = config_.clearance_m * side.normalized();
+  for (const Eigen::Vector3d& o : {side, Eigen::Vector3d(-side)})
+    if (!map.segment_free(a + o, b + o)) return false;
+  const double length = d.norm();
+  if (length > 1e-9 && !map.segment_free(b, b + config_.clearance_m / length * d)) return false;
+  return true;
+}
+
+void Planner::evaluate_gain(const VoxelMap& map, int node) {
+  if (!gain_ || gain_map_ != &map) {
+    gain_ = std::make_unique<ViewGainEvaluator>(map, config_.gain);
+    gain_map_ = &map;
+  }
+  PlannerNode& n = nodes_[static_cast<std::size_t>(node)];
+  const ViewGain g = gain_->evaluate(n.position);
+  n.gain = g.gain_m3;
+  n.yaw = g.yaw_rad;
+  n.gain_valid = true;
+  ++stats_.gain_evaluations;
+  stats_.voxels_traced += g.visited;
+}
+
+void Planner::update_path_sums(int node) {
+  // Depth-first from `node`: path_cost and path_gain from the root.
+  std::vector<int> stack{node};
+  while (!stack.empty()) {
+    const int k = stack.back();
+    stack.pop_back();
+    PlannerNode& n = nodes_[static_cast<std::size_t>(k)];
+    if (n.parent >= 0) {
+      const PlannerNode& p = nodes_[static_cast<std::size_t>(n.parent)];
+      n.path_cost = p.path_cost + n.edge_cost;
+      n.path_gain = p.path_gain + n.gain;
+    } else {
+      n.path_cost = 0.0;
+      n.path_gain = 0.0;
+    }
+    for (int c : n.children) stack.push_back(c);
+  }
+}
+
+void Planner::set_tree(std::vector<PlannerNode> nodes) {
+  nodes_ = std::move(nodes);
+  if (!nodes_.empty()) update_path_sums(0);
+}
+
+void Planner::reset_root(const Waypoint& agent) {
+  nodes_.clear();
+  PlannerNode root;
+  root.position = agent.position;
+  root.yaw = agent.yaw;
+  nodes_.push_back(root);
+}
+
+void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions) {
+  if (nodes_.empty()) reset_root(agent);
+  const double r = config_.sampling_radius_m;
+  for (int e = 0; e < expansions; ++e) {
+    if (static_cast<int>(nodes_.size()) >= config_.max_nodes) break;
+    ++stats_.expansions;
+    // Semilocal sample: uniform in a box of half-width r around the agent.
+    const Eigen::Vector3d sample(
+        agent.position.x() + r * (2.0 * detail::uniform01(rng_) - 1.0),
+        agent.position.y() + r * (2.0 * detail::uniform01(rng_) - 1.0),
+        config_.min_height_m + (config_.max_height_m - config_.min_height_m) * detail::uniform01(rng_));
+    // Nearest node, then step at most extension_range towards the sample.
+    int nearest = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < nodes_.size(); ++k) {
+      const double d = (nodes_[k].position - sample).squaredNorm();
+      if (d < best) {
+        best = d;
+        nearest = static_cast<int>(k);
+      }
+    }
+    const Eigen::Vector3d from = nodes_[static_cast<std::size_t>(nearest)].position;
+    Eigen::Vector3d to = sample;
+    const double length = (to - from).norm();
+    if (length < 0.2) continue;
+    if (length > config_.extension_range_m) to = from + config_.extension_range_m / length * (to - from);
+    // Crop to what is free, halving down to 0.3 m.
+    bool ok = free_segment(map, from, to);
+    while (!ok && (to - from).norm() > 0.6) {
+      to = from + 0.5 * (to - from);
+      ok = free_segment(map, from, to);
+    }
+    if (!ok) continue;
+
+    PlannerNode n;
+    n.position = to;
+    const int id = static_cast<int>(nodes_.size());
+    nodes_.push_back(n);
+    evaluate_gain(map, id);
+    // Parent: the nearest (RRT) or the cheapest among the neighbours (RRT*).
+    auto edge = [&](int a, int b) {
+      const PlannerNode& p = nodes_[static_cast<std::size_t>(a)];
+      const PlannerNode& q = nodes_[static_cast<std::size_t>(b)];
+      return edge_cost({p.position, p.yaw}, {q.position, q.yaw});
+    };
+    int parent = nearest;
+    std::vector<int> near;
+    if (config_.tree == TreeKind::kRrtStar) {
+      std::vector<std::pair<double, int>> by_distance;
+      for (int k = 0; k < id; ++k) {
+        const double d = (nodes_[static_cast<std::size_t>(k)].position - to).norm();
+        if (d <= config_.rewire_range_m) by_distance.push_back({d, k});
+      }
+      std::sort(by_distance.begin(), by_distance.end());
+      if (static_cast<int>(by_distance.size()) > config_.rewire_neighbours)
+        by_distance.resize(static_cast<std::size_t>(config_.rewire_neighbours));
+      double best_cost = nodes_[static_cast<std::size_t>(nearest)].path_cost + edge(nearest, id);
+      for (const auto& [d, k] : by_distance) {
+        near.push_back(k);
+        if (k == nearest) continue;
+        const double c = nodes_[static_cast<std::size_t>(k)].path_cost + edge(k, id);
+        if (c < best_cost && free_segment(map, nodes_[static_cast<std::size_t>(k)].position, to)) {
+          best_cost = c;
+          parent = k;
+        }
+      }
+    }
+    PlannerNode& added = nodes_[static_cast<std::size_t>(id)];
+    added.parent = parent;
+    added.edge_cost = edge(parent, id);
+    nodes_[static_cast<std::size_t>(parent)].children.push_back(id);
+    update_path_sums(id);
+    ++stats_.nodes_added;
+    // Rewire: neighbours that get cheaper through the new node take it as parent.
+    for (int k : near) {
+      if (k == parent || k == 0) continue;
+      PlannerNode& q = nodes_[static_cast<std::size_t>(k)];
+      const double via = nodes_[static_cast<std::size_t>(id)].path_cost + edge(id, k);
+      if (via + 1e-12 >= q.path_cost) continue;
+      if (!free_segment(map, to, q.position)) continue;
+      // No cycles: the new node must not descend from q.
+      bool descendant = false;
+      for (int a = id; a >= 0; a = nodes_[static_cast<std::size_t>(a)].parent)
+        if (a == k) descendant = true;
+      if (descendant) continue;
+      auto& siblings = nodes_[static_cast<std::size_t>(q.parent)].children;
+      siblings.erase(std::remove(siblings.begin(), siblings.end(), k), siblings.end());
+      q.parent = id;
+      q.edge_cost = edge(id, k);
+      nodes_[static_cast<std::size_t>(id)].children.push_back(k);
+      update_path_sums(k);
+      ++stats_.rewirings;
+    }
+  }
+}
+
+void Planner::compute_values() {
+  const std::size_t n = nodes_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    PlannerNode& q = nodes_[k];
+    switch (config_.value) {
+      case ValueKind::kGlobalNormalized:
+        q.value = q.path_cost > 0.0 ? q.path_gain / q.path_cost : 0.0;
+        break;
+      case ValueKind::kLinear:
+        q.value = q.gain - config_.cost_weight * q.path_cost;
+        break;
+      case ValueKind::kExponentialDiscount:
+        q.value = q.gain * std::exp(-config_.discount_lambda * q.path_cost);
+        break;
+      case ValueKind::kNearestFrontier:
+        q.value = q.gain >= config_.min_gain_m3 ? 1.0 / (1.0 + q.path_cost) : 0.0;
+        break;
+    }
+  }
+  if (config_.value == ValueKind::kGlobalNormalized) {
+    // A node's value is the best normalized gain in its subtree: children
+    // always have larger indices than... not after rewiring, so iterate to a
+    // fixed point from the leaves (post-order by explicit traversal).
+    std::vector<int> order;
+    std::vector<int> stack{0};
+    while (!stack.empty()) {
+      const int k = stack.back();
+      stack.pop_back();
+      order.push_back(k);
+      for (int c : nodes_[static_cast<std::size_t>(k)].children) stack.push_back(c);
+    }
+    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+      PlannerNode& q = nodes_[static_cast<std::size_t>(*it)];
+      for (int c : q.children) q.value = std::max(q.value, nodes_[static_cast<std::size_t>(c)].value);
+    }
+  }
+}
+
+int Planner::best_child() const {
+  if (nodes_.empty() || nodes_[0].children.empty()) return -1;
+  if (config_.value == ValueKind::kGlobalNormalized) {
+    // Subsequent best: the root child with the best subtree value.
+    int best = -1;
+    double value = -std::numeric_limits<double>::infinity();
+    for (int c : nodes_[0].children)
+      if (nodes_[static_cast<std::size_t>(c)].value > value) {
+        value = nodes_[static_cast<std::size_t>(c)].value;
+        best = c;
+      }
+    return best;
+  }
+  // Best node anywhere, then the root child on its branch.
+  int target = -1;
+  double value = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < nodes_.size(); ++k)
+    if (nodes_[k].value > value) {
+      value = nodes_[k].value;
+      target = static_cast<int>(k);
+    }
+  if (target < 0) return -1;
+  while (nodes_[static_cast<std::size_t>(target)].parent != 0)
+    target = nodes_[static_cast<std::size_t>(target)].parent;
+  return target;
+}
+
+void Planner::reroot(int new_root) {
+  // Keep the subtree of new_root, renumbered with new_root as 0 (RRT*: the
+  // rest of the tree is dropped; its views are behind the agent).
+  std::vector<int> old_to_new(nodes_.size(), -1);
+  std::vector<PlannerNode> kept;
+  std::vector<int> stack{new_root};
+  while (!stack.empty()) {
+    const int k = stack.back();
+    stack.pop_back();
+    old_to_new[static_cast<std::size_t>(k)] = static_cast<int>(kept.size());
+    kept.push_back(nodes_[static_cast<std::size_t>(k)]);
+    const auto& children = nodes_[static_cast<std::size_t>(k)].children;
+    for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
+  }
+  for (PlannerNode& q : kept) {
+    q.parent = q.parent >= 0 ? old_to_new[static_cast<std::size_t>(q.parent)] : -1;
+    for (int& c : q.children) c = old_to_new[static_cast<std::size_t>(c)];
+  }
+  kept[0].parent = -1;
+  kept[0].edge_cost = 0.0;
+  nodes_ = std::move(kept);
+  update_path_sums(0);
+}
+
+Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
+  executed_.push_back(agent);
+  if (nodes_.empty()) reset_root(agent);
+  nodes_[0].position = agent.position;  // the agent is where its estimate says
+  nodes_[0].yaw = agent.yaw;
+  // Updater: gains near the agent changed with the last scans; costs of the
+  // root's edges with the root's move.
+  for (std::size_t k = 1; k < nodes_.size(); ++k)
+    if ((nodes_[k].position - agent.position).norm() <= config_.update_radius_m)
+      evaluate_gain(map, static_cast<int>(k));
+  for (int c : nodes_[0].children) {
+    PlannerNode& q = nodes_[static_cast<std::size_t>(c)];
+    q.edge_cost = edge_cost(agent, {q.position, q.yaw});
+  }
+  update_path_sums(0);
+  compute_values();
+  const int child = best_child();
+  const bool worth = child >= 0 && nodes_[static_cast<std::size_t>(child)].value > 0.0 &&
+                     [&] {
+                       double best_gain = 0.0;
+                       for (const auto& q : nodes_) best_gain = std::max(best_gain, q.gain);
+                       return best_gain >= config_.min_gain_m3;
+                     }();
+  if (!worth || !free_segment(map, agent.position,
+                              nodes_[static_cast<std::size_t>(child)].position)) {
+    // Back tracker: turn in place (new views), then reverse along the path.
+    ++stats_.backtracks;
+    nodes_.clear();
+    if (rotations_left_ > 0) {
+      --rotations_left_;
+      return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+    }
+    executed_.pop_back();
+    while (!executed_.empty() && (executed_.back().position - agent.position).norm() < 0.5)
+      executed_.pop_back();
+    if (executed_.empty()) return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+    const Waypoint back = executed_.back();
+    executed_.pop_back();
+    return back;
+  }
+  rotations_left_ = 4;
+  const PlannerNode target = nodes_[static_cast<std::size_t>(child)];
+  ++stats_.segments;
+  if (config_.tree == TreeKind::kRrtStar)
+    reroot(child);
+  else
+    nodes_.clear();  // RH-NBVP rebuilds from the next pose
+  return {target.position, target.yaw};
+}
+
+}  // namespace fpx::explorer

@@ -1,0 +1,139 @@
+// Planner modules on synthetic maps: RRT* rewiring lowers path costs, the
+// value computers pick the known best branch, presets reject unknown keys.
+
+#include "fpx/explorer/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "fpx/explorer/explore.hpp"
+#include "fpx/geometry/input_error.hpp"
+
+namespace fpx::explorer {
+namespace {
+
+VoxelMap open_space() {
+  VoxelMapConfig c;
+  c.resolution_m = 0.2;
+  VoxelMap map(c);
+  map.mark_free({-8, -8, 0.2}, {8, 8, 2.8});
+  return map;
+}
+
+double mean_path_cost(TreeKind kind) {
+  const VoxelMap map = open_space();
+  PlannerConfig c;
+  c.tree = kind;
+  c.max_nodes = 300;
+  c.gain.ray_spacing_rad = 0.5;  // cheap gains: only the tree matters here
+  c.gain.max_range_m = 1.0;
+  Planner planner(c, 7);
+  planner.expand(map, {{0, 0, 1.5}, 0.0}, 600);
+  double sum = 0.0;
+  for (const auto& n : planner.nodes()) sum += n.path_cost;
+  EXPECT_GT(planner.nodes().size(), 100u);
+  if (kind == TreeKind::kRrtStar) {
+    EXPECT_GT(planner.stats().rewirings, 0u);
+  }
+  return sum / double(planner.nodes().size());
+}
+
+TEST(Planner, RrtStarRewiringLowersPathCosts) {
+  // Same samples (same seed), same budget: RRT* parents and rewiring give
+  // cheaper paths from the root than the plain nearest-node RRT.
+  const double rrt = mean_path_cost(TreeKind::kRrtRebuild);
+  const double star = mean_path_cost(TreeKind::kRrtStar);
+  EXPECT_LT(star, 0.9 * rrt) << "RRT " << rrt << " RRT* " << star;
+}
+
+// root -> a (gain 1, cost 1) -> b (gain 10, cost 1); root -> c (gain 4, cost 1).
+std::vector<PlannerNode> two_branches() {
+  std::vector<PlannerNode> n(4);
+  n[0].children = {1, 3};
+  n[1].parent = 0, n[1].gain = 1.0, n[1].edge_cost = 1.0, n[1].children = {2};
+  n[2].parent = 1, n[2].gain = 10.0, n[2].edge_cost = 1.0;
+  n[3].parent = 0, n[3].gain = 4.0, n[3].edge_cost = 1.0;
+  return n;
+}
+
+TEST(Planner, GlobalNormalizedValuePicksTheBranchWithTheBestRatio) {
+  PlannerConfig c;
+  c.value = ValueKind::kGlobalNormalized;
+  Planner planner(c, 1);
+  planner.set_tree(two_branches());
+  planner.compute_values();
+  // b: (1 + 10) / 2 = 5.5 beats c: 4 / 1; the root child on b's branch is a.
+  EXPECT_DOUBLE_EQ(planner.nodes()[2].value, 5.5);
+  EXPECT_DOUBLE_EQ(planner.nodes()[1].value, 5.5);  // subtree max
+  EXPECT_DOUBLE_EQ(planner.nodes()[3].value, 4.0);
+  EXPECT_EQ(planner.best_child(), 1);
+}
+
+TEST(Planner, ExponentialDiscountPrefersTheNearGainWhenLambdaIsLarge) {
+  PlannerConfig c;
+  c.value = ValueKind::kExponentialDiscount;
+  c.discount_lambda = 3.0;  // b: 10 e^-6 = 0.025 < c: 4 e^-3 = 0.2
+  Planner planner(c, 1);
+  planner.set_tree(two_branches());
+  planner.compute_values();
+  EXPECT_EQ(planner.best_child(), 3);
+  c.discount_lambda = 0.1;  // b: 10 e^-0.2 = 8.2 > c: 4 e^-0.1 = 3.6
+  Planner far(c, 1);
+  far.set_tree(two_branches());
+  far.compute_values();
+  EXPECT_EQ(far.best_child(), 1);
+}
+
+TEST(PlannerPreset, BuiltInPresetsLoadAndUnknownKeysAreRejected) {
+  for (const char* name : {"rcp", "aep", "rh-nbvp", "frontier", "dap"})
+    EXPECT_EQ(load_planner_preset(name).name, name);
+  EXPECT_EQ(load_planner_preset("rh-nbvp").tree, TreeKind::kRrtRebuild);
+  EXPECT_EQ(load_planner_preset("dap").cost, CostKind::kDrift);
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto bad = dir / "fpx_bad_preset.yaml";
+  std::ofstream(bad) << "name: x\nextension_range: 1.5\n";
+  try {
+    read_planner_preset(bad.string());
+    FAIL() << "accepted an unknown key";
+  } catch (const geometry::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("unknown key 'extension_range'"), std::string::npos) << what;
+    EXPECT_NE(what.find("extension_range_m"), std::string::npos) << what;  // the valid list
+  }
+  std::ofstream(bad) << "name: sneaky\ncost: drift\n";  // an oracle that does not say so
+  EXPECT_THROW(read_planner_preset(bad.string()), geometry::InputError);
+  std::filesystem::remove(bad);
+}
+
+}  // namespace
+}  // namespace fpx::explorer
+
+namespace fpx::explorer {
+namespace {
+
+TEST(Explore, SameSeedSameRunAndTheAgentExplores) {
+  floorplan::EnvironmentPlan env;
+  env.plan.free.outer = {{{0, 0}, {12, 0}, {12, 9}, {0, 9}}};
+  env.plan.free.holes = {{{{3, 3}, {3, 6}, {9, 6}, {9, 3}}}};
+  const World world(std::move(env), {}, 7);
+  ExploreConfig c;
+  c.planner = load_planner_preset("rcp");
+  c.simulation.follow = FollowMode::kEstimate;
+  c.duration_s = 60.0;
+  const ExploreResult a = explore(world, c, 3);
+  const ExploreResult b = explore(world, c, 3);
+  EXPECT_EQ(a.simulation.estimate.poses.size(), b.simulation.estimate.poses.size());
+  for (std::size_t i = 0; i < a.simulation.estimate.poses.size(); ++i)
+    ASSERT_EQ(a.simulation.estimate.poses[i].translation, b.simulation.estimate.poses[i].translation);
+  EXPECT_EQ(a.simulation.map->binary(), b.simulation.map->binary());
+  EXPECT_EQ(a.observed_fraction, b.observed_fraction);
+  ASSERT_EQ(a.observed_fraction.size(), 61u);  // t = 0..60 s
+  EXPECT_GT(a.simulation.stats.distance_m, 5.0);
+  EXPECT_GT(a.observed_fraction.back(), a.observed_fraction.front());
+  EXPECT_TRUE(a.simulation.collisions.empty());
+}
+
+}  // namespace
+}  // namespace fpx::explorer
