@@ -96,7 +96,8 @@ void run_explore(const ExploreOptions& o) {
                               {"gain_evaluations", p.gain_evaluations},
                               {"voxels_traced", p.voxels_traced},
                               {"segments", p.segments},
-                              {"backtracks", p.backtracks}};
+                              {"backtracks", p.backtracks},
+                              {"cache_targets", p.cache_targets}};
   geometry::write_file_atomically((dir / "planner.json").string(), tree.dump(2) + "\n");
 
   const auto& sim = result.simulation;

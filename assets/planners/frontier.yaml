@@ -5,5 +5,5 @@ tree: rrt_star
 value: nearest_frontier
 cost: time
 gain: frontier
-min_gain_m3: 0.1
+min_gain_m3: 0.01
 expansions_per_s: 20

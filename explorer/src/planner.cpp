@@ -277,6 +277,10 @@ void Planner::reroot(int new_root) {
     const auto& children = nodes_[static_cast<std::size_t>(k)].children;
     for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
   }
+  for (std::size_t k = 0; k < nodes_.size(); ++k)
+    if (old_to_new[k] < 0 && nodes_[k].gain >= config_.min_gain_m3 &&
+        static_cast<int>(cache_.size()) < config_.max_cached_views)
+      cache_.push_back({nodes_[k].position, nodes_[k].gain});
   for (PlannerNode& q : kept) {
     q.parent = q.parent >= 0 ? old_to_new[static_cast<std::size_t>(q.parent)] : -1;
     for (int& c : q.children) c = old_to_new[static_cast<std::size_t>(c)];
@@ -312,17 +316,57 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
                      }();
   if (!worth || !free_segment(map, agent.position,
                               nodes_[static_cast<std::size_t>(child)].position)) {
-    // Back tracker: turn in place (new views), then reverse along the path.
+    // Back tracker: turn in place (new views); then fly back along the own
+    // path towards the most promising cached view (AEP's global step); with
+    // none left, reverse along the path.
     ++stats_.backtracks;
+    for (std::size_t k = 1; k < nodes_.size(); ++k)
+      if (nodes_[k].gain >= config_.min_gain_m3 &&
+          static_cast<int>(cache_.size()) < config_.max_cached_views)
+        cache_.push_back({nodes_[k].position, nodes_[k].gain});
     nodes_.clear();
     if (rotations_left_ > 0) {
       --rotations_left_;
       return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
     }
-    executed_.pop_back();
+    if (!homing_ || (*homing_ - agent.position).norm() < 0.5 * config_.sampling_radius_m) {
+      homing_.reset();
+      if (!gain_) gain_ = std::make_unique<ViewGainEvaluator>(map, config_.gain);
+      double best = 0.0;
+      for (auto& v : cache_) {
+        v.gain = gain_->evaluate(v.position).gain_m3;  // the map changed since
+        const double score = v.gain / (1.0 + (v.position - agent.position).norm());
+        if (v.gain >= config_.min_gain_m3 && score > best) {
+          best = score;
+          homing_ = v.position;
+        }
+      }
+      std::erase_if(cache_, [&](const CachedView& v) { return v.gain < config_.min_gain_m3; });
+      if (homing_) ++stats_.cache_targets;
+    }
+    executed_.pop_back();  // the current pose
+    if (homing_) {
+      // Keep walking back only while the path behind still gets closer to
+      // the target; otherwise drop it (it is not reachable along the path).
+      const double here = (agent.position - *homing_).norm();
+      const bool closer_behind = std::any_of(executed_.begin(), executed_.end(), [&](const Waypoint& w) {
+        return (w.position - *homing_).norm() < here - 0.3;
+      });
+      if (!closer_behind) {
+        const Eigen::Vector3d target = *homing_;
+        std::erase_if(cache_, [&](const CachedView& v) { return v.position == target; });
+        homing_.reset();
+        rotations_left_ = 4;
+        return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+      }
+    }
     while (!executed_.empty() && (executed_.back().position - agent.position).norm() < 0.5)
       executed_.pop_back();
-    if (executed_.empty()) return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+    if (executed_.empty()) {
+      homing_.reset();
+      rotations_left_ = 4;
+      return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+    }
     const Waypoint back = executed_.back();
     executed_.pop_back();
     return back;

@@ -52,10 +52,11 @@ struct PlannerConfig {
   double max_height_m = 2.5;        ///< [m]
   int expansions_per_s = 20;        ///< planning budget: tree expansions per simulated second [1/s]
   int max_nodes = 400;              ///< tree size cap (oldest far nodes are not kept beyond it) [-]
+  int max_cached_views = 500;       ///< global cache of promising dropped nodes [-]
   double update_radius_m = 5.0;     ///< the updater recomputes gains within this of the agent [m]
   double discount_lambda = 0.5;     ///< kExponentialDiscount: lambda [1/s]
   double cost_weight = 0.1;         ///< kLinear: weight of the cost [m^3/s]
-  double min_gain_m3 = 0.05;        ///< a node is worth visiting above this gain [m^3]
+  double min_gain_m3 = 0.005;       ///< a node is worth visiting above this gain [m^3] (frontier gains are a few voxels)
   double drift_lambda = 0.5;        ///< kDrift: weight of the pose-error cost [-]
   double drift_beta = 1.0;          ///< kDrift: weight of theta^2 in c_pose_err [m/rad^2]
   double v_max = 1.0;               ///< for the time cost [m/s]
@@ -92,6 +93,7 @@ struct PlannerStats {
   std::size_t voxels_traced = 0;
   std::size_t segments = 0;        ///< segments executed [-]
   std::size_t backtracks = 0;      ///< rotations or reversals [-]
+  std::size_t cache_targets = 0;   ///< cached views chosen as global targets [-]
 };
 
 class Planner {
@@ -135,6 +137,15 @@ class Planner {
   const VoxelMap* gain_map_ = nullptr;
   std::vector<PlannerNode> nodes_;  // node 0 is the root
   std::vector<Waypoint> executed_;  // for reversing when stuck
+  // Global cache (AEP): positions of dropped nodes that still promised gain;
+  // when nothing near is worth a move, the agent flies back along its own
+  // path towards the best of them.
+  struct CachedView {
+    Eigen::Vector3d position;
+    double gain = 0.0;
+  };
+  std::vector<CachedView> cache_;
+  std::optional<Eigen::Vector3d> homing_;  // the cached view being flown to
   int rotations_left_ = 4;
   PlannerStats stats_;
 };
