@@ -1,9 +1,10 @@
 #include "fpx/explorer/observed_area.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "fpx/geometry/validate.hpp"
+#include "fpx/geometry/polygon.hpp"
 
 namespace fpx::explorer {
 
@@ -15,14 +16,26 @@ ObservedArea::ObservedArea(const floorplan::Plan& plan, double cell_m, int strid
   cols_ = static_cast<int>(std::ceil(box.sizes().x() / cell_m)) + 1;
   rows_ = static_cast<int>(std::ceil(box.sizes().y() / cell_m)) + 1;
   state_.assign(static_cast<std::size_t>(cols_) * rows_, 0);
-  for (int r = 0; r < rows_; ++r)
-    for (int c = 0; c < cols_; ++c) {
-      const geometry::Point2 p = origin_ + cell_m * geometry::Point2(c + 0.5, r + 0.5);
-      if (geometry::contains(plan.free, p)) {
+  // Scanline fill of the cell centres (even-odd over all rings: outer and
+  // holes alike), O(rows x edges) instead of a point test per cell.
+  const auto walls = geometry::boundary_segments(plan.free);
+  std::vector<double> xs;
+  for (int r = 0; r < rows_; ++r) {
+    const double y = origin_.y() + cell_m * (r + 0.5);
+    xs.clear();
+    for (const auto& w : walls)
+      if ((w.a.y() <= y) != (w.b.y() <= y))
+        xs.push_back(w.a.x() + (y - w.a.y()) / (w.b.y() - w.a.y()) * (w.b.x() - w.a.x()));
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+      const int c0 = std::max(0, static_cast<int>(std::ceil((xs[k] - origin_.x()) / cell_m - 0.5)));
+      const int c1 = std::min(cols_ - 1, static_cast<int>(std::floor((xs[k + 1] - origin_.x()) / cell_m - 0.5)));
+      for (int c = c0; c <= c1; ++c) {
         state_[static_cast<std::size_t>(r) * cols_ + c] = 1;
         ++free_cells_;
       }
     }
+  }
 }
 
 void ObservedArea::add_scan(const geometry::SE3& T_W_C, const render::DepthImage& image,

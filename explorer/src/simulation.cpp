@@ -165,7 +165,18 @@ struct FlightSimulator::Impl {
               config.mapping.camera.noise_stddev_per_m2 > 0.0),
         axes(probe_axes()),
         radius(static_cast<float>(config.collision_radius_m)) {
-    result.map = std::make_unique<VoxelMap>(config.mapping.voxels);
+    // The dense query mirror covers the world's footprint and height (with a
+    // voxel margin); the octree answers anything outside.
+    VoxelMapConfig voxels = config.mapping.voxels;
+    if (!voxels.dense_bounds) {
+      const Eigen::AlignedBox2d box = geometry::bounding_box(world.plan().free);
+      const double margin = 1.0;
+      voxels.dense_bounds = Eigen::AlignedBox3d(
+          Eigen::Vector3d(box.min().x() - margin, box.min().y() - margin, -margin),
+          Eigen::Vector3d(box.max().x() + margin, box.max().y() + margin,
+                          world.environment().world.wall_height_m + margin));
+    }
+    result.map = std::make_unique<VoxelMap>(voxels);
     inserter = std::make_unique<ScanInserter>(*result.map, config.mapping.background_insertion);
     last_position = T_W_B_start.translation;
     integrate(T_W_B_start, odometry.estimate());

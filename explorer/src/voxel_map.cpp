@@ -16,6 +16,29 @@ struct VoxelMap::Impl {
   octomap::Pointcloud scratch;
   mutable octomap::KeyRay ray;  // scratch for the const queries (single-threaded use)
   std::size_t scans = 0;
+  // Dense mirror: VoxelState per key in [lo, lo + dims).
+  octomap::OcTreeKey lo;
+  int nx = 0, ny = 0, nz = 0;
+  std::vector<std::uint8_t> dense;
+
+  std::uint8_t* cell(const octomap::OcTreeKey& k) {
+    const int x = int(k[0]) - int(lo[0]), y = int(k[1]) - int(lo[1]), z = int(k[2]) - int(lo[2]);
+    if (dense.empty() || x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) return nullptr;
+    return &dense[(static_cast<std::size_t>(z) * ny + y) * nx + x];
+  }
+  // The state of a key: the mirror when it covers the key, else the octree.
+  VoxelState state(const octomap::OcTreeKey& k) const {
+    const std::uint8_t* c = const_cast<Impl*>(this)->cell(k);
+    if (c != nullptr) return static_cast<VoxelState>(*c);
+    const octomap::OcTreeNode* n = tree.search(k);
+    if (n == nullptr) return VoxelState::kUnknown;
+    return tree.isNodeOccupied(n) ? VoxelState::kOccupied : VoxelState::kFree;
+  }
+  void update(const octomap::OcTreeKey& k, bool occupied) {
+    const octomap::OcTreeNode* n = tree.updateNode(k, occupied, false);
+    if (std::uint8_t* c = cell(k))
+      *c = static_cast<std::uint8_t>(tree.isNodeOccupied(n) ? VoxelState::kOccupied : VoxelState::kFree);
+  }
 };
 
 namespace {
@@ -40,6 +63,20 @@ VoxelMap::VoxelMap(const VoxelMapConfig& config) : config_(config) {
     throw std::invalid_argument("voxel map probabilities must lie in (0, 1)");
   impl_ = std::make_unique<Impl>(config.resolution_m);
   auto& tree = impl_->tree;
+  if (config.dense_bounds && !config.dense_bounds->isEmpty()) {
+    octomap::OcTreeKey a, b;
+    const auto& box = *config.dense_bounds;
+    if (tree.coordToKeyChecked(box.min().x(), box.min().y(), box.min().z(), a) &&
+        tree.coordToKeyChecked(box.max().x(), box.max().y(), box.max().z(), b)) {
+      impl_->lo = a;
+      impl_->nx = int(b[0]) - int(a[0]) + 1;
+      impl_->ny = int(b[1]) - int(a[1]) + 1;
+      impl_->nz = int(b[2]) - int(a[2]) + 1;
+      const std::size_t cells = static_cast<std::size_t>(impl_->nx) * impl_->ny * impl_->nz;
+      if (cells > 400'000'000) throw std::invalid_argument("voxel map: dense bounds too large");
+      impl_->dense.assign(cells, static_cast<std::uint8_t>(VoxelState::kUnknown));
+    }
+  }
   tree.setProbHit(config.prob_hit);
   tree.setProbMiss(config.prob_miss);
   tree.setClampingThresMin(config.clamping_min);
@@ -58,8 +95,15 @@ void VoxelMap::insert(const Eigen::Vector3d& origin_W, std::span<const Eigen::Ve
   for (const auto& p : points_W) cloud.push_back(p.x(), p.y(), p.z());
   const octomap::point3d origin(static_cast<float>(origin_W.x()), static_cast<float>(origin_W.y()),
                                 static_cast<float>(origin_W.z()));
-  impl_->tree.insertPointCloud(cloud, origin, config_.max_range_m, /*lazy_eval=*/false,
-                               config_.discretize);
+  // What insertPointCloud does, with the mirror kept in step: the same
+  // update sets in the same order.
+  octomap::KeySet free_cells, occupied_cells;
+  if (config_.discretize)
+    impl_->tree.computeDiscreteUpdate(cloud, origin, free_cells, occupied_cells, config_.max_range_m);
+  else
+    impl_->tree.computeUpdate(cloud, origin, free_cells, occupied_cells, config_.max_range_m);
+  for (const auto& k : free_cells) impl_->update(k, false);
+  for (const auto& k : occupied_cells) impl_->update(k, true);
   ++impl_->scans;
 }
 
@@ -73,13 +117,14 @@ void VoxelMap::mark_free(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
         octomap::OcTreeKey key;
         if (!tree.coordToKeyChecked(x, y, z, key)) continue;
         tree.updateNode(key, static_cast<float>(tree.getClampingThresMinLog() - 1.0), false);
+        if (std::uint8_t* c = impl_->cell(key)) *c = static_cast<std::uint8_t>(VoxelState::kFree);
       }
 }
 
 VoxelState VoxelMap::state(const Eigen::Vector3d& p_W) const {
-  const octomap::OcTreeNode* node = impl_->tree.search(p_W.x(), p_W.y(), p_W.z());
-  if (node == nullptr) return VoxelState::kUnknown;
-  return impl_->tree.isNodeOccupied(node) ? VoxelState::kOccupied : VoxelState::kFree;
+  octomap::OcTreeKey key;
+  if (!impl_->tree.coordToKeyChecked(p_W.x(), p_W.y(), p_W.z(), key)) return VoxelState::kUnknown;
+  return impl_->state(key);
 }
 
 double VoxelMap::probability(const Eigen::Vector3d& p_W) const {
@@ -112,17 +157,15 @@ std::size_t VoxelMap::trace_unknown(const Eigen::Vector3d& origin, const Eigen::
   auto& ray = impl_->ray;
   if (!tree.computeRayKeys(point(origin), point(end), ray)) return 0;
   std::size_t visited = 0;
-  auto occupied = [&](const octomap::OcTreeKey& k) {
-    const octomap::OcTreeNode* n = tree.search(k);
-    return n != nullptr && tree.isNodeOccupied(n);
-  };
+  const Impl& m = *impl_;
   // computeRayKeys excludes the end voxel; walk it too.
   octomap::OcTreeKey end_key;
   const bool has_end = tree.coordToKeyChecked(point(end), end_key);
   auto visit = [&](const octomap::OcTreeKey& k) {
     ++visited;
-    const octomap::OcTreeNode* n = tree.search(k);
-    if (n != nullptr) return !tree.isNodeOccupied(n);  // known: continue through free
+    const VoxelState s = m.state(k);
+    if (s == VoxelState::kOccupied) return false;  // the view is blocked here
+    if (s == VoxelState::kFree) return true;
     if (!frontier_only) {
       out.push_back(pack(k));
       return true;
@@ -131,7 +174,7 @@ std::size_t VoxelMap::trace_unknown(const Eigen::Vector3d& origin, const Eigen::
       for (int step : {-1, 1}) {
         octomap::OcTreeKey q = k;
         q[axis] = static_cast<octomap::key_type>(q[axis] + step);
-        if (occupied(q)) {
+        if (m.state(q) == VoxelState::kOccupied) {
           out.push_back(pack(k));
           return true;
         }
@@ -153,10 +196,7 @@ std::size_t VoxelMap::trace_unknown(const Eigen::Vector3d& origin, const Eigen::
 bool VoxelMap::segment_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
   const auto& tree = impl_->tree;
   auto& ray = impl_->ray;
-  auto free = [&](const octomap::OcTreeKey& k) {
-    const octomap::OcTreeNode* n = tree.search(k);
-    return n != nullptr && !tree.isNodeOccupied(n);
-  };
+  auto free = [&](const octomap::OcTreeKey& k) { return impl_->state(k) == VoxelState::kFree; };
   octomap::OcTreeKey a, b;
   if (!tree.coordToKeyChecked(point(from), a) || !tree.coordToKeyChecked(point(to), b)) return false;
   if (!free(a) || !free(b)) return false;

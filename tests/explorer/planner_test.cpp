@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "fpx/explorer/explore.hpp"
+#include "fpx/explorer/observed_area.hpp"
 #include "fpx/geometry/input_error.hpp"
 
 namespace fpx::explorer {
@@ -118,6 +119,8 @@ TEST(Explore, SameSeedSameRunAndTheAgentExplores) {
   env.plan.free.outer = {{{0, 0}, {12, 0}, {12, 9}, {0, 9}}};
   env.plan.free.holes = {{{{3, 3}, {3, 6}, {9, 6}, {9, 3}}}};
   const World world(std::move(env), {}, 7);
+  // The observed-area grid holds exactly the free cells: 12 x 9 - 6 x 3 = 90 m^2 at 0.1 m.
+  EXPECT_EQ(ObservedArea(world.plan(), 0.1).free_cells(), 9000u);
   ExploreConfig c;
   c.planner = load_planner_preset("rcp");
   c.simulation.follow = FollowMode::kEstimate;

@@ -5,6 +5,8 @@
 // include it.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -26,6 +28,11 @@ struct VoxelMapConfig {
   /// OctoMap's discretized insertion (one ray per endpoint voxel): 5-10x
   /// faster at the cost of sub-voxel endpoint accuracy.
   bool discretize = true;
+  /// Queries inside this box read a dense voxel-state mirror (one byte per
+  /// voxel, kept in step with every octree update) instead of searching the
+  /// octree: the gain evaluation's ray casts are mostly such lookups. Outside
+  /// it (or without it) the octree is searched. [m, world]
+  std::optional<Eigen::AlignedBox3d> dense_bounds;
 };
 
 enum class VoxelState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
