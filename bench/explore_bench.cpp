@@ -1,0 +1,39 @@
+// `fpx explore` cost: a 30-minute rcp exploration of the maze (issue 5's
+// target: >= 30x real time on this 2-core machine). Results:
+// bench/results/explore.md.
+
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include "fpx/explorer/explore.hpp"
+
+namespace {
+
+using namespace fpx;
+
+void BM_ExploreMaze30Min(benchmark::State& state, const char* preset) {
+  static const explorer::World world(floorplan::import_environment("maze"), {}, 0);
+  explorer::ExploreConfig config;
+  config.planner = explorer::load_planner_preset(preset);
+  config.simulation.follow = explorer::FollowMode::kEstimate;
+  config.duration_s = 1800.0;
+  explorer::ExploreResult result;
+  double simulated = 0.0;
+  for (auto _ : state) {
+    result = explorer::explore(world, config, 1);
+    simulated += result.simulation.stats.duration_s;
+  }
+  state.counters["rtf"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+  state.counters["coverage"] = result.observed_fraction.back();
+  state.counters["distance_m"] = result.simulation.stats.distance_m;
+  state.counters["collisions"] = static_cast<double>(result.simulation.collisions.size());
+  state.counters["gain_evals"] = static_cast<double>(result.planner.gain_evaluations);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+BENCHMARK_CAPTURE(BM_ExploreMaze30Min, rcp, "rcp")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
