@@ -1,0 +1,60 @@
+// fpx explore at the command line: a short run writes the documented files;
+// bad presets and durations exit 2 with one line and write nothing.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "cli/cli_runner.hpp"
+
+namespace fpx::test {
+namespace {
+
+TEST(ExploreCli, ShortRunWritesCoverageCurveAndSummary) {
+  TempDir dir("explore");
+  const CommandResult r = run_fpx("explore --env maze --planner rcp --duration 20s -o out", dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream csv(read_text(dir.path() / "out" / "coverage.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t_s,free_area_fraction");
+  int rows = 0;
+  double last = -1.0;
+  while (std::getline(csv, line)) {
+    const double f = std::stod(line.substr(line.find(',') + 1));
+    EXPECT_GE(f, last);  // observed area only grows
+    EXPECT_LE(f, 1.0);
+    last = f;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 21);  // t = 0..20 s
+  const auto summary = nlohmann::json::parse(read_text(dir.path() / "out" / "summary.json"));
+  EXPECT_EQ(summary["planner"], "rcp");
+  EXPECT_EQ(summary["oracle"], false);
+  EXPECT_NEAR(summary["simulated_s"].get<double>(), 20.0, 1e-9);
+  for (const char* f : {"gt.tum", "est.tum", "map.bt", "planner.json", "keyframes.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
+}
+
+TEST(ExploreCli, BadPresetsAndDurationsExitTwo) {
+  TempDir dir("explore_bad");
+  dir.write("typo.yaml", "name: typo\nextension_rang_m: 1.5\n");
+  const std::regex shape("fpx: error: [^:]+: .+\n");
+  for (const auto& [args, what] : std::vector<std::pair<std::string, std::string>>{
+           {"--planner nosuch", "no such preset"},
+           {"--planner typo.yaml", "unknown key 'extension_rang_m'"},
+           {"--planner rcp --duration 30x", "--duration"},
+           {"--planner rcp --duration -5", "--duration"},
+       }) {
+    const CommandResult r = run_fpx("explore --env maze " + args + " -o out", dir.path());
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_TRUE(std::regex_match(r.err, shape)) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << args << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "out")) << args;
+  }
+}
+
+}  // namespace
+}  // namespace fpx::test
