@@ -111,7 +111,7 @@ void run_explore(const ExploreOptions& o) {
   j["version"] = 1;
   j["environment"] = env_name;
   j["planner"] = config.planner.name;
-  j["oracle"] = config.planner.cost == explorer::CostKind::kDrift;
+  j["oracle"] = config.planner.cost != explorer::CostKind::kTime;  // reads the true pose
   j["seed"] = o.seed;
   j["world_seed"] = o.world_seed;
   j["simulated_s"] = sim.stats.duration_s;

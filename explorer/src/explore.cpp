@@ -1,7 +1,9 @@
 #include "fpx/explorer/explore.hpp"
 
 #include <cmath>
+#include <numbers>
 
+#include "fpx/coverage/route.hpp"
 #include "fpx/explorer/observed_area.hpp"
 #include "fpx/explorer/pose_graph.hpp"
 
@@ -35,8 +37,24 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
     observed.add_scan(T_W_C, image, camera);
   });
   std::shared_ptr<const ReferencePose> reference;
-  if (config.planner.cost == CostKind::kDrift) reference = std::make_shared<TruePose>(sim);
-  Planner planner(config.planner, seed ^ 0x9E3779B97F4A7C15ULL, reference);
+  std::optional<coverage::TourFollower> tour;
+  if (config.planner.cost != CostKind::kTime) reference = std::make_shared<TruePose>(sim);
+  if (config.planner.cost == CostKind::kTourDistance) {
+    // The floor-plan tour (coverage issue): viewpoints that see every wall
+    // with the 90 deg camera, in TSP order from the start.
+    coverage::RouteConfig route_config;
+    route_config.sensor.fov_rad = std::numbers::pi / 2.0;
+    route_config.sensor.range_m = 5.0;
+    route_config.coverage_step_m = 0.0;
+    const coverage::RouteResult route =
+        coverage::plan_visibility_route(world.plan(), s.position.head<2>(), route_config);
+    std::vector<geometry::Point2> vertices;
+    for (const auto& v : route.viewpoints)
+      if (vertices.empty() || (vertices.back() - v.position).norm() > 1e-9)
+        vertices.push_back(v.position);
+    if (!vertices.empty()) tour.emplace(std::move(vertices));
+  }
+  Planner planner(config.planner, seed ^ 0x9E3779B97F4A7C15ULL, reference, std::move(tour));
 
   ExploreResult result;
   const double dt = sim.config().dt;

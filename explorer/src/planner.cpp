@@ -17,10 +17,13 @@ double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 }  // namespace
 
 Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
-                 std::shared_ptr<const ReferencePose> reference)
-    : config_(config), rng_(seed), reference_(std::move(reference)) {
-  if (config.cost == CostKind::kDrift && !reference_)
+                 std::shared_ptr<const ReferencePose> reference,
+                 std::optional<coverage::TourFollower> tour)
+    : config_(config), rng_(seed), reference_(std::move(reference)), tour_(std::move(tour)) {
+  if ((config.cost == CostKind::kDrift || config.cost == CostKind::kTourDistance) && !reference_)
     throw std::invalid_argument("planner " + config.name + ": a drift cost needs a reference pose");
+  if (config.cost == CostKind::kTourDistance && !tour_)
+    throw std::invalid_argument("planner " + config.name + ": a tour cost needs the floor-plan tour");
   if (!(config.extension_range_m > 0.0) || !(config.sampling_radius_m > 0.0) ||
       config.expansions_per_s < 0 || config.max_nodes < 2 || !(config.v_max > 0.0) ||
       !(config.yaw_rate_max > 0.0))
@@ -30,14 +33,18 @@ Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
 double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
   const double t = std::max((to.position - from.position).norm() / config_.v_max,
                             std::abs(wrap(to.yaw - from.yaw)) / config_.yaw_rate_max);
-  if (config_.cost != CostKind::kDrift || !reference_) return t;
+  if (config_.cost == CostKind::kTime || !reference_) return t;
   // c = (1 - lambda) c_time + lambda c_pose_err, c_pose_err = |x_est - x_ref| + beta theta^2,
   // with the agent's current error (accumulated edge by edge along a branch).
+  // dap-tsp replaces the time term by the node's distance to the tour target,
+  // added per node in compute_values; its edges keep only the drift term and
+  // a small share of the time so that costs stay positive.
   const Waypoint ref = reference_->now();
   const double theta = std::abs(wrap(executed_.empty() ? 0.0 : executed_.back().yaw - ref.yaw));
   const double position = executed_.empty() ? 0.0 : (executed_.back().position - ref.position).norm();
   const double pose_error = position + config_.drift_beta * theta * theta;
-  return (1.0 - config_.drift_lambda) * t + config_.drift_lambda * pose_error;
+  const double time_share = config_.cost == CostKind::kTourDistance ? 0.1 : 1.0;
+  return (1.0 - config_.drift_lambda) * time_share * t + config_.drift_lambda * pose_error;
 }
 
 bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
@@ -202,18 +209,22 @@ void Planner::compute_values() {
   const std::size_t n = nodes_.size();
   for (std::size_t k = 0; k < n; ++k) {
     PlannerNode& q = nodes_[k];
+    double cost = q.path_cost;
+    if (config_.cost == CostKind::kTourDistance && tour_ && !tour_->done())
+      cost += (1.0 - config_.drift_lambda) *
+              tour_->distance_to_target(q.position.head<2>()) / config_.v_max;
     switch (config_.value) {
       case ValueKind::kGlobalNormalized:
-        q.value = q.path_cost > 0.0 ? q.path_gain / q.path_cost : 0.0;
+        q.value = k > 0 && cost > 0.0 ? q.path_gain / cost : 0.0;
         break;
       case ValueKind::kLinear:
-        q.value = q.gain - config_.cost_weight * q.path_cost;
+        q.value = q.gain - config_.cost_weight * cost;
         break;
       case ValueKind::kExponentialDiscount:
-        q.value = q.gain * std::exp(-config_.discount_lambda * q.path_cost);
+        q.value = q.gain * std::exp(-config_.discount_lambda * cost);
         break;
       case ValueKind::kNearestFrontier:
-        q.value = q.gain >= config_.min_gain_m3 ? 1.0 / (1.0 + q.path_cost) : 0.0;
+        q.value = q.gain >= config_.min_gain_m3 ? 1.0 / (1.0 + cost) : 0.0;
         break;
     }
   }
@@ -293,6 +304,7 @@ void Planner::reroot(int new_root) {
 
 Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
   executed_.push_back(agent);
+  if (tour_) tour_->update(agent.position.head<2>());  // tour follower: reached / re-target
   if (nodes_.empty()) reset_root(agent);
   nodes_[0].position = agent.position;  // the agent is where its estimate says
   nodes_[0].yaw = agent.yaw;

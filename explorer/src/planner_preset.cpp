@@ -120,10 +120,9 @@ PlannerConfig read_planner_preset(const std::string& path) {
       throw InputError(path, "'" + key + "' has the wrong type");
     }
   }
-  if (c.cost == CostKind::kDrift && !oracle)
-    throw InputError(path, "cost 'drift' reads the true pose: the preset must say 'oracle: true'");
-  if (c.cost == CostKind::kTourDistance)
-    throw InputError(path, "cost 'tour_distance' (dap-tsp) is not implemented yet");
+  if ((c.cost == CostKind::kDrift || c.cost == CostKind::kTourDistance) && !oracle)
+    throw InputError(path, "cost '" + doc["cost"].as<std::string>() +
+                               "' reads the true pose: the preset must say 'oracle: true'");
   if (c.min_height_m >= c.max_height_m) throw InputError(path, "min_height_m must be below max_height_m");
   return c;
 }

@@ -87,8 +87,31 @@ TEST(Planner, ExponentialDiscountPrefersTheNearGainWhenLambdaIsLarge) {
   EXPECT_EQ(far.best_child(), 1);
 }
 
+struct FixedPose final : ReferencePose {
+  Waypoint now() const override { return {{0.5, 0, 1}, 0.0}; }
+  bool is_oracle() const override { return true; }
+};
+
+TEST(Planner, TourCostPullsTowardsTheNextTourVertex) {
+  // Two children with equal gain and edge cost; the tour's next vertex lies
+  // beyond the second: dap-tsp picks it, plain time cost cannot tell them apart.
+  std::vector<PlannerNode> n(3);
+  n[0].children = {1, 2};
+  n[1].parent = 0, n[1].gain = 1.0, n[1].edge_cost = 1.0, n[1].position = {-2, 0, 1};
+  n[2].parent = 0, n[2].gain = 1.0, n[2].edge_cost = 1.0, n[2].position = {2, 0, 1};
+  PlannerConfig c;
+  c.cost = CostKind::kTourDistance;
+  EXPECT_THROW(Planner(c, 1), std::invalid_argument);  // needs the reference and the tour
+  Planner planner(c, 1, std::make_shared<FixedPose>(),
+                  coverage::TourFollower({{10, 0}, {10, 10}}));
+  planner.set_tree(n);
+  planner.compute_values();
+  EXPECT_EQ(planner.best_child(), 2);
+  EXPECT_GT(planner.nodes()[2].value, planner.nodes()[1].value);
+}
+
 TEST(PlannerPreset, BuiltInPresetsLoadAndUnknownKeysAreRejected) {
-  for (const char* name : {"rcp", "aep", "rh-nbvp", "frontier", "dap"})
+  for (const char* name : {"rcp", "aep", "rh-nbvp", "frontier", "dap", "dap-tsp"})
     EXPECT_EQ(load_planner_preset(name).name, name);
   EXPECT_EQ(load_planner_preset("rh-nbvp").tree, TreeKind::kRrtRebuild);
   EXPECT_EQ(load_planner_preset("dap").cost, CostKind::kDrift);

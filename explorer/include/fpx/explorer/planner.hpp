@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "fpx/coverage/tour_follower.hpp"
 #include "fpx/explorer/kinematics.hpp"
 #include "fpx/explorer/view_gain.hpp"
 #include "fpx/explorer/voxel_map.hpp"
@@ -34,7 +35,7 @@ enum class ValueKind : std::uint8_t {
 enum class CostKind : std::uint8_t {
   kTime,        ///< segment time at v_max (translation) and the yaw rate (rotation) [s]
   kDrift,       ///< (1 - lambda) c_time + lambda c_pose_err (oracle: reads the true pose)
-  kTourDistance,  ///< distance to the next unvisited floor-plan tour vertex (+ drift for dap-tsp)
+  kTourDistance,  ///< dap-tsp: (1 - lambda) distance to the next unvisited tour vertex / v_max + lambda c_pose_err
 };
 
 struct PlannerConfig {
@@ -98,9 +99,12 @@ struct PlannerStats {
 
 class Planner {
  public:
-  /// `reference` may be null unless cost == kDrift (then it must be given).
+  /// `reference` may be null unless cost is kDrift or kTourDistance (the
+  /// drift term); `tour` (the floor-plan tour, agent frame) must be given
+  /// for kTourDistance.
   Planner(const PlannerConfig& config, std::uint64_t seed,
-          std::shared_ptr<const ReferencePose> reference = nullptr);
+          std::shared_ptr<const ReferencePose> reference = nullptr,
+          std::optional<coverage::TourFollower> tour = std::nullopt);
 
   /// Grows the tree by `expansions` samples around `agent` in `map`.
   void expand(const VoxelMap& map, const Waypoint& agent, int expansions);
@@ -146,6 +150,7 @@ class Planner {
   };
   std::vector<CachedView> cache_;
   std::optional<Eigen::Vector3d> homing_;  // the cached view being flown to
+  std::optional<coverage::TourFollower> tour_;  // dap-tsp: the floor-plan tour
   int rotations_left_ = 4;
   PlannerStats stats_;
 };
