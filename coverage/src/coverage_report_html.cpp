@@ -8,30 +8,16 @@
 #include <sstream>
 
 #include "fpx/coverage/coverage_report.hpp"
+#include "fpx/geometry/svg.hpp"
 
 namespace fpx::coverage {
 
 namespace {
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
+using geometry::xml_escape;
 
 void row(std::ostream& out, const std::string& name, const std::string& value) {
-  out << "<tr><th>" << escape(name) << "</th><td>" << escape(value) << "</td></tr>\n";
+  out << "<tr><th>" << xml_escape(name) << "</th><td>" << xml_escape(value) << "</td></tr>\n";
 }
 
 std::string fixed(double v, int digits) {
@@ -48,15 +34,15 @@ std::string coverage_report_html(const CoverageReport& report, const CoverageSvg
   const std::string name = std::filesystem::path(report.plan_file).filename().string();
   std::ostringstream out;
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>Coverage: "
-      << escape(name) << "</title>\n<style>\n"
+      << xml_escape(name) << "</title>\n<style>\n"
       << "body{font-family:sans-serif;margin:2em;max-width:1100px;color:#222}\n"
       << "table{border-collapse:collapse;margin:0.5em 0 1.5em}\n"
       << "th,td{border:1px solid #ccc;padding:0.25em 0.7em;text-align:left}\n"
       << "th{background:#f0f0f0}\ntd.n{text-align:right}\n"
       << ".figure svg{max-width:100%;height:auto;border:1px solid "
          "#ccc}\n</style>\n</head>\n<body>\n";
-  out << "<h1>Coverage of " << escape(name) << "</h1>\n";
-  out << "<p>Trajectory <code>" << escape(report.trajectory_file) << "</code>, exact method "
+  out << "<h1>Coverage of " << xml_escape(name) << "</h1>\n";
+  out << "<p>Trajectory <code>" << xml_escape(report.trajectory_file) << "</code>, exact method "
       << "(range/FOV-limited visibility polygons, exact union).</p>\n";
   out << "<h2>Summary</h2>\n<table>\n";
   row(out, "free area", fixed(r.free_area_m2, 2) + " m\u00b2");

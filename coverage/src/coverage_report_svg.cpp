@@ -9,40 +9,17 @@
 #include <sstream>
 
 #include "fpx/coverage/coverage_report.hpp"
+#include "fpx/geometry/svg.hpp"
 
 namespace fpx::coverage {
 
 namespace {
 
-void ring_path(std::ostream& out, const geometry::Ring& ring) {
-  for (std::size_t i = 0; i < ring.points.size(); ++i)
-    out << (i == 0 ? 'M' : 'L') << ring.points[i].x() << ' ' << ring.points[i].y() << ' ';
-  out << "Z ";
-}
-
 void polygon_path(std::ostream& out, const geometry::PolygonWithHoles& p,
                   const std::string& attributes) {
   out << "<path fill-rule=\"evenodd\" " << attributes << " d=\"";
-  ring_path(out, p.outer);
-  for (const auto& h : p.holes) ring_path(out, h);
+  geometry::svg_polygon_path(out, p);
   out << "\"/>\n";
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 // A perceptual-ish ramp from pale blue (seen once) to dark purple (max).
@@ -140,9 +117,9 @@ std::string coverage_svg(const CoverageReport& report, const CoverageSvgStyle& s
                                 ? std::filesystem::path(report.plan_file).filename().string()
                                 : style.title;
   out << std::fixed << std::setprecision(1);
-  out << "<text x=\"" << x0 + 0.5 * m << "\" y=\"" << -(y1 - 0.9 * header) << "\">" << escape(title)
-      << ": area " << 100.0 * r.area_fraction << " %, walls " << 100.0 * r.wall_fraction
-      << " %, path " << r.path_length_m << " m</text>\n";
+  out << "<text x=\"" << x0 + 0.5 * m << "\" y=\"" << -(y1 - 0.9 * header) << "\">"
+      << geometry::xml_escape(title) << ": area " << 100.0 * r.area_fraction << " %, walls "
+      << 100.0 * r.wall_fraction << " %, path " << r.path_length_m << " m</text>\n";
   out << "</g>\n</svg>\n";
   return out.str();
 }

@@ -6,48 +6,18 @@
 #include <sstream>
 
 #include "fpx/geometry/atomic_write.hpp"
+#include "fpx/geometry/svg.hpp"
 
 namespace fpx::floorplan {
 
 namespace {
 
-void ring_path(std::ostream& out, const geometry::Ring& ring) {
-  for (std::size_t i = 0; i < ring.points.size(); ++i)
-    out << (i == 0 ? 'M' : 'L') << ring.points[i].x() << ' ' << ring.points[i].y() << ' ';
-  out << "Z ";
-}
-
 void polygon_path(std::ostream& out, const geometry::PolygonWithHoles& p, const char* fill,
                   const char* stroke, double stroke_width) {
   out << "<path fill-rule=\"evenodd\" fill=\"" << fill << "\" stroke=\"" << stroke
       << "\" stroke-width=\"" << stroke_width << "\" stroke-linejoin=\"round\" d=\"";
-  ring_path(out, p.outer);
-  for (const auto& h : p.holes) ring_path(out, h);
+  geometry::svg_polygon_path(out, p);
   out << "\"/>\n";
-}
-
-// Largest 1, 2 or 5 times a power of ten not above a quarter of `span`.
-double scale_bar_length(double span) {
-  const double target = std::max(span / 4.0, 1e-3);
-  const double decade = std::pow(10.0, std::floor(std::log10(target)));
-  for (double m : {5.0, 2.0, 1.0})
-    if (m * decade <= target) return m * decade;
-  return decade;
-}
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 }  // namespace
@@ -81,7 +51,7 @@ std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
     out << "<circle cx=\"" << plan.start->x() << "\" cy=\"" << plan.start->y() << "\" r=\""
         << 4 * text / 10 << "\" fill=\"#1a9e3a\"/>\n";
   // Scale bar in the lower left margin.
-  const double bar = scale_bar_length(box.max().x() - box.min().x());
+  const double bar = geometry::scale_bar_length(box.max().x() - box.min().x());
   const double bx = box.min().x(), by = box.min().y() - 0.6 * m;
   out << "<rect x=\"" << bx << "\" y=\"" << by << "\" width=\"" << bar << "\" height=\"" << 0.15 * m
       << "\" fill=\"#000\"/>\n";
@@ -91,9 +61,10 @@ std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
   const std::string title = style.title.empty()
                                 ? std::filesystem::path(plan.source.path).filename().string()
                                 : style.title;
-  out << "<text x=\"" << x0 + 0.5 * m << "\" y=\"" << -(y1 - 0.9 * header) << "\">" << escape(title)
-      << ": " << std::fixed << std::setprecision(1) << summary.reachable_area_m2 << " m\u00b2 reachable, "
-      << summary.holes << " holes, " << plan.other_regions.size() << " other regions</text>\n";
+  out << "<text x=\"" << x0 + 0.5 * m << "\" y=\"" << -(y1 - 0.9 * header) << "\">"
+      << geometry::xml_escape(title) << ": " << std::fixed << std::setprecision(1)
+      << summary.reachable_area_m2 << " m\u00b2 reachable, " << summary.holes << " holes, "
+      << plan.other_regions.size() << " other regions</text>\n";
   for (const auto& o : plan.obstacles) {
     const Eigen::AlignedBox2d footprint_box = geometry::bounding_box({o.footprint, {}});
     const Eigen::Vector2d c = footprint_box.center();
