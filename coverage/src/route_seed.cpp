@@ -85,13 +85,11 @@ RouteResult plan_seed_route(const floorplan::Plan& plan, const geometry::Point2&
     for (std::size_t b = a + 1; b < n; ++b)
       matrix[a * n + b] = matrix[b * n + a] = std::min(matrix[a * n + b], matrix[b * n + a]);
 
-  std::vector<std::size_t> order{0};
-  if (n > 1) {
-    const TspResult tsp =
-        solve_tsp_path(TspDistances::matrix(n, std::move(matrix)), 0, std::nullopt, config.tsp);
-    order = tsp.order;
-    result.tsp_length_m = tsp.length;
-  }
+  // An open TSP path from the start (node 0); a lone start is its own path.
+  const TspResult tsp =
+      solve_tsp_path(TspDistances::matrix(n, std::move(matrix)), 0, std::nullopt, config.tsp);
+  const std::vector<std::size_t>& order = tsp.order;
+  result.tsp_length_m = tsp.length;
   result.path.push_back(start);
   for (std::size_t k = 0; k + 1 < order.size(); ++k) {
     const auto hops = extract_path(paths[order[k]], nodes[order[k]], nodes[order[k + 1]]);
