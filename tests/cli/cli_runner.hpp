@@ -1,11 +1,13 @@
 #pragma once
 // Runs the fpx binary and captures its exit status, stdout and stderr.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -37,6 +39,16 @@ inline CommandResult run_fpx(const std::string& args, const std::filesystem::pat
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+/// The bad-input contract: exit status 2 and exactly one line
+/// "fpx: error: <file>: <what>" whose text contains `what`.
+inline void expect_one_line_error(const CommandResult& r, const std::string& what,
+                                  const std::string& context = {}) {
+  EXPECT_EQ(r.status, 2) << context << ": " << r.err;
+  EXPECT_TRUE(std::regex_match(r.err, std::regex("fpx: error: [^:]+: .+\n")))
+      << context << ": " << r.err;
+  EXPECT_NE(r.err.find(what), std::string::npos) << context << ": " << r.err;
 }
 
 /// A fresh, empty temporary directory removed at scope exit.

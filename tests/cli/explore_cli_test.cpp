@@ -41,7 +41,6 @@ TEST(ExploreCli, ShortRunWritesCoverageCurveAndSummary) {
 TEST(ExploreCli, BadPresetsAndDurationsExitTwo) {
   TempDir dir("explore_bad");
   dir.write("typo.yaml", "name: typo\nextension_rang_m: 1.5\n");
-  const std::regex shape("fpx: error: [^:]+: .+\n");
   for (const auto& [args, what] : std::vector<std::pair<std::string, std::string>>{
            {"--planner nosuch", "no such preset"},
            {"--planner typo.yaml", "unknown key 'extension_rang_m'"},
@@ -49,9 +48,7 @@ TEST(ExploreCli, BadPresetsAndDurationsExitTwo) {
            {"--planner rcp --duration -5", "--duration"},
        }) {
     const CommandResult r = run_fpx("explore --env maze " + args + " -o out", dir.path());
-    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
-    EXPECT_TRUE(std::regex_match(r.err, shape)) << args << ": " << r.err;
-    EXPECT_NE(r.err.find(what), std::string::npos) << args << ": " << r.err;
+    expect_one_line_error(r, what, args);
     EXPECT_FALSE(std::filesystem::exists(dir.path() / "out")) << args;
   }
 }

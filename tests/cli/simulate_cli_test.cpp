@@ -46,7 +46,6 @@ TEST(SimulateCli, BadInputExitsTwoAndWritesNothing) {
   dir.write("nopath.json", R"({"format": "fpx-route"})");
   dir.write("broken.json", R"({"path": [[1, 2], [3]]})");
   dir.write("bad.tum", "0 1 2\n");
-  const std::regex shape("fpx: error: [^:]+: .+\n");
   for (const auto& [args, what] : std::vector<std::pair<std::string, std::string>>{
            {"--env maze --trajectory nopath.json", "no \"path\""},
            {"--env maze --trajectory broken.json", "[x, y]"},
@@ -55,9 +54,7 @@ TEST(SimulateCli, BadInputExitsTwoAndWritesNothing) {
            {"--env maze --trajectory route.json --follow sideways", "--follow"},
        }) {
     const CommandResult r = run_fpx("simulate " + args + " -o out", dir.path());
-    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
-    EXPECT_TRUE(std::regex_match(r.err, shape)) << args << ": " << r.err;
-    EXPECT_NE(r.err.find(what), std::string::npos) << args << ": " << r.err;
+    expect_one_line_error(r, what, args);
     EXPECT_FALSE(std::filesystem::exists(dir.path() / "out")) << args;
   }
 }

@@ -25,12 +25,6 @@ std::string tour(const std::string& ids, int dimension = 8) {
          "\nTOUR_SECTION\n" + ids + "\n-1\nEOF\n";
 }
 
-void expect_one_line_error(const CommandResult& r, const std::string& what) {
-  EXPECT_EQ(r.status, 2) << r.err;
-  EXPECT_TRUE(std::regex_match(r.err, std::regex("fpx: error: [^:]+: .+\n"))) << r.err;
-  EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
-}
-
 TEST(TspCli, SolvesToTheOptimumAndWritesAPermutation) {
   TempDir dir("tsp_solve");
   dir.write("rect.tsp", kRectangle);
