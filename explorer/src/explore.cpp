@@ -54,7 +54,9 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
         vertices.push_back(v.position);
     if (!vertices.empty()) tour.emplace(std::move(vertices));
   }
-  Planner planner(config.planner, seed ^ 0x9E3779B97F4A7C15ULL, reference, std::move(tour));
+  Planner planner(config.planner, seed ^ 0x9E3779B97F4A7C15ULL, reference, std::move(tour),
+                  &sim.obstacles());
+  geometry::SE3 T_W_O = sim.odometry().correction();
 
   ExploreResult result;
   const double dt = sim.config().dt;
@@ -68,6 +70,12 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
     }
     if (sim.idle()) sim.command(planner.next(sim.map(), as_waypoint(sim.estimate())));
     sim.tick();
+    if (const geometry::SE3& now = sim.odometry().correction();
+        now.translation != T_W_O.translation ||
+        now.rotation.coeffs() != T_W_O.rotation.coeffs()) {
+      planner.apply_correction(now * T_W_O.inverse());  // a loop closure moved the estimate
+      T_W_O = now;
+    }
     if (sim.ticks() % per_second == 0) {
       result.observed_fraction.push_back(observed.fraction());
       if (progress) progress(sim.time(), observed.fraction());

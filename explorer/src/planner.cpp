@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "fpx/explorer/pose_graph.hpp"
 #include "random_draws.hpp"
 
 namespace fpx::explorer {
@@ -18,8 +19,12 @@ double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
                  std::shared_ptr<const ReferencePose> reference,
-                 std::optional<coverage::TourFollower> tour)
-    : config_(config), rng_(seed), reference_(std::move(reference)), tour_(std::move(tour)) {
+                 std::optional<coverage::TourFollower> tour, const ObstacleMemory* obstacles)
+    : config_(config),
+      rng_(seed),
+      reference_(std::move(reference)),
+      obstacles_(obstacles),
+      tour_(std::move(tour)) {
   if ((config.cost == CostKind::kDrift || config.cost == CostKind::kTourDistance) && !reference_)
     throw std::invalid_argument("planner " + config.name + ": a drift cost needs a reference pose");
   if (config.cost == CostKind::kTourDistance && !tour_)
@@ -60,7 +65,20 @@ bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
     if (!map.segment_free(a + o, b + o)) return false;
   const double length = d.norm();
   if (length > 1e-9 && !map.segment_free(b, b + config_.clearance_m / length * d)) return false;
-  return true;
+  return !obstacles_ || obstacles_->clear(a, b, config_.clearance_m);
+}
+
+void Planner::apply_correction(const geometry::SE3& C) {
+  for (PlannerNode& n : nodes_) {
+    n.position = C * n.position;
+    n.yaw = wrap(n.yaw + yaw_of(C.rotation_matrix()));
+  }
+  for (Waypoint& w : executed_) {
+    w.position = C * w.position;
+    w.yaw = wrap(w.yaw + yaw_of(C.rotation_matrix()));
+  }
+  for (CachedView& v : cache_) v.position = C * v.position;
+  if (homing_) homing_ = C * *homing_;
 }
 
 void Planner::evaluate_gain(const VoxelMap& map, int node) {
@@ -372,8 +390,16 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
         return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
       }
     }
+    // Back along the own path, skipping poses closer than 0.5 m and any the
+    // obstacle memory says cannot be reached straight (the path was recorded
+    // with an estimate that has drifted since).
     while (!executed_.empty() && (executed_.back().position - agent.position).norm() < 0.5)
       executed_.pop_back();
+    if (!executed_.empty() && obstacles_ &&
+        !obstacles_->clear(agent.position, executed_.back().position, 0.5 * config_.clearance_m)) {
+      executed_.pop_back();  // not straight reachable: turn (new views), then the pose before
+      return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+    }
     if (executed_.empty()) {
       homing_.reset();
       rotations_left_ = 4;

@@ -164,7 +164,8 @@ struct FlightSimulator::Impl {
         noisy(config.mapping.camera.noise_stddev_m > 0.0 ||
               config.mapping.camera.noise_stddev_per_m2 > 0.0),
         axes(probe_axes()),
-        radius(static_cast<float>(config.collision_radius_m)) {
+        radius(static_cast<float>(config.collision_radius_m)),
+        obstacles(config.mapping.obstacles) {
     // The dense query mirror covers the world's footprint and height (with a
     // voxel margin); the octree answers anything outside.
     VoxelMapConfig voxels = config.mapping.voxels;
@@ -197,6 +198,8 @@ struct FlightSimulator::Impl {
         noisy ? camera.render(scene, T_W_C_true, depth_noise) : camera.render(scene, T_W_C_true);
     if (observer) observer(T_W_C_true, image, camera);
     const geometry::SE3 T_W_C_est = T_W_B_est * T_B_C;
+    obstacles.add_scan(static_cast<double>(follower.state().tick) * config.dt,
+                       odometry.odometry_pose() * T_B_C, image, camera);
     result.stats.rays += image_points(camera, image, T_W_C_est, config.mapping, points);
     inserter->submit(T_W_C_est.translation, std::move(points));
     points = {};
@@ -232,6 +235,7 @@ struct FlightSimulator::Impl {
     }
     in_contact = contact;
 
+    if (step.loop_closed) obstacles.set_correction(odometry.correction());
     if (state.tick % map_every == 0) integrate(state.T_W_B, step.T_W_B_est);
     if (state.tick % log_every == 0) log_poses(state.tick, state.T_W_B, step.T_W_B_est);
   }
@@ -255,6 +259,7 @@ struct FlightSimulator::Impl {
   bool in_contact = false;
   SimulationResult result;
   std::unique_ptr<ScanInserter> inserter;
+  ObstacleMemory obstacles;
   std::vector<Eigen::Vector3f> points;
   std::size_t tracked_now = 0;
   double tracked_sum = 0.0;
@@ -284,6 +289,7 @@ void FlightSimulator::command(const Waypoint& target_in) {
 }
 
 void FlightSimulator::tick() { impl_->tick(); }
+const ObstacleMemory& FlightSimulator::obstacles() const { return impl_->obstacles; }
 void FlightSimulator::set_scan_observer(ScanObserver observer) {
   impl_->observer = std::move(observer);
 }

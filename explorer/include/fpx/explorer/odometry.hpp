@@ -104,6 +104,10 @@ class OdometrySimulator {
   OdometryStep step(std::int64_t tick, const geometry::SE3& T_W_B_true);
 
   geometry::SE3 estimate() const { return T_corr_ * T_O_B_; }
+  /// The raw VIO pose T_O_B (odometry frame, before loop-closure corrections).
+  const geometry::SE3& odometry_pose() const { return T_O_B_; }
+  /// The pose graph's correction T_W_O (estimate = correction * odometry pose).
+  const geometry::SE3& correction() const { return T_corr_; }
   const std::vector<Keyframe>& keyframes() const { return keyframes_; }
   const std::vector<OdometryEvent>& events() const { return events_; }
   const std::vector<PoseGraphEdge>& loop_edges() const { return loop_edges_; }

@@ -17,6 +17,7 @@
 
 #include "fpx/coverage/tour_follower.hpp"
 #include "fpx/explorer/kinematics.hpp"
+#include "fpx/explorer/obstacle_memory.hpp"
 #include "fpx/explorer/view_gain.hpp"
 #include "fpx/explorer/voxel_map.hpp"
 
@@ -102,15 +103,22 @@ class Planner {
   /// `reference` may be null unless cost is kDrift or kTourDistance (the
   /// drift term); `tour` (the floor-plan tour, agent frame) must be given
   /// for kTourDistance.
+  /// `obstacles` (may be null), the agent's short-term obstacle memory:
+  /// every segment must also keep the clearance from its points.
   Planner(const PlannerConfig& config, std::uint64_t seed,
           std::shared_ptr<const ReferencePose> reference = nullptr,
-          std::optional<coverage::TourFollower> tour = std::nullopt);
+          std::optional<coverage::TourFollower> tour = std::nullopt,
+          const ObstacleMemory* obstacles = nullptr);
 
   /// Grows the tree by `expansions` samples around `agent` in `map`.
   void expand(const VoxelMap& map, const Waypoint& agent, int expansions);
   /// Recomputes gains near the agent and all values; then picks the next
   /// waypoint to fly to (agent frame), or a back-tracking move.
   Waypoint next(const VoxelMap& map, const Waypoint& agent);
+
+  /// The SLAM estimate jumped by C (a loop closure: T_W_B_est' = C T_W_B_est):
+  /// the tree, the flown path and the cached views move with it.
+  void apply_correction(const geometry::SE3& C);
 
   const std::vector<PlannerNode>& nodes() const { return nodes_; }
   /// Replaces the tree (node 0 the root; parents, children and edge costs
@@ -137,6 +145,7 @@ class Planner {
   PlannerConfig config_;
   std::mt19937_64 rng_;
   std::shared_ptr<const ReferencePose> reference_;
+  const ObstacleMemory* obstacles_ = nullptr;
   std::unique_ptr<ViewGainEvaluator> gain_;
   const VoxelMap* gain_map_ = nullptr;
   std::vector<PlannerNode> nodes_;  // node 0 is the root

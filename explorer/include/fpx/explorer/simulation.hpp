@@ -14,6 +14,7 @@
 #include "fpx/evaluation/trajectory.hpp"
 #include "fpx/explorer/kinematics.hpp"
 #include "fpx/explorer/odometry.hpp"
+#include "fpx/explorer/obstacle_memory.hpp"
 #include "fpx/explorer/voxel_map.hpp"
 #include "fpx/explorer/world.hpp"
 #include "fpx/render/depth_camera.hpp"
@@ -55,6 +56,7 @@ struct MappingConfig {
   /// Insert the scans on a second thread, in order (nothing reads the map
   /// during the flight), so the map is the same bytes either way.
   bool background_insertion = true;
+  ObstacleMemoryConfig obstacles;  ///< the short-term obstacle memory of the safety check
 };
 
 struct SimulationConfig {
@@ -125,6 +127,8 @@ class FlightSimulator {
   double time() const;                ///< simulated [s]
   geometry::SE3 estimate() const;     ///< agent knowledge: the online SLAM estimate
   const VoxelMap& map();              ///< agent knowledge (waits for queued scans)
+  /// Agent knowledge: the surface points of the last seconds of depth images.
+  const ObstacleMemory& obstacles() const;
   /// The agent marks the box of half-size `half_m` around its start free (its
   /// own body space, which the camera cannot see).
   void clear_start(const Eigen::Vector3d& half_m);
