@@ -97,7 +97,8 @@ void run_explore(const ExploreOptions& o) {
                               {"voxels_traced", p.voxels_traced},
                               {"segments", p.segments},
                               {"backtracks", p.backtracks},
-                              {"cache_targets", p.cache_targets}};
+                              {"global_searches", p.global_searches},
+                              {"global_routes", p.global_routes}};
   geometry::write_file_atomically((dir / "planner.json").string(), tree.dump(2) + "\n");
 
   const auto& sim = result.simulation;

@@ -7,3 +7,5 @@ cost: time
 gain: naive
 discount_lambda: 0.5
 expansions_per_s: 20
+# The original has no global step: in a dead end it only turns and reverses.
+global_frontier: false

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "fpx/explorer/frontier_route.hpp"
 #include "fpx/explorer/pose_graph.hpp"
 #include "random_draws.hpp"
 
@@ -77,8 +78,10 @@ void Planner::apply_correction(const geometry::SE3& C) {
     w.position = C * w.position;
     w.yaw = wrap(w.yaw + yaw_of(C.rotation_matrix()));
   }
-  for (CachedView& v : cache_) v.position = C * v.position;
-  if (homing_) homing_ = C * *homing_;
+  for (Waypoint& w : route_) {
+    w.position = C * w.position;
+    w.yaw = wrap(w.yaw + yaw_of(C.rotation_matrix()));
+  }
 }
 
 void Planner::evaluate_gain(const VoxelMap& map, int node) {
@@ -306,10 +309,6 @@ void Planner::reroot(int new_root) {
     const auto& children = nodes_[static_cast<std::size_t>(k)].children;
     for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back(*it);
   }
-  for (std::size_t k = 0; k < nodes_.size(); ++k)
-    if (old_to_new[k] < 0 && nodes_[k].gain >= config_.min_gain_m3 &&
-        static_cast<int>(cache_.size()) < config_.max_cached_views)
-      cache_.push_back({nodes_[k].position, nodes_[k].gain});
   for (PlannerNode& q : kept) {
     q.parent = q.parent >= 0 ? old_to_new[static_cast<std::size_t>(q.parent)] : -1;
     for (int& c : q.children) c = old_to_new[static_cast<std::size_t>(c)];
@@ -322,7 +321,23 @@ void Planner::reroot(int new_root) {
 
 Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
   executed_.push_back(agent);
+  // On a global route: its next leg, while the map and the obstacle memory
+  // still let it through.
+  while (!route_.empty()) {
+    const Waypoint leg = route_.back();
+    route_.pop_back();
+    if ((leg.position - agent.position).norm() < 0.1) continue;
+    if (!free_segment(map, agent.position, leg.position)) {
+      route_.clear();
+      break;
+    }
+    if (route_.empty()) nodes_.clear();  // a fresh tree at the goal
+    return leg;
+  }
   if (tour_) tour_->update(agent.position.head<2>());  // tour follower: reached / re-target
+  // A tree grown while the agent flew elsewhere (a global route, a long
+  // reversal) is rooted where the agent no longer is: start afresh.
+  if (!nodes_.empty() && (nodes_[0].position - agent.position).norm() > 0.5) nodes_.clear();
   if (nodes_.empty()) reset_root(agent);
   nodes_[0].position = agent.position;  // the agent is where its estimate says
   nodes_[0].yaw = agent.yaw;
@@ -345,70 +360,8 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
                        return best_gain >= config_.min_gain_m3;
                      }();
   if (!worth || !free_segment(map, agent.position,
-                              nodes_[static_cast<std::size_t>(child)].position)) {
-    // Back tracker: turn in place (new views); then fly back along the own
-    // path towards the most promising cached view (AEP's global step); with
-    // none left, reverse along the path.
-    ++stats_.backtracks;
-    for (std::size_t k = 1; k < nodes_.size(); ++k)
-      if (nodes_[k].gain >= config_.min_gain_m3 &&
-          static_cast<int>(cache_.size()) < config_.max_cached_views)
-        cache_.push_back({nodes_[k].position, nodes_[k].gain});
-    nodes_.clear();
-    if (rotations_left_ > 0) {
-      --rotations_left_;
-      return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
-    }
-    if (!homing_ || (*homing_ - agent.position).norm() < 0.5 * config_.sampling_radius_m) {
-      homing_.reset();
-      if (!gain_) gain_ = std::make_unique<ViewGainEvaluator>(map, config_.gain);
-      double best = 0.0;
-      for (auto& v : cache_) {
-        v.gain = gain_->evaluate(v.position).gain_m3;  // the map changed since
-        const double score = v.gain / (1.0 + (v.position - agent.position).norm());
-        if (v.gain >= config_.min_gain_m3 && score > best) {
-          best = score;
-          homing_ = v.position;
-        }
-      }
-      std::erase_if(cache_, [&](const CachedView& v) { return v.gain < config_.min_gain_m3; });
-      if (homing_) ++stats_.cache_targets;
-    }
-    executed_.pop_back();  // the current pose
-    if (homing_) {
-      // Keep walking back only while the path behind still gets closer to
-      // the target; otherwise drop it (it is not reachable along the path).
-      const double here = (agent.position - *homing_).norm();
-      const bool closer_behind = std::any_of(executed_.begin(), executed_.end(), [&](const Waypoint& w) {
-        return (w.position - *homing_).norm() < here - 0.3;
-      });
-      if (!closer_behind) {
-        const Eigen::Vector3d target = *homing_;
-        std::erase_if(cache_, [&](const CachedView& v) { return v.position == target; });
-        homing_.reset();
-        rotations_left_ = 4;
-        return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
-      }
-    }
-    // Back along the own path, skipping poses closer than 0.5 m and any the
-    // obstacle memory says cannot be reached straight (the path was recorded
-    // with an estimate that has drifted since).
-    while (!executed_.empty() && (executed_.back().position - agent.position).norm() < 0.5)
-      executed_.pop_back();
-    if (!executed_.empty() && obstacles_ &&
-        !obstacles_->clear(agent.position, executed_.back().position, 0.5 * config_.clearance_m)) {
-      executed_.pop_back();  // not straight reachable: turn (new views), then the pose before
-      return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
-    }
-    if (executed_.empty()) {
-      homing_.reset();
-      rotations_left_ = 4;
-      return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
-    }
-    const Waypoint back = executed_.back();
-    executed_.pop_back();
-    return back;
-  }
+                              nodes_[static_cast<std::size_t>(child)].position))
+    return back_track(map, agent);
   rotations_left_ = 4;
   const PlannerNode target = nodes_[static_cast<std::size_t>(child)];
   ++stats_.segments;
@@ -417,6 +370,60 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
   else
     nodes_.clear();  // RH-NBVP rebuilds from the next pose
   return {target.position, target.yaw};
+}
+
+Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
+  // Turn in place (new views); then the global step to the nearest view that
+  // still sees unknown space; with none, reverse along the flown path.
+  ++stats_.backtracks;
+  nodes_.clear();
+  if (rotations_left_ > 0) {
+    --rotations_left_;
+    return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+  }
+  if (!gain_ || gain_map_ != &map) {
+    gain_ = std::make_unique<ViewGainEvaluator>(map, config_.gain);
+    gain_map_ = &map;
+  }
+  executed_.pop_back();  // the current pose
+  if (config_.global_frontier) {
+    FrontierRouteConfig rc;
+    rc.clearance_m = config_.clearance_m;
+    rc.search_radius_m = config_.global_search_radius_m;
+    rc.min_gain_m3 = config_.min_gain_m3;
+    rc.leg_m = config_.extension_range_m;
+    FrontierRoute route = route_to_frontier(map, *gain_, agent, rc);
+    ++stats_.global_searches;
+    stats_.gain_evaluations += route.gains_evaluated;
+    if (!route.waypoints.empty() && free_segment(map, agent.position, route.waypoints.front().position)) {
+      ++stats_.global_routes;
+      rotations_left_ = 4;
+      route_.assign(route.waypoints.rbegin(), route.waypoints.rend());
+      const Waypoint leg = route_.back();
+      route_.pop_back();
+      return leg;
+    }
+  }
+  // Back along the own path, skipping poses closer than 0.5 m; one the
+  // obstacle memory says cannot be reached straight (the path was recorded
+  // with an estimate that has drifted since) is dropped after a turn.
+  while (!executed_.empty() && (executed_.back().position - agent.position).norm() < 0.5)
+    executed_.pop_back();
+  if (executed_.empty()) {
+    rotations_left_ = 4;
+    return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+  }
+  const Waypoint back = executed_.back();
+  executed_.pop_back();
+  if (obstacles_ && !obstacles_->clear(agent.position, back.position, 0.5 * config_.clearance_m))
+    return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+  if ((back.position - agent.position).norm() > config_.extension_range_m + 0.5) {
+    // Poses were dropped on the way: the rest of the path is not one straight
+    // step away any more.
+    executed_.clear();
+    return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+  }
+  return back;
 }
 
 }  // namespace fpx::explorer

@@ -47,6 +47,13 @@ std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
   polygon_path(out, plan.free, "#ffffff", "#000000", 2.0 * line);
   for (const auto& o : plan.obstacles)
     polygon_path(out, {o.footprint, {}}, "#f0a040", "#8a4a00", line);
+  for (const SvgPolyline& path : style.paths) {
+    if (path.points.size() < 2) continue;
+    out << "<polyline fill=\"none\" stroke=\"" << geometry::xml_escape(path.colour)
+        << "\" stroke-width=\"" << 1.5 * line << "\" stroke-linejoin=\"round\" points=\"";
+    for (const geometry::Point2& q : path.points) out << q.x() << ',' << q.y() << ' ';
+    out << "\"/>\n";
+  }
   if (plan.start)
     out << "<circle cx=\"" << plan.start->x() << "\" cy=\"" << plan.start->y() << "\" r=\""
         << 4 * text / 10 << "\" fill=\"#1a9e3a\"/>\n";
@@ -65,6 +72,15 @@ std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
       << geometry::xml_escape(title) << ": " << std::fixed << std::setprecision(1)
       << summary.reachable_area_m2 << " m\u00b2 reachable, " << summary.holes << " holes, "
       << plan.other_regions.size() << " other regions</text>\n";
+  // Legend of the paths, right of the scale bar.
+  double lx = bx + bar + 4.0 * m;
+  for (const SvgPolyline& path : style.paths) {
+    out << "<rect x=\"" << lx << "\" y=\"" << -by - 0.3 * text << "\" width=\"" << text
+        << "\" height=\"" << 0.3 * text << "\" fill=\"" << geometry::xml_escape(path.colour)
+        << "\"/>\n<text x=\"" << lx + 1.3 * text << "\" y=\"" << -by << "\">"
+        << geometry::xml_escape(path.label) << "</text>\n";
+    lx += 1.3 * text + 0.6 * text * static_cast<double>(path.label.size()) + 2.0 * text;
+  }
   for (const auto& o : plan.obstacles) {
     const Eigen::AlignedBox2d footprint_box = geometry::bounding_box({o.footprint, {}});
     const Eigen::Vector2d c = footprint_box.center();

@@ -54,7 +54,11 @@ struct PlannerConfig {
   double max_height_m = 2.5;        ///< [m]
   int expansions_per_s = 20;        ///< planning budget: tree expansions per simulated second [1/s]
   int max_nodes = 400;              ///< tree size cap (oldest far nodes are not kept beyond it) [-]
-  int max_cached_views = 500;       ///< global cache of promising dropped nodes [-]
+  /// Back tracker: when nothing near is worth a move, fly a path through the
+  /// own map to the nearest view that still sees unknown space (AEP's global
+  /// step) before reversing along the flown path. RH-NBVP has no such step.
+  bool global_frontier = true;
+  double global_search_radius_m = 60.0;  ///< the global step's search window around the agent [m]
   double update_radius_m = 5.0;     ///< the updater recomputes gains within this of the agent [m]
   double discount_lambda = 0.5;     ///< kExponentialDiscount: lambda [1/s]
   double cost_weight = 0.1;         ///< kLinear: weight of the cost [m^3/s]
@@ -95,7 +99,8 @@ struct PlannerStats {
   std::size_t voxels_traced = 0;
   std::size_t segments = 0;        ///< segments executed [-]
   std::size_t backtracks = 0;      ///< rotations or reversals [-]
-  std::size_t cache_targets = 0;   ///< cached views chosen as global targets [-]
+  std::size_t global_routes = 0;   ///< global-step paths to a frontier [-]
+  std::size_t global_searches = 0; ///< global-step searches (with or without a path) [-]
 };
 
 class Planner {
@@ -117,7 +122,7 @@ class Planner {
   Waypoint next(const VoxelMap& map, const Waypoint& agent);
 
   /// The SLAM estimate jumped by C (a loop closure: T_W_B_est' = C T_W_B_est):
-  /// the tree, the flown path and the cached views move with it.
+  /// the tree, the flown path and the global route move with it.
   void apply_correction(const geometry::SE3& C);
 
   const std::vector<PlannerNode>& nodes() const { return nodes_; }
@@ -141,6 +146,7 @@ class Planner {
   void evaluate_gain(const VoxelMap& map, int node);
   void update_path_sums(int node);
   void reroot(int new_root);
+  Waypoint back_track(const VoxelMap& map, const Waypoint& agent);
 
   PlannerConfig config_;
   std::mt19937_64 rng_;
@@ -150,15 +156,7 @@ class Planner {
   const VoxelMap* gain_map_ = nullptr;
   std::vector<PlannerNode> nodes_;  // node 0 is the root
   std::vector<Waypoint> executed_;  // for reversing when stuck
-  // Global cache (AEP): positions of dropped nodes that still promised gain;
-  // when nothing near is worth a move, the agent flies back along its own
-  // path towards the best of them.
-  struct CachedView {
-    Eigen::Vector3d position;
-    double gain = 0.0;
-  };
-  std::vector<CachedView> cache_;
-  std::optional<Eigen::Vector3d> homing_;  // the cached view being flown to
+  std::vector<Waypoint> route_;  // the global step's remaining path (next waypoint last)
   std::optional<coverage::TourFollower> tour_;  // dap-tsp: the floor-plan tour
   int rotations_left_ = 4;
   PlannerStats stats_;

@@ -1,0 +1,41 @@
+#pragma once
+// The global step of the exploration planners (AEP's global planner, in the
+// classic frontier form of Yamauchi 1997): when nothing near the agent is
+// worth a move, search the agent's own map for the nearest reachable view
+// that still sees unknown space, and return a path to it.
+//
+// The search runs on a horizontal slice of the voxel map at the agent's
+// height: a cell is passable when it and the cells 0.3 m above and below are
+// known free and no blocked cell lies within the clearance. Breadth-first
+// from the agent, frontier cells (passable, an unknown cell just beyond the
+// clearance) are scored in path order with the view gain; the first that
+// passes the gain threshold is the goal. The path is shortened by line of sight on the
+// passable cells into legs of at most `leg_m`.
+
+#include <vector>
+
+#include "fpx/explorer/kinematics.hpp"
+#include "fpx/explorer/view_gain.hpp"
+#include "fpx/explorer/voxel_map.hpp"
+
+namespace fpx::explorer {
+
+struct FrontierRouteConfig {
+  double clearance_m = 0.4;        ///< passable cells keep this from blocked ones [m]
+  double search_radius_m = 60.0;   ///< the slice spans this around the agent [m]
+  double min_gain_m3 = 0.005;      ///< a goal must see at least this much unknown [m^3]
+  int max_candidates = 40;         ///< view gains evaluated per search [-]
+  double candidate_spacing_m = 1.0;  ///< scored frontier cells are this far apart along the search [m]
+  double leg_m = 1.5;              ///< longest straight leg of the returned path [m]
+};
+
+struct FrontierRoute {
+  std::vector<Waypoint> waypoints;  ///< agent frame, the goal (with its view yaw) last; empty: none
+  std::size_t cells_searched = 0;   ///< [-]
+  std::size_t gains_evaluated = 0;  ///< [-]
+};
+
+FrontierRoute route_to_frontier(const VoxelMap& map, const ViewGainEvaluator& gain,
+                                const Waypoint& agent, const FrontierRouteConfig& config);
+
+}  // namespace fpx::explorer

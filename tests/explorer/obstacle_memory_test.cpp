@@ -1,0 +1,152 @@
+// The short-term obstacle memory against a brute-force distance to the
+// image's points, its loop-closure correction and its horizon; the global
+// frontier step on a synthetic room with one open side.
+
+#include "fpx/explorer/obstacle_memory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+
+#include "fpx/explorer/frontier_route.hpp"
+
+namespace fpx::explorer {
+namespace {
+
+render::DepthCameraConfig small_camera() {
+  render::DepthCameraConfig c;
+  c.width = 16;
+  c.height = 12;
+  return c;
+}
+
+render::DepthImage random_depths(std::mt19937_64& rng, int w, int h) {
+  render::DepthImage image{w, h, std::vector<float>(std::size_t(w) * std::size_t(h))};
+  std::uniform_real_distribution<float> depth(0.5f, 4.0f);
+  std::bernoulli_distribution valid(0.8);
+  for (float& z : image.depth) z = valid(rng) ? depth(rng) : 0.0f;
+  return image;
+}
+
+double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  const double s = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return (a + s * d - p).norm();
+}
+
+TEST(ObstacleMemory, AgreesWithBruteForceDistancesToTheImagePoints) {
+  std::mt19937_64 rng(3);
+  const render::DepthCamera camera(small_camera());
+  const render::DepthImage image = random_depths(rng, 16, 12);
+  geometry::SE3 T_O_C;
+  T_O_C.translation = {1.0, -2.0, 1.5};
+  T_O_C.rotation = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(-1.2, Eigen::Vector3d::UnitX());
+  ObstacleMemoryConfig config;
+  config.spacing_m = 0.0;  // keep every point: the oracle sees the same set
+  ObstacleMemory memory(config);
+  memory.add_scan(0.0, T_O_C, image, camera);
+  std::vector<Eigen::Vector3d> points;
+  for (int v = 0; v < 12; ++v)
+    for (int u = 0; u < 16; ++u)
+      if (image.at(u, v) > 0.0f)
+        points.push_back(T_O_C * (double(image.at(u, v)) * camera.pixel_direction(u, v).cast<double>()));
+  EXPECT_EQ(memory.points(), points.size());
+
+  std::uniform_real_distribution<double> coordinate(-4.0, 5.0);
+  int blocked = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Eigen::Vector3d a(coordinate(rng), coordinate(rng), coordinate(rng));
+    const Eigen::Vector3d b = a + Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng)) / 4.0;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& p : points) nearest = std::min(nearest, segment_distance(p, a, b));
+    const double clearance = 0.4;
+    if (std::abs(nearest - clearance) < 1e-4) continue;  // float rounding at the boundary
+    EXPECT_EQ(memory.clear(a, b, clearance), nearest > clearance) << k;
+    blocked += nearest <= clearance;
+  }
+  EXPECT_GT(blocked, 50);  // both outcomes exercised
+}
+
+TEST(ObstacleMemory, LoopClosureCorrectionMovesQueriesAndOldPointsAreForgotten) {
+  const render::DepthCamera camera(small_camera());
+  // A wall 2 m in front of the camera (camera z forward): every valid pixel at depth 2.
+  const render::DepthImage wall{16, 12, std::vector<float>(16 * 12, 2.0f)};
+  ObstacleMemoryConfig config;
+  config.horizon_s = 10.0;
+  ObstacleMemory memory(config);
+  memory.add_scan(0.0, {}, wall, camera);
+  const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  EXPECT_TRUE(memory.clear(origin, {0, 0, 1.5}, 0.4));   // 0.5 m short of the wall
+  EXPECT_FALSE(memory.clear(origin, {0, 0, 1.7}, 0.4));  // 0.3 m short
+  // A loop closure moves the agent's world frame: p_W = T_W_O p_O puts the
+  // wall at z = 1 now.
+  geometry::SE3 T_W_O;
+  T_W_O.translation = {0.0, 0.0, -1.0};
+  memory.set_correction(T_W_O);
+  EXPECT_TRUE(memory.clear(origin, {0, 0, 0.5}, 0.4));
+  EXPECT_FALSE(memory.clear(origin, {0, 0, 0.7}, 0.4));
+  // A scan without returns 20 s later: the wall is beyond the 10 s horizon.
+  memory.add_scan(20.0, {}, {16, 12, std::vector<float>(16 * 12, 0.0f)}, camera);
+  EXPECT_EQ(memory.points(), 0u);
+  EXPECT_TRUE(memory.clear(origin, {0, 0, 0.7}, 0.4));
+}
+
+// A 6 m x 4 m room, free inside, walls occupied on three sides; the +x side
+// opens into unknown space (when `open`).
+VoxelMap room(bool open) {
+  VoxelMapConfig c;
+  c.resolution_m = 0.15;
+  VoxelMap map(c);
+  map.mark_free({-3.0, -2.0, 0.2}, {3.0, 2.0, 2.8});
+  std::vector<Eigen::Vector3f> wall;
+  for (double z = 0.25; z < 2.8; z += 0.05)
+    for (double s = -3.2; s <= 3.2; s += 0.05) {
+      wall.emplace_back(float(s), 2.05f, float(z));
+      wall.emplace_back(float(s), -2.05f, float(z));
+      if (std::abs(s) <= 2.2) {
+        wall.emplace_back(-3.05f, float(s), float(z));
+        if (!open) wall.emplace_back(3.05f, float(s), float(z));
+      }
+    }
+  map.insert({0.0, 0.0, 1.5}, wall);
+  return map;
+}
+
+TEST(FrontierRoute, LeadsToTheOpenSideInShortLegsWithClearance) {
+  const VoxelMap map = room(true);
+  ViewGainConfig gc;  // naive gain: unknown voxels in view
+  const ViewGainEvaluator gain(map, gc);
+  FrontierRouteConfig rc;
+  rc.search_radius_m = 8.0;
+  const Waypoint agent{{-2.0, 0.0, 1.5}, 0.0};
+  const FrontierRoute route = route_to_frontier(map, gain, agent, rc);
+  ASSERT_FALSE(route.waypoints.empty());
+  const Eigen::Vector3d goal = route.waypoints.back().position;
+  // The goal is a passable cell next to the opening: within clearance + 2
+  // cells of x = 3, and it looks out of the room (yaw near 0).
+  EXPECT_GT(goal.x(), 3.0 - rc.clearance_m - 0.3);
+  EXPECT_LT(std::abs(std::remainder(route.waypoints.back().yaw, 2 * std::numbers::pi)), 1.0);
+  Eigen::Vector3d previous = agent.position;
+  for (const Waypoint& w : route.waypoints) {
+    EXPECT_LE((w.position - previous).norm(), rc.leg_m + 1e-9);
+    // Inside the room with the clearance from the side walls (y = +-2).
+    EXPECT_LE(std::abs(w.position.y()), 2.0 - rc.clearance_m + 0.15);
+    previous = w.position;
+  }
+  EXPECT_GT(route.gains_evaluated, 0u);
+}
+
+TEST(FrontierRoute, AClosedRoomHasNoFrontier) {
+  const VoxelMap map = room(false);
+  const ViewGainEvaluator gain(map, ViewGainConfig{});
+  FrontierRouteConfig rc;
+  rc.search_radius_m = 8.0;
+  const FrontierRoute route = route_to_frontier(map, gain, {{-2.0, 0.0, 1.5}, 0.0}, rc);
+  EXPECT_TRUE(route.waypoints.empty());
+  EXPECT_GT(route.cells_searched, 100u);  // the whole room was searched
+}
+
+}  // namespace
+}  // namespace fpx::explorer
