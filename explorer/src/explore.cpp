@@ -68,7 +68,11 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
       // The planning budget of one simulated second.
       planner.expand(sim.map(), as_waypoint(sim.estimate()), config.planner.expansions_per_s);
     }
-    if (sim.idle()) sim.command(planner.next(sim.map(), as_waypoint(sim.estimate())));
+    // A diverged estimator (the agent knows: its tracking is lost) makes the
+    // agent hold its position for the rest of the run, as a real MAV would
+    // rather than fly on a pose it cannot trust.
+    if (sim.idle() && !sim.odometry().diverged())
+      sim.command(planner.next(sim.map(), as_waypoint(sim.estimate())));
     sim.tick();
     if (const geometry::SE3& now = sim.odometry().correction();
         now.translation != T_W_O.translation ||

@@ -1,0 +1,61 @@
+#include "gicp_match.hpp"
+
+#include <cmath>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/registration/gicp.h>
+
+namespace fpx::floorplan::detail {
+
+namespace {
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr layered(const std::vector<Eigen::Vector2d>& points, double dz) {
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  cloud->reserve(3 * points.size());
+  for (int layer = -1; layer <= 1; ++layer)
+    for (const auto& p : points)
+      cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                     static_cast<float>(layer * dz)));
+  return cloud;
+}
+
+}  // namespace
+
+GicpResult gicp_align(const std::vector<Eigen::Vector2d>& source,
+                      const std::vector<Eigen::Vector2d>& target, double layer_spacing_m,
+                      double max_correspondence_m, int max_iterations) {
+  // Centre both clouds on the source centroid: float coordinates of a large
+  // building lose millimetres otherwise.
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& p : source) centre += p;
+  centre /= static_cast<double>(source.size());
+  std::vector<Eigen::Vector2d> s = source, t = target;
+  for (auto& p : s) p -= centre;
+  for (auto& p : t) p -= centre;
+
+  pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
+  gicp.setInputSource(layered(s, layer_spacing_m));
+  gicp.setInputTarget(layered(t, layer_spacing_m));
+  gicp.setMaxCorrespondenceDistance(max_correspondence_m);
+  gicp.setMaximumIterations(max_iterations);
+  gicp.setTransformationEpsilon(1e-9);
+  gicp.setEuclideanFitnessEpsilon(1e-10);
+  gicp.setCorrespondenceRandomness(10);
+  pcl::PointCloud<pcl::PointXYZ> aligned;
+  gicp.align(aligned);
+
+  GicpResult out;
+  out.converged = gicp.hasConverged();
+  out.fitness = gicp.getFitnessScore();
+  const Eigen::Matrix4d M = gicp.getFinalTransformation().cast<double>();
+  // Planar part: yaw from the rotation's x axis, x and y of the translation;
+  // then undo the centring: p_t = R (p_s - c) + t + c.
+  const double yaw = std::atan2(M(1, 0), M(0, 0));
+  const Eigen::Matrix2d R = Eigen::Rotation2Dd(yaw).toRotationMatrix();
+  const Eigen::Vector2d t2 = M.block<2, 1>(0, 3) + centre - R * centre;
+  out.T.block<2, 2>(0, 0) = R;
+  out.T.block<2, 1>(0, 2) = t2;
+  return out;
+}
+
+}  // namespace fpx::floorplan::detail
