@@ -14,6 +14,8 @@
 
 #include "commands.hpp"
 #include "fpx/evaluation/ate.hpp"
+#include "fpx/evaluation/planar_error.hpp"
+#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/explorer/explore.hpp"
 #include "fpx/explorer/run_log.hpp"
 #include "fpx/geometry/atomic_write.hpp"
@@ -112,7 +114,8 @@ void run_explore(const ExploreOptions& o) {
   j["version"] = 1;
   j["environment"] = env_name;
   j["planner"] = config.planner.name;
-  j["oracle"] = config.planner.cost != explorer::CostKind::kTime;  // reads the true pose
+  j["oracle"] = config.planner.cost != explorer::CostKind::kTime &&
+                config.planner.reference == explorer::ReferenceKind::kTruePose;  // reads the true pose
   j["seed"] = o.seed;
   j["world_seed"] = o.world_seed;
   j["simulated_s"] = sim.stats.duration_s;
@@ -123,6 +126,27 @@ void run_explore(const ExploreOptions& o) {
   j["diverged"] = sim.diverged;
   j["collisions"] = sim.collisions.size();
   j["ate_online"] = {{"rmse_m", ate.translation.rmse}, {"max_m", ate.translation.max}};
+  if (!result.floorplan_truth.empty()) {
+    // The floor-plan reference against the truth, next to the odometry it corrects.
+    const auto fp = evaluation::planar_error(result.floorplan_truth, result.floorplan_estimate);
+    const auto od = evaluation::planar_error(result.floorplan_truth, result.floorplan_odometry);
+    auto figures = [](const evaluation::PlanarError& e) {
+      return nlohmann::ordered_json{
+          {"translation", {{"rmse_m", e.translation.rmse}, {"median_m", e.translation.median},
+                           {"max_m", e.translation.max}}},
+          {"yaw", {{"rmse_deg", e.yaw_deg.rmse}, {"median_deg", e.yaw_deg.median},
+                   {"max_deg", e.yaw_deg.max}}}};
+    };
+    const auto& st = result.floorplan_stats;
+    nlohmann::ordered_json updates{{"attempts", st.attempts}};
+    for (std::size_t k = 0; k < st.by_status.size(); ++k)
+      updates[floorplan::to_string(static_cast<floorplan::LocalizationStatus>(k))] = st.by_status[k];
+    j["localization"] = {{"samples", result.floorplan_truth.size()},
+                         {"updates", updates},
+                         {"floorplan", figures(fp)},
+                         {"odometry", figures(od)}};
+    evaluation::write_tum((dir / "floorplan.tum").string(), result.floorplan_estimate);
+  }
   j["wall_time_s"] = wall_s;
   j["real_time_factor"] = wall_s > 0.0 ? sim.stats.duration_s / wall_s : 0.0;
   geometry::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");

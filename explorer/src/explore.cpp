@@ -36,9 +36,33 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
                             const render::DepthCamera& camera) {
     observed.add_scan(T_W_C, image, camera);
   });
+  ExploreResult result;
   std::shared_ptr<const ReferencePose> reference;
+  std::shared_ptr<FloorPlanReference> floorplan_reference;
   std::optional<coverage::TourFollower> tour;
-  if (config.planner.cost != CostKind::kTime) reference = std::make_shared<TruePose>(sim);
+  if (config.planner.cost != CostKind::kTime) {
+    if (config.planner.reference == ReferenceKind::kFloorPlan) {
+      floorplan_reference = std::make_shared<FloorPlanReference>(world.plan());
+      reference = floorplan_reference;
+      sim.set_agent_scan_observer([&](double t, const geometry::SE3& T_W_C_est,
+                                      const render::DepthImage& image, const render::DepthCamera& camera) {
+        const geometry::SE3 T_W_B_est = sim.estimate();
+        floorplan_reference->add_scan(T_W_C_est, T_W_B_est, image, camera);
+        // Evaluation bookkeeping: the reference next to the truth.
+        const Waypoint fp = floorplan_reference->corrected(T_W_B_est);
+        geometry::SE3 T_fp = T_W_B_est;
+        T_fp.translation.head<2>() = fp.position.head<2>();
+        T_fp.rotation = Eigen::AngleAxisd(fp.yaw - yaw_of(T_W_B_est.rotation_matrix()),
+                                          Eigen::Vector3d::UnitZ()) *
+                        T_W_B_est.rotation;
+        result.floorplan_estimate.push_back(t, T_fp);
+        result.floorplan_odometry.push_back(t, T_W_B_est);
+        result.floorplan_truth.push_back(t, sim.true_pose());
+      });
+    } else {
+      reference = std::make_shared<TruePose>(sim);
+    }
+  }
   if (config.planner.cost == CostKind::kTourDistance) {
     // The floor-plan tour (coverage issue): viewpoints that see every wall
     // with the 90 deg camera, in TSP order from the start.
@@ -58,7 +82,6 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
                   &sim.obstacles());
   geometry::SE3 T_W_O = sim.odometry().correction();
 
-  ExploreResult result;
   const double dt = sim.config().dt;
   const auto per_second = static_cast<std::int64_t>(std::llround(1.0 / dt));
   const auto end = static_cast<std::int64_t>(std::llround(config.duration_s / dt));
@@ -71,8 +94,10 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
     // A diverged estimator (the agent knows: its tracking is lost) makes the
     // agent hold its position for the rest of the run, as a real MAV would
     // rather than fly on a pose it cannot trust.
-    if (sim.idle() && !sim.odometry().diverged())
+    if (sim.idle() && !sim.odometry().diverged()) {
+      if (floorplan_reference) floorplan_reference->set_estimate(sim.estimate());
       sim.command(planner.next(sim.map(), as_waypoint(sim.estimate())));
+    }
     sim.tick();
     if (const geometry::SE3& now = sim.odometry().correction();
         now.translation != T_W_O.translation ||
@@ -86,6 +111,7 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
     }
   }
   result.planner = planner.stats();
+  if (floorplan_reference) result.floorplan_stats = floorplan_reference->stats();
   result.simulation = sim.finish();
   return result;
 }

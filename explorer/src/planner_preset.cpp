@@ -82,6 +82,11 @@ PlannerConfig read_planner_preset(const std::string& path) {
                                    {"drift", CostKind::kDrift},
                                    {"tour_distance", CostKind::kTourDistance}});
   };
+  fields["reference"] = [&](const YAML::Node& n) {
+    c.reference = parse_enum<ReferenceKind>(
+        path, "reference", n.as<std::string>(),
+        {{"true_pose", ReferenceKind::kTruePose}, {"floor_plan", ReferenceKind::kFloorPlan}});
+  };
   fields["gain"] = [&](const YAML::Node& n) {
     c.gain.kind = parse_enum<GainKind>(path, "gain", n.as<std::string>(),
                                        {{"naive", GainKind::kNaive}, {"frontier", GainKind::kFrontier}});
@@ -122,7 +127,8 @@ PlannerConfig read_planner_preset(const std::string& path) {
       throw InputError(path, "'" + key + "' has the wrong type");
     }
   }
-  if ((c.cost == CostKind::kDrift || c.cost == CostKind::kTourDistance) && !oracle)
+  if ((c.cost == CostKind::kDrift || c.cost == CostKind::kTourDistance) &&
+      c.reference == ReferenceKind::kTruePose && !oracle)
     throw InputError(path, "cost '" + doc["cost"].as<std::string>() +
                                "' reads the true pose: the preset must say 'oracle: true'");
   if (c.min_height_m >= c.max_height_m) throw InputError(path, "min_height_m must be below max_height_m");

@@ -198,6 +198,8 @@ struct FlightSimulator::Impl {
         noisy ? camera.render(scene, T_W_C_true, depth_noise) : camera.render(scene, T_W_C_true);
     if (observer) observer(T_W_C_true, image, camera);
     const geometry::SE3 T_W_C_est = T_W_B_est * T_B_C;
+    if (agent_observer)
+      agent_observer(static_cast<double>(follower.state().tick) * config.dt, T_W_C_est, image, camera);
     obstacles.add_scan(static_cast<double>(follower.state().tick) * config.dt,
                        odometry.odometry_pose() * T_B_C, image, camera);
     result.stats.rays += image_points(camera, image, T_W_C_est, config.mapping, points);
@@ -265,6 +267,7 @@ struct FlightSimulator::Impl {
   double tracked_sum = 0.0;
   Eigen::Vector3d last_position = Eigen::Vector3d::Zero();
   FlightSimulator::ScanObserver observer;
+  FlightSimulator::AgentScanObserver agent_observer;
 };
 
 FlightSimulator::FlightSimulator(const World& world, const SimulationConfig& config,
@@ -290,6 +293,9 @@ void FlightSimulator::command(const Waypoint& target_in) {
 
 void FlightSimulator::tick() { impl_->tick(); }
 const ObstacleMemory& FlightSimulator::obstacles() const { return impl_->obstacles; }
+void FlightSimulator::set_agent_scan_observer(AgentScanObserver observer) {
+  impl_->agent_observer = std::move(observer);
+}
 void FlightSimulator::set_scan_observer(ScanObserver observer) {
   impl_->observer = std::move(observer);
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "fpx/explorer/floorplan_reference.hpp"
 #include "fpx/explorer/planner.hpp"
 #include "fpx/explorer/simulation.hpp"
 
@@ -24,6 +25,11 @@ struct ExploreResult {
   PlannerStats planner;
   /// Per simulated second: fraction of the plan's free area observed [-].
   std::vector<double> observed_fraction;
+  /// Floor-plan reference (dafp, dafp-tsp): its pose at every depth image
+  /// (x, y, yaw corrected; z, roll, pitch of the estimate), and the true and
+  /// estimated poses of the same instants (evaluation only).
+  evaluation::Trajectory floorplan_estimate, floorplan_truth, floorplan_odometry;
+  FloorPlanReferenceStats floorplan_stats;
 };
 
 /// (simulated seconds, observed fraction).

@@ -39,11 +39,18 @@ enum class CostKind : std::uint8_t {
   kTourDistance,  ///< dap-tsp: (1 - lambda) distance to the next unvisited tour vertex / v_max + lambda c_pose_err
 };
 
+/// Where the drift cost's reference pose comes from.
+enum class ReferenceKind : std::uint8_t {
+  kTruePose,   ///< dap, dap-tsp: the true pose (oracle)
+  kFloorPlan,  ///< dafp, dafp-tsp: the estimate corrected by floor-plan localization
+};
+
 struct PlannerConfig {
   std::string name = "rcp";  ///< preset name, for logs
   TreeKind tree = TreeKind::kRrtStar;
   ValueKind value = ValueKind::kGlobalNormalized;
   CostKind cost = CostKind::kTime;
+  ReferenceKind reference = ReferenceKind::kTruePose;  ///< for kDrift / kTourDistance
   ViewGainConfig gain;  ///< naive or frontier, yaw-optimized
   double extension_range_m = 1.5;   ///< max edge length [m]
   double rewire_range_m = 1.6;      ///< RRT* neighbourhood radius [m]

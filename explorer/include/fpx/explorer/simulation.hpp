@@ -145,6 +145,12 @@ class FlightSimulator {
                                           const render::DepthImage& image,
                                           const render::DepthCamera& camera)>;
   void set_scan_observer(ScanObserver observer);
+  /// Agent side: called with every depth image and the *estimated* camera
+  /// pose it is placed with (what a floor-plan localizer may use).
+  using AgentScanObserver = std::function<void(double time_s, const geometry::SE3& T_W_C_est,
+                                               const render::DepthImage& image,
+                                               const render::DepthCamera& camera)>;
+  void set_agent_scan_observer(AgentScanObserver observer);
 
   /// Ends the run (waits for the map) and hands over the logs.
   SimulationResult finish();
