@@ -11,11 +11,11 @@ namespace {
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr layered(const std::vector<Eigen::Vector2d>& points, double dz) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  cloud->reserve(3 * points.size());
-  for (int layer = -1; layer <= 1; ++layer)
+  cloud->reserve(2 * points.size());
+  for (const double z : {-0.5 * dz, 0.5 * dz})
     for (const auto& p : points)
       cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                     static_cast<float>(layer * dz)));
+                                     static_cast<float>(z)));
   return cloud;
 }
 

@@ -12,7 +12,7 @@ struct GicpResult {
   double fitness = 0.0;                             ///< PCL's fitness score [m^2]
 };
 
-/// Aligns two planar clouds with GICP. The points are extruded into three
+/// Aligns two planar clouds with GICP. The points are extruded into two
 /// thin layers so that each neighbourhood is a vertical wall patch (GICP's
 /// plane model); the 6-DoF result is reduced to x, y, yaw.
 GicpResult gicp_align(const std::vector<Eigen::Vector2d>& source,

@@ -156,8 +156,8 @@ TEST(PlanLocalizer, TargetIsTheVisibleWallsInTheSector) {
     EXPECT_LE(p.x(), x_far + 1e-6);
     visible_length += c.spacing_m;
   }
-  // Two walls of (x_far - 2) each, sampled every 5 cm.
-  EXPECT_NEAR(visible_length, 2.0 * (x_far - 2.0), 0.1);
+  // Two walls of (x_far - 2) each, one sample per spacing.
+  EXPECT_NEAR(visible_length, 2.0 * (x_far - 2.0), 2.0 * c.spacing_m);
 }
 
 TEST(LocalizationTrigger, FiresEveryThirtyCentimetresOrThirtyDegrees) {
