@@ -26,7 +26,8 @@ const std::vector<Frame>& frames() {
     const explorer::World world(floorplan::import_environment("maze"), {}, 0);
     coverage::RouteConfig rc;
     rc.sensor.fov_rad = std::numbers::pi / 2.0;
-    const auto route = coverage::plan_visibility_route(world.plan(), world.start().position.head<2>(), rc);
+    const auto route =
+        coverage::plan_visibility_route(world.plan(), world.start().position.head<2>(), rc);
     const render::DepthCamera camera(explorer::MappingConfig{}.camera);
     std::vector<Frame> frames;
     for (std::size_t k = 0; k + 1 < route.path.size() && frames.size() < 64; ++k) {
@@ -46,9 +47,9 @@ const std::vector<Frame>& frames() {
       for (int v = 0; v < image.height; ++v)
         for (int u = 0; u < image.width; ++u)
           if (image.at(u, v) > 0.0f)
-            f.points.push_back((T_W_C_est * (double(image.at(u, v)) *
-                                             camera.pixel_direction(u, v).cast<double>()))
-                                   .cast<float>());
+            f.points.push_back(
+                (T_W_C_est * (double(image.at(u, v)) * camera.pixel_direction(u, v).cast<double>()))
+                    .cast<float>());
       const double yaw_est = yaw + 3.0 * std::numbers::pi / 180.0;
       f.body = {T_est.translation.x(), T_est.translation.y(), yaw_est};
       f.camera = {T_W_C_est.translation.x(), T_W_C_est.translation.y(), yaw_est};

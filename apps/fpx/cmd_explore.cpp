@@ -47,7 +47,10 @@ double parse_duration(const std::string& text) {
     throw geometry::InputError(text, "--duration must look like 30m, 90s, 1h or 1800");
   }
   const std::string unit = text.substr(used);
-  const double scale = unit.empty() || unit == "s" ? 1.0 : unit == "m" ? 60.0 : unit == "h" ? 3600.0 : -1.0;
+  const double scale = unit.empty() || unit == "s" ? 1.0
+                       : unit == "m"               ? 60.0
+                       : unit == "h"               ? 3600.0
+                                                   : -1.0;
   if (scale < 0.0 || !(value > 0.0) || !std::isfinite(value))
     throw geometry::InputError(text, "--duration must look like 30m, 90s, 1h or 1800");
   return value * scale;
@@ -104,7 +107,8 @@ void run_explore(const ExploreOptions& o) {
   geometry::write_file_atomically((dir / "planner.json").string(), tree.dump(2) + "\n");
 
   const auto& sim = result.simulation;
-  const auto ate = evaluation::compute_ate(sim.ground_truth, sim.estimate, {evaluation::Alignment::none});
+  const auto ate =
+      evaluation::compute_ate(sim.ground_truth, sim.estimate, {evaluation::Alignment::none});
   std::size_t closures = 0;
   for (const auto& e : sim.odometry_events)
     closures += e.kind == explorer::OdometryEvent::Kind::kLoopClosure;
@@ -114,8 +118,9 @@ void run_explore(const ExploreOptions& o) {
   j["version"] = 1;
   j["environment"] = env_name;
   j["planner"] = config.planner.name;
-  j["oracle"] = config.planner.cost != explorer::CostKind::kTime &&
-                config.planner.reference == explorer::ReferenceKind::kTruePose;  // reads the true pose
+  j["oracle"] =
+      config.planner.cost != explorer::CostKind::kTime &&
+      config.planner.reference == explorer::ReferenceKind::kTruePose;  // reads the true pose
   j["seed"] = o.seed;
   j["world_seed"] = o.world_seed;
   j["simulated_s"] = sim.stats.duration_s;
@@ -131,16 +136,20 @@ void run_explore(const ExploreOptions& o) {
     const auto fp = evaluation::planar_error(result.floorplan_truth, result.floorplan_estimate);
     const auto od = evaluation::planar_error(result.floorplan_truth, result.floorplan_odometry);
     auto figures = [](const evaluation::PlanarError& e) {
-      return nlohmann::ordered_json{
-          {"translation", {{"rmse_m", e.translation.rmse}, {"median_m", e.translation.median},
-                           {"max_m", e.translation.max}}},
-          {"yaw", {{"rmse_deg", e.yaw_deg.rmse}, {"median_deg", e.yaw_deg.median},
-                   {"max_deg", e.yaw_deg.max}}}};
+      return nlohmann::ordered_json{{"translation",
+                                     {{"rmse_m", e.translation.rmse},
+                                      {"median_m", e.translation.median},
+                                      {"max_m", e.translation.max}}},
+                                    {"yaw",
+                                     {{"rmse_deg", e.yaw_deg.rmse},
+                                      {"median_deg", e.yaw_deg.median},
+                                      {"max_deg", e.yaw_deg.max}}}};
     };
     const auto& st = result.floorplan_stats;
     nlohmann::ordered_json updates{{"attempts", st.attempts}};
     for (std::size_t k = 0; k < st.by_status.size(); ++k)
-      updates[floorplan::to_string(static_cast<floorplan::LocalizationStatus>(k))] = st.by_status[k];
+      updates[floorplan::to_string(static_cast<floorplan::LocalizationStatus>(k))] =
+          st.by_status[k];
     j["localization"] = {{"samples", result.floorplan_truth.size()},
                          {"updates", updates},
                          {"floorplan", figures(fp)},
@@ -150,11 +159,12 @@ void run_explore(const ExploreOptions& o) {
   j["wall_time_s"] = wall_s;
   j["real_time_factor"] = wall_s > 0.0 ? sim.stats.duration_s / wall_s : 0.0;
   geometry::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
-  std::printf("%s: %.0f s simulated, %.1f m flown, coverage %.1f %%, %zu collisions, %zu loop "
-              "closures, ATE %.2f m, %.0fx real time\n",
-              config.planner.name.c_str(), sim.stats.duration_s, sim.stats.distance_m,
-              100.0 * coverage, sim.collisions.size(), closures, ate.translation.rmse,
-              wall_s > 0.0 ? sim.stats.duration_s / wall_s : 0.0);
+  std::printf(
+      "%s: %.0f s simulated, %.1f m flown, coverage %.1f %%, %zu collisions, %zu loop "
+      "closures, ATE %.2f m, %.0fx real time\n",
+      config.planner.name.c_str(), sim.stats.duration_s, sim.stats.distance_m, 100.0 * coverage,
+      sim.collisions.size(), closures, ate.translation.rmse,
+      wall_s > 0.0 ? sim.stats.duration_s / wall_s : 0.0);
 }
 
 }  // namespace
@@ -174,8 +184,10 @@ void add_explore_command(CLI::App& app) {
       ->capture_default_str();
   c->add_option("-o,--output", o->output, "Output directory (created if missing)")->required();
   c->add_option("--seed", o->seed, "Run seed")->capture_default_str();
-  c->add_option("--world-seed", o->world_seed, "Seed of the world's landmarks")->capture_default_str();
-  c->add_flag("--progress", o->progress, "Show the progress bar even when stderr is not a terminal");
+  c->add_option("--world-seed", o->world_seed, "Seed of the world's landmarks")
+      ->capture_default_str();
+  c->add_flag("--progress", o->progress,
+              "Show the progress bar even when stderr is not a terminal");
   c->callback([o] { run_explore(*o); });
 }
 

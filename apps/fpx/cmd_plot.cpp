@@ -26,8 +26,8 @@ void add_plot_command(CLI::App& app) {
                 "est.tum); listed in a legend");
   c->callback([options, output, style, trajectories] {
     const floorplan::Plan plan = options->import();
-    static constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                                               "#ff7f0e", "#8c564b"};
+    static constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c",
+                                               "#9467bd", "#ff7f0e", "#8c564b"};
     for (std::size_t k = 0; k < trajectories->size(); ++k) {
       const std::string& file = (*trajectories)[k];
       const evaluation::Trajectory t = evaluation::read_tum(file);

@@ -22,7 +22,8 @@ PlanarError planar_error(const Trajectory& truth, const Trajectory& estimate) {
   std::vector<double> t(truth.size()), r(truth.size());
   for (std::size_t k = 0; k < truth.size(); ++k) {
     t[k] = (truth.poses[k].translation.head<2>() - estimate.poses[k].translation.head<2>()).norm();
-    r[k] = std::abs(std::remainder(yaw(estimate.poses[k]) - yaw(truth.poses[k]), 2.0 * std::numbers::pi)) *
+    r[k] = std::abs(std::remainder(yaw(estimate.poses[k]) - yaw(truth.poses[k]),
+                                   2.0 * std::numbers::pi)) *
            180.0 / std::numbers::pi;
   }
   return {compute_statistics(t), compute_statistics(r)};

@@ -11,7 +11,9 @@ namespace fpx::explorer {
 
 namespace {
 
-Waypoint as_waypoint(const geometry::SE3& T) { return {T.translation, yaw_of(T.rotation_matrix())}; }
+Waypoint as_waypoint(const geometry::SE3& T) {
+  return {T.translation, yaw_of(T.rotation_matrix())};
+}
 
 // The oracle reference of dap / dap-tsp: the true pose.
 class TruePose final : public ReferencePose {
@@ -32,10 +34,9 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
   FlightSimulator sim(world, config.simulation, seed, {s.position, s.yaw_rad});
   sim.clear_start({0.6, 0.6, 0.6});
   ObservedArea observed(world.plan(), config.observed_cell_m);
-  sim.set_scan_observer([&](const geometry::SE3& T_W_C, const render::DepthImage& image,
-                            const render::DepthCamera& camera) {
-    observed.add_scan(T_W_C, image, camera);
-  });
+  sim.set_scan_observer(
+      [&](const geometry::SE3& T_W_C, const render::DepthImage& image,
+          const render::DepthCamera& camera) { observed.add_scan(T_W_C, image, camera); });
   ExploreResult result;
   std::shared_ptr<const ReferencePose> reference;
   std::shared_ptr<FloorPlanReference> floorplan_reference;
@@ -45,7 +46,8 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
       floorplan_reference = std::make_shared<FloorPlanReference>(world.plan());
       reference = floorplan_reference;
       sim.set_agent_scan_observer([&](double t, const geometry::SE3& T_W_C_est,
-                                      const render::DepthImage& image, const render::DepthCamera& camera) {
+                                      const render::DepthImage& image,
+                                      const render::DepthCamera& camera) {
         const geometry::SE3 T_W_B_est = sim.estimate();
         floorplan_reference->add_scan(T_W_C_est, T_W_B_est, image, camera);
         // Evaluation bookkeeping: the reference next to the truth.
@@ -100,8 +102,7 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
     }
     sim.tick();
     if (const geometry::SE3& now = sim.odometry().correction();
-        now.translation != T_W_O.translation ||
-        now.rotation.coeffs() != T_W_O.rotation.coeffs()) {
+        now.translation != T_W_O.translation || now.rotation.coeffs() != T_W_O.rotation.coeffs()) {
       planner.apply_correction(now * T_W_O.inverse());  // a loop closure moved the estimate
       T_W_O = now;
     }

@@ -28,7 +28,8 @@ FloorPlanReference::FloorPlanReference(const floorplan::Plan& plan,
     : localizer_(plan, config), trigger_(trigger) {}
 
 void FloorPlanReference::add_scan(const geometry::SE3& T_W_C_est, const geometry::SE3& T_W_B_est,
-                                  const render::DepthImage& image, const render::DepthCamera& camera) {
+                                  const render::DepthImage& image,
+                                  const render::DepthCamera& camera) {
   T_W_B_est_ = T_W_B_est;
   const floorplan::Pose2 body = planar(T_W_B_est);
   if (!trigger_.due(body)) return;
@@ -48,7 +49,8 @@ void FloorPlanReference::add_scan(const geometry::SE3& T_W_C_est, const geometry
   std::vector<Eigen::Vector3f> predicted(points_.size());
   for (std::size_t k = 0; k < points_.size(); ++k) {
     const Eigen::Vector3d q = C_ * Eigen::Vector3d(points_[k].x(), points_[k].y(), 1.0);
-    predicted[k] = Eigen::Vector3f(static_cast<float>(q.x()), static_cast<float>(q.y()), points_[k].z());
+    predicted[k] =
+        Eigen::Vector3f(static_cast<float>(q.x()), static_cast<float>(q.y()), points_[k].z());
   }
   auto pose_of = [](const Eigen::Matrix3d& M) {
     return floorplan::Pose2{M(0, 2), M(1, 2), std::atan2(M(1, 0), M(0, 0))};
@@ -57,7 +59,8 @@ void FloorPlanReference::add_scan(const geometry::SE3& T_W_C_est, const geometry
   const Eigen::Vector3d axis = T_W_C_est.rotation_matrix().col(2);
   floorplan::Pose2 predicted_camera = pose_of(Cam);
   predicted_camera.yaw = std::atan2(axis.y(), axis.x()) + std::atan2(C_(1, 0), C_(0, 0));
-  const floorplan::LocalizationUpdate u = localizer_.localize(predicted, pose_of(B), predicted_camera);
+  const floorplan::LocalizationUpdate u =
+      localizer_.localize(predicted, pose_of(B), predicted_camera);
   ++stats_.attempts;
   ++stats_.by_status[static_cast<std::size_t>(u.status)];
   if (u.accepted()) C_ = homogeneous(u.T_W_B) * homogeneous(body).inverse();
@@ -65,7 +68,8 @@ void FloorPlanReference::add_scan(const geometry::SE3& T_W_C_est, const geometry
 
 Waypoint FloorPlanReference::corrected(const geometry::SE3& T_W_B_est) const {
   const Eigen::Matrix3d M = C_ * homogeneous(planar(T_W_B_est));
-  return {Eigen::Vector3d(M(0, 2), M(1, 2), T_W_B_est.translation.z()), std::atan2(M(1, 0), M(0, 0))};
+  return {Eigen::Vector3d(M(0, 2), M(1, 2), T_W_B_est.translation.z()),
+          std::atan2(M(1, 0), M(0, 0))};
 }
 
 }  // namespace fpx::explorer

@@ -45,7 +45,8 @@ FrontierRoute route_to_frontier(const VoxelMap& map, const ViewGainEvaluator& ga
   std::vector<std::pair<int, int>> disc;
   for (int dj = -r; dj <= r; ++dj)
     for (int di = -r; di <= r; ++di)
-      if ((di * di + dj * dj) * h * h <= config.clearance_m * config.clearance_m) disc.push_back({di, dj});
+      if ((di * di + dj * dj) * h * h <= config.clearance_m * config.clearance_m)
+        disc.push_back({di, dj});
   // Frontier cells: passable ones with an unknown cell just beyond the clearance.
   const double reach = config.clearance_m + 1.5 * h;
   std::vector<std::pair<int, int>> ring;
@@ -155,8 +156,9 @@ FrontierRoute route_to_frontier(const VoxelMap& map, const ViewGainEvaluator& ga
   std::size_t from = 0;
   while (from + 1 < path.size()) {
     std::size_t to = from + 1;
-    while (to + 1 < path.size() && std::hypot(path[to + 1].first - path[from].first,
-                                              path[to + 1].second - path[from].second) <= max_cells &&
+    while (to + 1 < path.size() &&
+           std::hypot(path[to + 1].first - path[from].first,
+                      path[to + 1].second - path[from].second) <= max_cells &&
            visible(path[from], path[to + 1]))
       ++to;
     const Eigen::Vector3d c = centre(path[to].first, path[to].second);

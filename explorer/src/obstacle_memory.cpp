@@ -15,8 +15,8 @@ std::int64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
 }
 
 // Squared distance of p to the segment a + s (b - a), s in [0, 1].
-float segment_distance2(const Eigen::Vector3f& p, const Eigen::Vector3f& a, const Eigen::Vector3f& d,
-                        float d2) {
+float segment_distance2(const Eigen::Vector3f& p, const Eigen::Vector3f& a,
+                        const Eigen::Vector3f& d, float d2) {
   const float s = d2 > 0.0f ? std::clamp((p - a).dot(d) / d2, 0.0f, 1.0f) : 0.0f;
   return (a + s * d - p).squaredNorm();
 }
@@ -103,8 +103,8 @@ std::size_t ObstacleMemory::points() const {
   const auto oldest = static_cast<float>(now_s_ - config_.horizon_s);
   std::size_t n = 0;
   for (const auto& [k, cell] : cells_)
-    n += static_cast<std::size_t>(
-        std::count_if(cell.begin(), cell.end(), [&](const Point& q) { return q.time_s >= oldest; }));
+    n += static_cast<std::size_t>(std::count_if(
+        cell.begin(), cell.end(), [&](const Point& q) { return q.time_s >= oldest; }));
   return n;
 }
 

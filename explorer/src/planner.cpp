@@ -29,11 +29,13 @@ Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
   if ((config.cost == CostKind::kDrift || config.cost == CostKind::kTourDistance) && !reference_)
     throw std::invalid_argument("planner " + config.name + ": a drift cost needs a reference pose");
   if (config.cost == CostKind::kTourDistance && !tour_)
-    throw std::invalid_argument("planner " + config.name + ": a tour cost needs the floor-plan tour");
+    throw std::invalid_argument("planner " + config.name +
+                                ": a tour cost needs the floor-plan tour");
   if (!(config.extension_range_m > 0.0) || !(config.sampling_radius_m > 0.0) ||
       config.expansions_per_s < 0 || config.max_nodes < 2 || !(config.v_max > 0.0) ||
       !(config.yaw_rate_max > 0.0))
-    throw std::invalid_argument("planner " + config.name + ": ranges, budget and speeds must be > 0");
+    throw std::invalid_argument("planner " + config.name +
+                                ": ranges, budget and speeds must be > 0");
 }
 
 double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
@@ -47,7 +49,8 @@ double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
   // a small share of the time so that costs stay positive.
   const Waypoint ref = reference_->now();
   const double theta = std::abs(wrap(executed_.empty() ? 0.0 : executed_.back().yaw - ref.yaw));
-  const double position = executed_.empty() ? 0.0 : (executed_.back().position - ref.position).norm();
+  const double position =
+      executed_.empty() ? 0.0 : (executed_.back().position - ref.position).norm();
   const double pose_error = position + config_.drift_beta * theta * theta;
   const double time_share = config_.cost == CostKind::kTourDistance ? 0.1 : 1.0;
   return (1.0 - config_.drift_lambda) * time_share * t + config_.drift_lambda * pose_error;
@@ -140,7 +143,8 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
     const Eigen::Vector3d sample(
         agent.position.x() + r * (2.0 * detail::uniform01(rng_) - 1.0),
         agent.position.y() + r * (2.0 * detail::uniform01(rng_) - 1.0),
-        config_.min_height_m + (config_.max_height_m - config_.min_height_m) * detail::uniform01(rng_));
+        config_.min_height_m +
+            (config_.max_height_m - config_.min_height_m) * detail::uniform01(rng_));
     // Nearest node, then step at most extension_range towards the sample.
     int nearest = 0;
     double best = std::numeric_limits<double>::infinity();
@@ -155,7 +159,8 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
     Eigen::Vector3d to = sample;
     const double length = (to - from).norm();
     if (length < 0.2) continue;
-    if (length > config_.extension_range_m) to = from + config_.extension_range_m / length * (to - from);
+    if (length > config_.extension_range_m)
+      to = from + config_.extension_range_m / length * (to - from);
     // Crop to what is free, halving down to 0.3 m.
     bool ok = free_segment(map, from, to);
     while (!ok && (to - from).norm() > 0.6) {
@@ -232,8 +237,8 @@ void Planner::compute_values() {
     PlannerNode& q = nodes_[k];
     double cost = q.path_cost;
     if (config_.cost == CostKind::kTourDistance && tour_ && !tour_->done())
-      cost += (1.0 - config_.drift_lambda) *
-              tour_->distance_to_target(q.position.head<2>()) / config_.v_max;
+      cost += (1.0 - config_.drift_lambda) * tour_->distance_to_target(q.position.head<2>()) /
+              config_.v_max;
     switch (config_.value) {
       case ValueKind::kGlobalNormalized:
         q.value = k > 0 && cost > 0.0 ? q.path_gain / cost : 0.0;
@@ -263,7 +268,8 @@ void Planner::compute_values() {
     }
     for (auto it = order.rbegin(); it != order.rend(); ++it) {
       PlannerNode& q = nodes_[static_cast<std::size_t>(*it)];
-      for (int c : q.children) q.value = std::max(q.value, nodes_[static_cast<std::size_t>(c)].value);
+      for (int c : q.children)
+        q.value = std::max(q.value, nodes_[static_cast<std::size_t>(c)].value);
     }
   }
 }
@@ -353,14 +359,13 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
   update_path_sums(0);
   compute_values();
   const int child = best_child();
-  const bool worth = child >= 0 && nodes_[static_cast<std::size_t>(child)].value > 0.0 &&
-                     [&] {
-                       double best_gain = 0.0;
-                       for (const auto& q : nodes_) best_gain = std::max(best_gain, q.gain);
-                       return best_gain >= config_.min_gain_m3;
-                     }();
-  if (!worth || !free_segment(map, agent.position,
-                              nodes_[static_cast<std::size_t>(child)].position))
+  const bool worth = child >= 0 && nodes_[static_cast<std::size_t>(child)].value > 0.0 && [&] {
+    double best_gain = 0.0;
+    for (const auto& q : nodes_) best_gain = std::max(best_gain, q.gain);
+    return best_gain >= config_.min_gain_m3;
+  }();
+  if (!worth ||
+      !free_segment(map, agent.position, nodes_[static_cast<std::size_t>(child)].position))
     return back_track(map, agent);
   rotations_left_ = 4;
   const PlannerNode target = nodes_[static_cast<std::size_t>(child)];
@@ -395,7 +400,8 @@ Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
     FrontierRoute route = route_to_frontier(map, *gain_, agent, rc);
     ++stats_.global_searches;
     stats_.gain_evaluations += route.gains_evaluated;
-    if (!route.waypoints.empty() && free_segment(map, agent.position, route.waypoints.front().position)) {
+    if (!route.waypoints.empty() &&
+        free_segment(map, agent.position, route.waypoints.front().position)) {
       ++stats_.global_routes;
       rotations_left_ = 4;
       route_.assign(route.waypoints.rbegin(), route.waypoints.rend());

@@ -66,8 +66,9 @@ PlannerConfig read_planner_preset(const std::string& path) {
   fields["name"] = [&](const YAML::Node& n) { c.name = n.as<std::string>(); };
   fields["oracle"] = [&](const YAML::Node& n) { oracle = n.as<bool>(); };
   fields["tree"] = [&](const YAML::Node& n) {
-    c.tree = parse_enum<TreeKind>(path, "tree", n.as<std::string>(),
-                                  {{"rrt", TreeKind::kRrtRebuild}, {"rrt_star", TreeKind::kRrtStar}});
+    c.tree =
+        parse_enum<TreeKind>(path, "tree", n.as<std::string>(),
+                             {{"rrt", TreeKind::kRrtRebuild}, {"rrt_star", TreeKind::kRrtStar}});
   };
   fields["value"] = [&](const YAML::Node& n) {
     c.value = parse_enum<ValueKind>(path, "value", n.as<std::string>(),
@@ -88,8 +89,9 @@ PlannerConfig read_planner_preset(const std::string& path) {
         {{"true_pose", ReferenceKind::kTruePose}, {"floor_plan", ReferenceKind::kFloorPlan}});
   };
   fields["gain"] = [&](const YAML::Node& n) {
-    c.gain.kind = parse_enum<GainKind>(path, "gain", n.as<std::string>(),
-                                       {{"naive", GainKind::kNaive}, {"frontier", GainKind::kFrontier}});
+    c.gain.kind =
+        parse_enum<GainKind>(path, "gain", n.as<std::string>(),
+                             {{"naive", GainKind::kNaive}, {"frontier", GainKind::kFrontier}});
   };
   number("ray_spacing_deg", c.gain.ray_spacing_rad, kDeg);
   number("vertical_fov_deg", c.gain.vertical_fov_rad, kDeg);
@@ -131,18 +133,20 @@ PlannerConfig read_planner_preset(const std::string& path) {
       c.reference == ReferenceKind::kTruePose && !oracle)
     throw InputError(path, "cost '" + doc["cost"].as<std::string>() +
                                "' reads the true pose: the preset must say 'oracle: true'");
-  if (c.min_height_m >= c.max_height_m) throw InputError(path, "min_height_m must be below max_height_m");
+  if (c.min_height_m >= c.max_height_m)
+    throw InputError(path, "min_height_m must be below max_height_m");
   return c;
 }
 
 PlannerConfig load_planner_preset(const std::string& name_or_path) {
   if (std::filesystem::exists(name_or_path)) return read_planner_preset(name_or_path);
   const char* env = std::getenv("FPX_ASSETS_DIR");
-  const std::filesystem::path assets = env ? std::filesystem::path(env)
-                                           : std::filesystem::path(FPX_SOURCE_DIR) / "assets";
+  const std::filesystem::path assets =
+      env ? std::filesystem::path(env) : std::filesystem::path(FPX_SOURCE_DIR) / "assets";
   const auto path = assets / "planners" / (name_or_path + ".yaml");
   if (!std::filesystem::exists(path))
-    throw InputError(name_or_path, "no such preset file nor built-in planner (see assets/planners/)");
+    throw InputError(name_or_path,
+                     "no such preset file nor built-in planner (see assets/planners/)");
   return read_planner_preset(path.string());
 }
 

@@ -6,8 +6,8 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
-#include <thread>
 #include <stdexcept>
+#include <thread>
 
 #include "fpx/explorer/pose_graph.hpp"
 #include "fpx/explorer/scene_line_of_sight.hpp"
@@ -199,7 +199,8 @@ struct FlightSimulator::Impl {
     if (observer) observer(T_W_C_true, image, camera);
     const geometry::SE3 T_W_C_est = T_W_B_est * T_B_C;
     if (agent_observer)
-      agent_observer(static_cast<double>(follower.state().tick) * config.dt, T_W_C_est, image, camera);
+      agent_observer(static_cast<double>(follower.state().tick) * config.dt, T_W_C_est, image,
+                     camera);
     obstacles.add_scan(static_cast<double>(follower.state().tick) * config.dt,
                        odometry.odometry_pose() * T_B_C, image, camera);
     result.stats.rays += image_points(camera, image, T_W_C_est, config.mapping, points);
@@ -231,8 +232,8 @@ struct FlightSimulator::Impl {
     if (contact) {
       ++result.stats.collision_ticks;
       if (!in_contact)
-        result.collisions.push_back(
-            {state.tick, static_cast<double>(state.tick) * config.dt, state.T_W_B.translation, 0.0});
+        result.collisions.push_back({state.tick, static_cast<double>(state.tick) * config.dt,
+                                     state.T_W_B.translation, 0.0});
       result.collisions.back().duration_s += config.dt;
     }
     in_contact = contact;
@@ -301,13 +302,9 @@ void FlightSimulator::set_scan_observer(ScanObserver observer) {
 }
 
 std::int64_t FlightSimulator::ticks() const { return impl_->follower.state().tick; }
-double FlightSimulator::time() const {
-  return static_cast<double>(ticks()) * impl_->config.dt;
-}
+double FlightSimulator::time() const { return static_cast<double>(ticks()) * impl_->config.dt; }
 geometry::SE3 FlightSimulator::estimate() const { return impl_->odometry.estimate(); }
-const geometry::SE3& FlightSimulator::true_pose() const {
-  return impl_->follower.state().T_W_B;
-}
+const geometry::SE3& FlightSimulator::true_pose() const { return impl_->follower.state().T_W_B; }
 double FlightSimulator::distance_m() const { return impl_->result.stats.distance_m; }
 std::size_t FlightSimulator::collisions() const { return impl_->result.collisions.size(); }
 const OdometrySimulator& FlightSimulator::odometry() const { return impl_->odometry; }
@@ -332,8 +329,7 @@ SimulationResult FlightSimulator::finish() {
   SimulationResult result = std::move(m.result);
   result.stats.ticks = last.tick;
   result.stats.duration_s = static_cast<double>(last.tick) * m.config.dt;
-  result.stats.mean_tracked =
-      last.tick > 0 ? m.tracked_sum / static_cast<double>(last.tick) : 0.0;
+  result.stats.mean_tracked = last.tick > 0 ? m.tracked_sum / static_cast<double>(last.tick) : 0.0;
   result.keyframes = m.odometry.keyframes();
   result.odometry_events = m.odometry.events();
   result.diverged = m.odometry.diverged();

@@ -1,9 +1,10 @@
 #include "gicp_match.hpp"
 
-#include <cmath>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/gicp.h>
+
+#include <cmath>
 
 namespace fpx::floorplan::detail {
 

@@ -8,8 +8,9 @@ namespace fpx::floorplan::detail {
 
 struct GicpResult {
   bool converged = false;
-  Eigen::Matrix3d T = Eigen::Matrix3d::Identity();  ///< planar source-to-target transform (homogeneous)
-  double fitness = 0.0;                             ///< PCL's fitness score [m^2]
+  Eigen::Matrix3d T =
+      Eigen::Matrix3d::Identity();  ///< planar source-to-target transform (homogeneous)
+  double fitness = 0.0;             ///< PCL's fitness score [m^2]
 };
 
 /// Aligns two planar clouds with GICP. The points are extruded into two

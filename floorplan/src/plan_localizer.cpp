@@ -24,8 +24,9 @@ geometry::PolygonWithHoles localization_region(const Plan& plan, double min_heig
   const geometry::VisibilityComputer free_only(plan.free);
   for (const ObstacleFootprint& o : plan.obstacles) {
     if (o.height_m < min_height || o.footprint.points.size() < 3) continue;
-    const bool inside = std::all_of(o.footprint.points.begin(), o.footprint.points.end(),
-                                    [&](const geometry::Point2& p) { return free_only.contains(p); });
+    const bool inside =
+        std::all_of(o.footprint.points.begin(), o.footprint.points.end(),
+                    [&](const geometry::Point2& p) { return free_only.contains(p); });
     if (inside) region.holes.push_back(o.footprint);
   }
   geometry::normalize_orientation(region);
@@ -43,12 +44,18 @@ double point_segment_distance(const Eigen::Vector2d& p, const geometry::Segment2
 
 std::string to_string(LocalizationStatus status) {
   switch (status) {
-    case LocalizationStatus::kAccepted: return "accepted";
-    case LocalizationStatus::kNoWallsInView: return "no_walls_in_view";
-    case LocalizationStatus::kTooFewPoints: return "too_few_points";
-    case LocalizationStatus::kDegenerate: return "degenerate";
-    case LocalizationStatus::kPoorFit: return "poor_fit";
-    case LocalizationStatus::kImplausible: return "implausible";
+    case LocalizationStatus::kAccepted:
+      return "accepted";
+    case LocalizationStatus::kNoWallsInView:
+      return "no_walls_in_view";
+    case LocalizationStatus::kTooFewPoints:
+      return "too_few_points";
+    case LocalizationStatus::kDegenerate:
+      return "degenerate";
+    case LocalizationStatus::kPoorFit:
+      return "poor_fit";
+    case LocalizationStatus::kImplausible:
+      return "implausible";
   }
   return "unknown";
 }
@@ -64,7 +71,8 @@ PlanLocalizer::PlanLocalizer(const Plan& plan, const PlanLocalizerConfig& config
     : config_(config) {
   if (!(config.spacing_m > 0.0) || !(config.range_m > 0.0) || !(config.fov_rad > 0.0) ||
       !(config.band_max_m > config.band_min_m))
-    throw std::invalid_argument("plan localizer: spacing, range, fov must be > 0 and the band non-empty");
+    throw std::invalid_argument(
+        "plan localizer: spacing, range, fov must be > 0 and the band non-empty");
   geometry::PolygonWithHoles region = localization_region(plan, config.obstacle_min_height_m);
   try {
     impl_ = std::make_unique<Impl>(region);
@@ -152,13 +160,13 @@ LocalizationUpdate PlanLocalizer::localize(std::span<const Eigen::Vector3f> poin
     // Coarse to fine: the first round reaches across the whole prior error.
     const double reach = round == 0 ? config_.max_correspondence_m
                                     : std::max(0.25, 0.25 * config_.max_correspondence_m);
-    const detail::GicpResult g = detail::gicp_align(moved, target.points, config_.spacing_m, reach,
-                                                    config_.max_iterations);
+    const detail::GicpResult g =
+        detail::gicp_align(moved, target.points, config_.spacing_m, reach, config_.max_iterations);
     converged = g.converged;
     T = g.T * T;
     if (!converged || round == config_.refinements) break;
-    const Eigen::Vector2d c = T.block<2, 2>(0, 0) * Eigen::Vector2d(T_W_C_est.x, T_W_C_est.y) +
-                              T.block<2, 1>(0, 2);
+    const Eigen::Vector2d c =
+        T.block<2, 2>(0, 0) * Eigen::Vector2d(T_W_C_est.x, T_W_C_est.y) + T.block<2, 1>(0, 2);
     const double yaw = T_W_C_est.yaw + std::atan2(T(1, 0), T(0, 0));
     Target next = target_cloud({c.x(), c.y(), yaw});
     if (next.points.size() < config_.min_points) break;
@@ -207,8 +215,8 @@ LocalizationUpdate PlanLocalizer::localize(std::span<const Eigen::Vector3f> poin
   const Eigen::Vector2d corrected = R * body + t;
   u.correction_m = (corrected - body).norm();
   u.correction_yaw_rad = std::abs(dyaw);
-  if (!converged || inliers < config_.min_points || u.inlier_fraction < config_.min_inlier_fraction ||
-      u.rmse_m > config_.max_rmse_m) {
+  if (!converged || inliers < config_.min_points ||
+      u.inlier_fraction < config_.min_inlier_fraction || u.rmse_m > config_.max_rmse_m) {
     u.status = LocalizationStatus::kPoorFit;
   } else if (u.min_information < config_.min_information) {
     u.status = LocalizationStatus::kDegenerate;

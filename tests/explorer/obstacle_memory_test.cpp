@@ -29,7 +29,8 @@ render::DepthImage random_depths(std::mt19937_64& rng, int w, int h) {
   return image;
 }
 
-double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b) {
   const Eigen::Vector3d d = b - a;
   const double s = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
   return (a + s * d - p).norm();
@@ -51,14 +52,16 @@ TEST(ObstacleMemory, AgreesWithBruteForceDistancesToTheImagePoints) {
   for (int v = 0; v < 12; ++v)
     for (int u = 0; u < 16; ++u)
       if (image.at(u, v) > 0.0f)
-        points.push_back(T_O_C * (double(image.at(u, v)) * camera.pixel_direction(u, v).cast<double>()));
+        points.push_back(T_O_C *
+                         (double(image.at(u, v)) * camera.pixel_direction(u, v).cast<double>()));
   EXPECT_EQ(memory.points(), points.size());
 
   std::uniform_real_distribution<double> coordinate(-4.0, 5.0);
   int blocked = 0;
   for (int k = 0; k < 2000; ++k) {
     const Eigen::Vector3d a(coordinate(rng), coordinate(rng), coordinate(rng));
-    const Eigen::Vector3d b = a + Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng)) / 4.0;
+    const Eigen::Vector3d b =
+        a + Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng)) / 4.0;
     double nearest = std::numeric_limits<double>::infinity();
     for (const auto& p : points) nearest = std::min(nearest, segment_distance(p, a, b));
     const double clearance = 0.4;

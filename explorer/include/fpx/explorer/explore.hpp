@@ -16,8 +16,8 @@ namespace fpx::explorer {
 struct ExploreConfig {
   SimulationConfig simulation;
   PlannerConfig planner;
-  double duration_s = 1800.0;      ///< simulated [s]
-  double observed_cell_m = 0.1;    ///< observed-area grid [m]
+  double duration_s = 1800.0;    ///< simulated [s]
+  double observed_cell_m = 0.1;  ///< observed-area grid [m]
 };
 
 struct ExploreResult {

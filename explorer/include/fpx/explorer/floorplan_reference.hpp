@@ -17,7 +17,7 @@
 namespace fpx::explorer {
 
 struct FloorPlanReferenceStats {
-  std::size_t attempts = 0;  ///< localizations run [-]
+  std::size_t attempts = 0;                ///< localizations run [-]
   std::array<std::size_t, 6> by_status{};  ///< counts per floorplan::LocalizationStatus [-]
 };
 

@@ -21,12 +21,13 @@
 namespace fpx::explorer {
 
 struct FrontierRouteConfig {
-  double clearance_m = 0.4;        ///< passable cells keep this from blocked ones [m]
-  double search_radius_m = 60.0;   ///< the slice spans this around the agent [m]
-  double min_gain_m3 = 0.005;      ///< a goal must see at least this much unknown [m^3]
-  int max_candidates = 40;         ///< view gains evaluated per search [-]
-  double candidate_spacing_m = 1.0;  ///< scored frontier cells are this far apart along the search [m]
-  double leg_m = 1.5;              ///< longest straight leg of the returned path [m]
+  double clearance_m = 0.4;       ///< passable cells keep this from blocked ones [m]
+  double search_radius_m = 60.0;  ///< the slice spans this around the agent [m]
+  double min_gain_m3 = 0.005;     ///< a goal must see at least this much unknown [m^3]
+  int max_candidates = 40;        ///< view gains evaluated per search [-]
+  double candidate_spacing_m =
+      1.0;             ///< scored frontier cells are this far apart along the search [m]
+  double leg_m = 1.5;  ///< longest straight leg of the returned path [m]
 };
 
 struct FrontierRoute {

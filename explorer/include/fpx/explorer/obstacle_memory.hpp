@@ -19,10 +19,10 @@
 namespace fpx::explorer {
 
 struct ObstacleMemoryConfig {
-  double horizon_s = 90.0;   ///< points older than this are forgotten [s]
-  double cell_m = 0.25;      ///< hash-grid cell edge [m]
-  double spacing_m = 0.08;   ///< a new point within this of a kept one refreshes it instead [m]
-  int stride = 1;            ///< every stride-th pixel in u and v [-]
+  double horizon_s = 90.0;  ///< points older than this are forgotten [s]
+  double cell_m = 0.25;     ///< hash-grid cell edge [m]
+  double spacing_m = 0.08;  ///< a new point within this of a kept one refreshes it instead [m]
+  int stride = 1;           ///< every stride-th pixel in u and v [-]
 };
 
 class ObstacleMemory {

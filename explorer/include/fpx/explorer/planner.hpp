@@ -34,9 +34,10 @@ enum class ValueKind : std::uint8_t {
   kNearestFrontier,      ///< baseline: the cheapest node whose gain passes min_gain
 };
 enum class CostKind : std::uint8_t {
-  kTime,        ///< segment time at v_max (translation) and the yaw rate (rotation) [s]
-  kDrift,       ///< (1 - lambda) c_time + lambda c_pose_err (oracle: reads the true pose)
-  kTourDistance,  ///< dap-tsp: (1 - lambda) distance to the next unvisited tour vertex / v_max + lambda c_pose_err
+  kTime,          ///< segment time at v_max (translation) and the yaw rate (rotation) [s]
+  kDrift,         ///< (1 - lambda) c_time + lambda c_pose_err (oracle: reads the true pose)
+  kTourDistance,  ///< dap-tsp: (1 - lambda) distance to the next unvisited tour vertex / v_max +
+                  ///< lambda c_pose_err
 };
 
 /// Where the drift cost's reference pose comes from.
@@ -51,29 +52,30 @@ struct PlannerConfig {
   ValueKind value = ValueKind::kGlobalNormalized;
   CostKind cost = CostKind::kTime;
   ReferenceKind reference = ReferenceKind::kTruePose;  ///< for kDrift / kTourDistance
-  ViewGainConfig gain;  ///< naive or frontier, yaw-optimized
-  double extension_range_m = 1.5;   ///< max edge length [m]
-  double rewire_range_m = 1.6;      ///< RRT* neighbourhood radius [m]
-  int rewire_neighbours = 20;       ///< RRT* neighbours considered [-]
-  double sampling_radius_m = 5.0;   ///< semilocal sampling around the agent [m]
-  double clearance_m = 0.4;         ///< segments keep this from unknown/occupied voxels [m]
-  double min_height_m = 0.5;        ///< node height limits [m]
-  double max_height_m = 2.5;        ///< [m]
-  int expansions_per_s = 20;        ///< planning budget: tree expansions per simulated second [1/s]
-  int max_nodes = 400;              ///< tree size cap (oldest far nodes are not kept beyond it) [-]
+  ViewGainConfig gain;                                 ///< naive or frontier, yaw-optimized
+  double extension_range_m = 1.5;                      ///< max edge length [m]
+  double rewire_range_m = 1.6;                         ///< RRT* neighbourhood radius [m]
+  int rewire_neighbours = 20;                          ///< RRT* neighbours considered [-]
+  double sampling_radius_m = 5.0;                      ///< semilocal sampling around the agent [m]
+  double clearance_m = 0.4;   ///< segments keep this from unknown/occupied voxels [m]
+  double min_height_m = 0.5;  ///< node height limits [m]
+  double max_height_m = 2.5;  ///< [m]
+  int expansions_per_s = 20;  ///< planning budget: tree expansions per simulated second [1/s]
+  int max_nodes = 400;        ///< tree size cap (oldest far nodes are not kept beyond it) [-]
   /// Back tracker: when nothing near is worth a move, fly a path through the
   /// own map to the nearest view that still sees unknown space (AEP's global
   /// step) before reversing along the flown path. RH-NBVP has no such step.
   bool global_frontier = true;
   double global_search_radius_m = 60.0;  ///< the global step's search window around the agent [m]
-  double update_radius_m = 5.0;     ///< the updater recomputes gains within this of the agent [m]
-  double discount_lambda = 0.5;     ///< kExponentialDiscount: lambda [1/s]
-  double cost_weight = 0.1;         ///< kLinear: weight of the cost [m^3/s]
-  double min_gain_m3 = 0.005;       ///< a node is worth visiting above this gain [m^3] (frontier gains are a few voxels)
-  double drift_lambda = 0.5;        ///< kDrift: weight of the pose-error cost [-]
-  double drift_beta = 1.0;          ///< kDrift: weight of theta^2 in c_pose_err [m/rad^2]
-  double v_max = 1.0;               ///< for the time cost [m/s]
-  double yaw_rate_max = 1.57;       ///< for the time cost [rad/s]
+  double update_radius_m = 5.0;  ///< the updater recomputes gains within this of the agent [m]
+  double discount_lambda = 0.5;  ///< kExponentialDiscount: lambda [1/s]
+  double cost_weight = 0.1;      ///< kLinear: weight of the cost [m^3/s]
+  double min_gain_m3 =
+      0.005;  ///< a node is worth visiting above this gain [m^3] (frontier gains are a few voxels)
+  double drift_lambda = 0.5;   ///< kDrift: weight of the pose-error cost [-]
+  double drift_beta = 1.0;     ///< kDrift: weight of theta^2 in c_pose_err [m/rad^2]
+  double v_max = 1.0;          ///< for the time cost [m/s]
+  double yaw_rate_max = 1.57;  ///< for the time cost [rad/s]
 };
 
 /// The reference pose of drift-aware costs: the true pose (oracle dap) or,
@@ -89,25 +91,25 @@ struct PlannerNode {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m], agent frame
   double yaw = 0.0;                                    ///< best view yaw [rad]
   double gain = 0.0;                                   ///< [m^3]
-  double edge_cost = 0.0;   ///< cost of the edge from the parent
-  double path_cost = 0.0;   ///< sum of edge costs from the root
-  double path_gain = 0.0;   ///< sum of gains from the root (root excluded)
-  double value = 0.0;       ///< value computer's score
+  double edge_cost = 0.0;                              ///< cost of the edge from the parent
+  double path_cost = 0.0;                              ///< sum of edge costs from the root
+  double path_gain = 0.0;  ///< sum of gains from the root (root excluded)
+  double value = 0.0;      ///< value computer's score
   int parent = -1;
   std::vector<int> children;
   bool gain_valid = false;
 };
 
 struct PlannerStats {
-  std::size_t expansions = 0;      ///< samples tried [-]
-  std::size_t nodes_added = 0;     ///< [-]
-  std::size_t rewirings = 0;       ///< RRT* parent changes [-]
+  std::size_t expansions = 0;   ///< samples tried [-]
+  std::size_t nodes_added = 0;  ///< [-]
+  std::size_t rewirings = 0;    ///< RRT* parent changes [-]
   std::size_t gain_evaluations = 0;
   std::size_t voxels_traced = 0;
-  std::size_t segments = 0;        ///< segments executed [-]
-  std::size_t backtracks = 0;      ///< rotations or reversals [-]
-  std::size_t global_routes = 0;   ///< global-step paths to a frontier [-]
-  std::size_t global_searches = 0; ///< global-step searches (with or without a path) [-]
+  std::size_t segments = 0;         ///< segments executed [-]
+  std::size_t backtracks = 0;       ///< rotations or reversals [-]
+  std::size_t global_routes = 0;    ///< global-step paths to a frontier [-]
+  std::size_t global_searches = 0;  ///< global-step searches (with or without a path) [-]
 };
 
 class Planner {
@@ -163,7 +165,7 @@ class Planner {
   const VoxelMap* gain_map_ = nullptr;
   std::vector<PlannerNode> nodes_;  // node 0 is the root
   std::vector<Waypoint> executed_;  // for reversing when stuck
-  std::vector<Waypoint> route_;  // the global step's remaining path (next waypoint last)
+  std::vector<Waypoint> route_;     // the global step's remaining path (next waypoint last)
   std::optional<coverage::TourFollower> tour_;  // dap-tsp: the floor-plan tour
   int rotations_left_ = 4;
   PlannerStats stats_;

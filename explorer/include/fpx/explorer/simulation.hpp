@@ -13,8 +13,8 @@
 
 #include "fpx/evaluation/trajectory.hpp"
 #include "fpx/explorer/kinematics.hpp"
-#include "fpx/explorer/odometry.hpp"
 #include "fpx/explorer/obstacle_memory.hpp"
+#include "fpx/explorer/odometry.hpp"
 #include "fpx/explorer/voxel_map.hpp"
 #include "fpx/explorer/world.hpp"
 #include "fpx/render/depth_camera.hpp"
@@ -68,15 +68,15 @@ struct SimulationConfig {
   /// The MAV is a sphere of this radius for collision checks against the
   /// true world (13 probe diameters per tick) [m].
   double collision_radius_m = 0.2;
-  double log_rate_hz = 10.0;       ///< gt/est trajectory samples per simulated second [1/s]
+  double log_rate_hz = 10.0;        ///< gt/est trajectory samples per simulated second [1/s]
   double max_duration_s = 14400.0;  ///< stop after this much simulated time [s]
 };
 
 struct CollisionEvent {
-  std::int64_t tick = 0;                                     ///< first tick in contact [-]
-  double time = 0.0;                                         ///< [s]
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();        ///< true position [m]
-  double duration_s = 0.0;                                   ///< time in contact [s]
+  std::int64_t tick = 0;                               ///< first tick in contact [-]
+  double time = 0.0;                                   ///< [s]
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< true position [m]
+  double duration_s = 0.0;                             ///< time in contact [s]
 };
 
 struct SimulationStats {
@@ -124,9 +124,9 @@ class FlightSimulator {
   void tick();
 
   std::int64_t ticks() const;
-  double time() const;                ///< simulated [s]
-  geometry::SE3 estimate() const;     ///< agent knowledge: the online SLAM estimate
-  const VoxelMap& map();              ///< agent knowledge (waits for queued scans)
+  double time() const;             ///< simulated [s]
+  geometry::SE3 estimate() const;  ///< agent knowledge: the online SLAM estimate
+  const VoxelMap& map();           ///< agent knowledge (waits for queued scans)
   /// Agent knowledge: the surface points of the last seconds of depth images.
   const ObstacleMemory& obstacles() const;
   /// The agent marks the box of half-size `half_m` around its start free (its
@@ -134,22 +134,22 @@ class FlightSimulator {
   void clear_start(const Eigen::Vector3d& half_m);
   /// Ground truth: for the simulator, the evaluator and labelled oracle planners only.
   const geometry::SE3& true_pose() const;
-  double distance_m() const;          ///< true path length so far [m]
-  std::size_t collisions() const;     ///< contact episodes so far [-]
+  double distance_m() const;       ///< true path length so far [m]
+  std::size_t collisions() const;  ///< contact episodes so far [-]
   const OdometrySimulator& odometry() const;
   const SimulationConfig& config() const;
 
   /// Called with every depth image and the true camera pose it was rendered
   /// from (evaluation side: observed-area bookkeeping).
-  using ScanObserver = std::function<void(const geometry::SE3& T_W_C_true,
-                                          const render::DepthImage& image,
-                                          const render::DepthCamera& camera)>;
+  using ScanObserver =
+      std::function<void(const geometry::SE3& T_W_C_true, const render::DepthImage& image,
+                         const render::DepthCamera& camera)>;
   void set_scan_observer(ScanObserver observer);
   /// Agent side: called with every depth image and the *estimated* camera
   /// pose it is placed with (what a floor-plan localizer may use).
-  using AgentScanObserver = std::function<void(double time_s, const geometry::SE3& T_W_C_est,
-                                               const render::DepthImage& image,
-                                               const render::DepthCamera& camera)>;
+  using AgentScanObserver =
+      std::function<void(double time_s, const geometry::SE3& T_W_C_est,
+                         const render::DepthImage& image, const render::DepthCamera& camera)>;
   void set_agent_scan_observer(AgentScanObserver observer);
 
   /// Ends the run (waits for the map) and hands over the logs.

@@ -30,44 +30,46 @@ struct Pose2 {
 };
 
 struct PlanLocalizerConfig {
-  double band_min_m = 0.6;        ///< source points above this height are walls [m]
-  double band_max_m = 2.4;        ///< ... and below this one (not the ceiling) [m]
-  double obstacle_min_height_m = 1.5;  ///< obstacles at least this tall are in the target [m]
-  double spacing_m = 0.1;         ///< source thinning and target sampling [m]
-  double range_m = 5.0;           ///< camera range for the target [m]
+  double band_min_m = 0.6;                  ///< source points above this height are walls [m]
+  double band_max_m = 2.4;                  ///< ... and below this one (not the ceiling) [m]
+  double obstacle_min_height_m = 1.5;       ///< obstacles at least this tall are in the target [m]
+  double spacing_m = 0.1;                   ///< source thinning and target sampling [m]
+  double range_m = 5.0;                     ///< camera range for the target [m]
   double fov_rad = std::numbers::pi / 2.0;  ///< horizontal field of view for the target [rad]
-  double fov_margin_rad = 0.1;    ///< the target sector is this much wider each side (prediction error) [rad]
-  double max_correspondence_m = 2.0;  ///< GICP correspondence distance, first round (later: a quarter) [m]
-  int max_iterations = 25;        ///< GICP iterations per round [-]
-  int refinements = 1;            ///< target recomputed from the corrected pose and GICP rerun [-]
-  std::size_t min_points = 15;    ///< fewer source or target points (or inliers): no update [-]
-  double inlier_distance_m = 0.08;    ///< a source point matches within this of the walls [m]
-  double min_inlier_fraction = 0.6;   ///< accept only above this matched fraction [-]
-  double max_rmse_m = 0.04;           ///< accept only below this RMS distance of the matched points [m]
+  double fov_margin_rad =
+      0.1;  ///< the target sector is this much wider each side (prediction error) [rad]
+  double max_correspondence_m =
+      2.0;                  ///< GICP correspondence distance, first round (later: a quarter) [m]
+  int max_iterations = 25;  ///< GICP iterations per round [-]
+  int refinements = 1;      ///< target recomputed from the corrected pose and GICP rerun [-]
+  std::size_t min_points = 15;       ///< fewer source or target points (or inliers): no update [-]
+  double inlier_distance_m = 0.08;   ///< a source point matches within this of the walls [m]
+  double min_inlier_fraction = 0.6;  ///< accept only above this matched fraction [-]
+  double max_rmse_m = 0.04;  ///< accept only below this RMS distance of the matched points [m]
   /// Degeneracy: the smallest eigenvalue of the (x, y, yaw) information of
   /// the point-to-wall residuals, per point, must reach this (yaw scaled by
   /// 1 m): ~0 along a corridor's axis.
   double min_information = 0.01;
-  double max_correction_m = 1.5;      ///< larger corrections are implausible [m]
+  double max_correction_m = 1.5;         ///< larger corrections are implausible [m]
   double max_correction_yaw_rad = 0.35;  ///< [rad]
 };
 
 enum class LocalizationStatus {
   kAccepted,
-  kNoWallsInView,   ///< no plan wall within the camera's view and range
-  kTooFewPoints,    ///< too few source points in the wall band, or target points
-  kDegenerate,      ///< the walls in view do not constrain x, y and yaw
-  kPoorFit,         ///< too few inliers or too large residuals after alignment
-  kImplausible,     ///< the correction is larger than the odometry can be off
+  kNoWallsInView,  ///< no plan wall within the camera's view and range
+  kTooFewPoints,   ///< too few source points in the wall band, or target points
+  kDegenerate,     ///< the walls in view do not constrain x, y and yaw
+  kPoorFit,        ///< too few inliers or too large residuals after alignment
+  kImplausible,    ///< the correction is larger than the odometry can be off
 };
 std::string to_string(LocalizationStatus status);
 
 struct LocalizationUpdate {
   LocalizationStatus status = LocalizationStatus::kNoWallsInView;
-  Pose2 T_W_B;                 ///< corrected body pose (the estimate when not accepted)
-  double correction_m = 0.0;   ///< |corrected - estimated| position [m]
+  Pose2 T_W_B;                ///< corrected body pose (the estimate when not accepted)
+  double correction_m = 0.0;  ///< |corrected - estimated| position [m]
   double correction_yaw_rad = 0.0;
-  double rmse_m = 0.0;         ///< RMS wall distance of the inliers after alignment [m]
+  double rmse_m = 0.0;  ///< RMS wall distance of the inliers after alignment [m]
   double inlier_fraction = 0.0;
   double min_information = 0.0;  ///< see PlanLocalizerConfig::min_information
   std::size_t source_points = 0;
@@ -111,7 +113,7 @@ class PlanLocalizer {
 /// Triggers an update every `distance_m` of travel or `yaw_rad` of turning
 /// since the last update (of the estimate).
 struct LocalizationTrigger {
-  double distance_m = 0.3;  ///< [m]
+  double distance_m = 0.3;                  ///< [m]
   double yaw_rad = std::numbers::pi / 6.0;  ///< [rad]
   bool due(const Pose2& T_W_B_est);
   void reset(const Pose2& T_W_B_est);
