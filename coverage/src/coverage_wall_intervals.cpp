@@ -12,13 +12,6 @@ namespace {
 // the wall's line counts as on it [m].
 constexpr double kOnLine = 1e-7;
 
-double point_segment_distance(const geometry::Point2& p, const geometry::Segment2& s) {
-  const geometry::Point2 d = s.b - s.a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (s.a + t * d - p).norm();
-}
-
 }  // namespace
 
 WallIntervals::WallIntervals(std::vector<geometry::Segment2> walls) {

@@ -33,13 +33,6 @@ geometry::PolygonWithHoles localization_region(const Plan& plan, double min_heig
   return region;
 }
 
-double point_segment_distance(const Eigen::Vector2d& p, const geometry::Segment2& s) {
-  const Eigen::Vector2d d = s.b - s.a;
-  const double l2 = d.squaredNorm();
-  const double t = l2 > 0.0 ? std::clamp((p - s.a).dot(d) / l2, 0.0, 1.0) : 0.0;
-  return (s.a + t * d - p).norm();
-}
-
 }  // namespace
 
 std::string to_string(LocalizationStatus status) {

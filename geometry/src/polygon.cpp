@@ -64,4 +64,11 @@ std::vector<Segment2> boundary_segments(const PolygonWithHoles& polygon) {
   return segments;
 }
 
+double point_segment_distance(const Point2& p, const Segment2& s) {
+  const Point2 d = s.b - s.a;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (s.a + t * d - p).norm();
+}
+
 }  // namespace fpx::geometry

@@ -47,4 +47,7 @@ struct Segment2 {
 /// All boundary edges of the polygon (outer and holes) as segments.
 std::vector<Segment2> boundary_segments(const PolygonWithHoles& polygon);
 
+/// Euclidean distance from p to the closed segment s [m].
+double point_segment_distance(const Point2& p, const Segment2& s);
+
 }  // namespace fpx::geometry
