@@ -14,11 +14,15 @@ std::int64_t pack(std::int64_t x, std::int64_t y, std::int64_t z) {
   return ((x + kBias) << 42) | ((y + kBias) << 21) | (z + kBias);
 }
 
-// Squared distance of p to the segment a + s (b - a), s in [0, 1].
-float segment_distance2(const Eigen::Vector3f& p, const Eigen::Vector3f& a,
-                        const Eigen::Vector3f& d, float d2) {
-  const float s = d2 > 0.0f ? std::clamp((p - a).dot(d) / d2, 0.0f, 1.0f) : 0.0f;
-  return (a + s * d - p).squaredNorm();
+// Whether p blocks the segment a + s (b - a), s in [0, 1]: it comes closer
+// than r somewhere, and not only at the start (a segment that leads away from
+// a point the agent is already near is the way out, not a collision).
+bool blocks(const Eigen::Vector3f& p, const Eigen::Vector3f& a, const Eigen::Vector3f& d, float d2,
+            float r2) {
+  const float along = (p - a).dot(d);
+  if (along <= 0.0f && d2 > 0.0f) return false;
+  const float s = d2 > 0.0f ? std::clamp(along / d2, 0.0f, 1.0f) : 0.0f;
+  return (a + s * d - p).squaredNorm() < r2;
 }
 
 }  // namespace
@@ -94,7 +98,7 @@ bool ObstacleMemory::clear(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_
         const auto it = cells_.find(pack(i, j, k));
         if (it == cells_.end()) continue;
         for (const Point& q : it->second)
-          if (q.time_s >= oldest && segment_distance2(q.p_O, a, d, d2) < r2) return false;
+          if (q.time_s >= oldest && blocks(q.p_O, a, d, d2, r2)) return false;
       }
   return true;
 }

@@ -62,12 +62,17 @@ bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
   // run through known free space, and the end must keep the clearance ahead.
   if (!map.segment_free(a, b)) return false;
   const Eigen::Vector3d d = b - a;
-  Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(d);
-  if (side.norm() < 1e-9) side = Eigen::Vector3d::UnitX();
-  side = config_.clearance_m * side.normalized();
-  for (const Eigen::Vector3d& o : {side, Eigen::Vector3d(-side)})
-    if (!map.segment_free(a + o, b + o)) return false;
   const double length = d.norm();
+  // The side copies start one clearance along the segment: an agent that is
+  // already near a wall in its map may still move away from it.
+  if (length > config_.clearance_m) {
+    Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(d);
+    if (side.norm() < 1e-9) side = Eigen::Vector3d::UnitX();
+    side = config_.clearance_m * side.normalized();
+    const Eigen::Vector3d a_off = a + config_.clearance_m / length * d;
+    for (const Eigen::Vector3d& o : {side, Eigen::Vector3d(-side)})
+      if (!map.segment_free(a_off + o, b + o)) return false;
+  }
   if (length > 1e-9 && !map.segment_free(b, b + config_.clearance_m / length * d)) return false;
   return !obstacles_ || obstacles_->clear(a, b, config_.clearance_m);
 }
@@ -368,13 +373,55 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
       !free_segment(map, agent.position, nodes_[static_cast<std::size_t>(child)].position))
     return back_track(map, agent);
   rotations_left_ = 4;
-  const PlannerNode target = nodes_[static_cast<std::size_t>(child)];
   ++stats_.segments;
-  if (config_.tree == TreeKind::kRrtStar)
-    reroot(child);
-  else
+  if (config_.tree != TreeKind::kRrtStar) {
+    const PlannerNode target = nodes_[static_cast<std::size_t>(child)];
     nodes_.clear();  // RH-NBVP rebuilds from the next pose
+    return {target.position, target.yaw};
+  }
+  // Shortcut (RRT*): fly straight to the deepest node of the chosen branch
+  // that is within max_segment_m and reachable in a straight free line, and
+  // keep its subtree; the rest-to-rest profile makes one long segment much
+  // faster than several short ones.
+  const int step = shortcut(map, agent, child);
+  const PlannerNode target = nodes_[static_cast<std::size_t>(step)];
+  reroot(step);
   return {target.position, target.yaw};
+}
+
+int Planner::shortcut(const VoxelMap& map, const Waypoint& agent, int child) const {
+  // The branch from `child` to the best node: global normalized values are
+  // subtree maxima, so follow the children that carry the same value; other
+  // value computers: the best node anywhere, if it descends from `child`.
+  std::vector<int> branch{child};
+  if (config_.value == ValueKind::kGlobalNormalized) {
+    for (;;) {
+      const PlannerNode& n = nodes_[static_cast<std::size_t>(branch.back())];
+      const auto it = std::find_if(n.children.begin(), n.children.end(), [&](int c) {
+        return nodes_[static_cast<std::size_t>(c)].value == n.value;
+      });
+      if (it == n.children.end()) break;
+      branch.push_back(*it);
+    }
+  } else {
+    int best = -1;
+    double value = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 1; k < nodes_.size(); ++k)
+      if (nodes_[k].value > value) {
+        value = nodes_[k].value;
+        best = static_cast<int>(k);
+      }
+    std::vector<int> up;
+    for (int k = best; k > 0; k = nodes_[static_cast<std::size_t>(k)].parent) up.push_back(k);
+    if (!up.empty() && up.back() == child) branch.assign(up.rbegin(), up.rend());
+  }
+  for (auto it = branch.rbegin(); it != branch.rend(); ++it) {
+    const Eigen::Vector3d& p = nodes_[static_cast<std::size_t>(*it)].position;
+    if (*it == child) return child;
+    if ((p - agent.position).norm() <= config_.max_segment_m && free_segment(map, agent.position, p))
+      return *it;
+  }
+  return child;
 }
 
 Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {

@@ -99,6 +99,7 @@ PlannerConfig read_planner_preset(const std::string& path) {
   integer("yaw_sections", c.gain.yaw_sections);
   integer("sections_per_view", c.gain.sections_per_view);
   number("extension_range_m", c.extension_range_m);
+  number("max_segment_m", c.max_segment_m);
   number("rewire_range_m", c.rewire_range_m);
   integer("rewire_neighbours", c.rewire_neighbours);
   number("sampling_radius_m", c.sampling_radius_m);

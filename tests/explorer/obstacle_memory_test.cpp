@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -29,9 +30,11 @@ render::DepthImage random_depths(std::mt19937_64& rng, int w, int h) {
   return image;
 }
 
-double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& b) {
+// Closest approach of the segment to p, or infinity when the segment leads
+// away from p (its closest point is the start): those points do not block.
+double approach(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   const Eigen::Vector3d d = b - a;
+  if ((p - a).dot(d) <= 0.0) return std::numeric_limits<double>::infinity();
   const double s = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
   return (a + s * d - p).norm();
 }
@@ -63,7 +66,7 @@ TEST(ObstacleMemory, AgreesWithBruteForceDistancesToTheImagePoints) {
     const Eigen::Vector3d b =
         a + Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng)) / 4.0;
     double nearest = std::numeric_limits<double>::infinity();
-    for (const auto& p : points) nearest = std::min(nearest, segment_distance(p, a, b));
+    for (const auto& p : points) nearest = std::min(nearest, approach(p, a, b));
     const double clearance = 0.4;
     if (std::abs(nearest - clearance) < 1e-4) continue;  // float rounding at the boundary
     EXPECT_EQ(memory.clear(a, b, clearance), nearest > clearance) << k;
@@ -83,6 +86,9 @@ TEST(ObstacleMemory, LoopClosureCorrectionMovesQueriesAndOldPointsAreForgotten) 
   const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   EXPECT_TRUE(memory.clear(origin, {0, 0, 1.5}, 0.4));   // 0.5 m short of the wall
   EXPECT_FALSE(memory.clear(origin, {0, 0, 1.7}, 0.4));  // 0.3 m short
+  // Near the wall, moving away from it is allowed; along it, not.
+  EXPECT_TRUE(memory.clear({0, 0, 1.8}, {0, 0, 0.5}, 0.4));
+  EXPECT_FALSE(memory.clear({0, 0, 1.8}, {0.5, 0, 1.8}, 0.4));
   // A loop closure moves the agent's world frame: p_W = T_W_O p_O puts the
   // wall at z = 1 now.
   geometry::SE3 T_W_O;

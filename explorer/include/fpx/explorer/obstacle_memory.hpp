@@ -38,7 +38,8 @@ class ObstacleMemory {
   void set_correction(const geometry::SE3& T_W_O);
 
   /// True when no remembered point lies within `clearance_m` of the segment
-  /// a -> b (agent world frame).
+  /// a -> b (agent world frame), points the segment leads away from (its
+  /// closest approach is the start) excepted.
   bool clear(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W, double clearance_m) const;
   std::size_t points() const;  ///< points within the horizon [-]
 

@@ -41,7 +41,7 @@ struct DriftConfig {
 ///   sigma_xy^2 += s_pt^2 dt,  sigma_yaw^2 += s_yt^2 dt.
 struct DivergenceConfig {
   std::size_t min_tracked = 5;             ///< N [-]
-  double min_duration = 3.0;               ///< T [s]
+  double min_duration = 8.0;               ///< T [s]
   double noise_factor = 10.0;              ///< [-]
   double sigma_position_per_sqrt_s = 0.2;  ///< s_pt [m/sqrt(s)]
   double sigma_yaw_per_sqrt_s = 0.03;      ///< s_yt [rad/sqrt(s)]

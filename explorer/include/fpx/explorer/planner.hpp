@@ -54,6 +54,9 @@ struct PlannerConfig {
   ReferenceKind reference = ReferenceKind::kTruePose;  ///< for kDrift / kTourDistance
   ViewGainConfig gain;                                 ///< naive or frontier, yaw-optimized
   double extension_range_m = 1.5;                      ///< max edge length [m]
+  /// RRT*: the executed segment may skip ahead along the chosen branch to a
+  /// node this far away when the straight line there is free [m].
+  double max_segment_m = 4.0;
   double rewire_range_m = 1.6;                         ///< RRT* neighbourhood radius [m]
   int rewire_neighbours = 20;                          ///< RRT* neighbours considered [-]
   double sampling_radius_m = 5.0;                      ///< semilocal sampling around the agent [m]
@@ -156,6 +159,7 @@ class Planner {
   void update_path_sums(int node);
   void reroot(int new_root);
   Waypoint back_track(const VoxelMap& map, const Waypoint& agent);
+  int shortcut(const VoxelMap& map, const Waypoint& agent, int child) const;
 
   PlannerConfig config_;
   std::mt19937_64 rng_;
