@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   fpx::cli::add_route_command(app);
   fpx::cli::add_simulate_command(app);
   fpx::cli::add_explore_command(app);
+  fpx::cli::add_localize_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -84,6 +84,11 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
                   &sim.obstacles());
   geometry::SE3 T_W_O = sim.odometry().correction();
 
+  // The executor of the planner's moves (see ExploreConfig::face_the_move).
+  enum class Phase { kPlan, kTurned, kLooking, kFlying };
+  Phase phase = Phase::kPlan;
+  Waypoint goal;
+  double heading = 0.0, look_until = 0.0;
   const double dt = sim.config().dt;
   const auto per_second = static_cast<std::int64_t>(std::llround(1.0 / dt));
   const auto end = static_cast<std::int64_t>(std::llround(config.duration_s / dt));
@@ -97,8 +102,46 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
     // agent hold its position for the rest of the run, as a real MAV would
     // rather than fly on a pose it cannot trust.
     if (sim.idle() && !sim.odometry().diverged()) {
-      if (floorplan_reference) floorplan_reference->set_estimate(sim.estimate());
-      sim.command(planner.next(sim.map(), as_waypoint(sim.estimate())));
+      const Waypoint agent = as_waypoint(sim.estimate());
+      switch (phase) {
+        case Phase::kPlan: {
+          if (floorplan_reference) floorplan_reference->set_estimate(sim.estimate());
+          goal = planner.next(sim.map(), agent);
+          const Eigen::Vector2d move = (goal.position - agent.position).head<2>();
+          if (!config.face_the_move || move.norm() <= config.turn_min_distance_m) {
+            sim.command(goal);
+            break;
+          }
+          heading = std::atan2(move.y(), move.x());
+          if (std::abs(std::remainder(heading - agent.yaw, 2.0 * std::numbers::pi)) <=
+              config.look_ahead_half_angle_rad) {
+            // The camera already looks along the move: check it, fly facing forward.
+            phase = Phase::kLooking;
+            look_until = sim.time();
+            break;
+          }
+          sim.command({agent.position, heading});
+          phase = Phase::kTurned;
+          break;
+        }
+        case Phase::kTurned:
+          look_until = sim.time() + 1.0 / sim.config().mapping.rate_hz;
+          phase = Phase::kLooking;
+          break;
+        case Phase::kLooking:
+          if (sim.time() + 1e-9 < look_until) break;  // hover until a new depth image is in
+          if (planner.segment_clear(sim.map(), agent.position, goal.position)) {
+            sim.command({goal.position, heading});
+            phase = Phase::kFlying;
+          } else {
+            phase = Phase::kPlan;  // what the camera sees now blocks it: plan again
+          }
+          break;
+        case Phase::kFlying:
+          sim.command({agent.position, goal.yaw});  // the view the node was chosen for
+          phase = Phase::kPlan;
+          break;
+      }
     }
     sim.tick();
     if (const geometry::SE3& now = sim.odometry().correction();

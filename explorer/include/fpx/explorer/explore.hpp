@@ -18,6 +18,15 @@ struct ExploreConfig {
   PlannerConfig planner;
   double duration_s = 1800.0;    ///< simulated [s]
   double observed_cell_m = 0.1;  ///< observed-area grid [m]
+  /// Execution: before a move of more than `turn_min_distance_m`, the MAV
+  /// turns to face it, waits for one depth image, checks the move again
+  /// against what it now sees, flies facing forward, then turns to the
+  /// node's view yaw. A camera that looks where the MAV goes is what keeps a
+  /// drifting agent off walls its map has in the wrong place.
+  bool face_the_move = true;
+  double turn_min_distance_m = 0.5;  ///< [m]
+  /// No turn when the move already lies within this of the camera axis [rad].
+  double look_ahead_half_angle_rad = 0.52;
 };
 
 struct ExploreResult {

@@ -144,6 +144,11 @@ class Planner {
   const PlannerStats& stats() const { return stats_; }
   const PlannerConfig& config() const { return config_; }
 
+  /// Whether the segment a -> b keeps the clearance in the map and from the
+  /// obstacle memory (what every planned segment is checked against).
+  bool segment_clear(const VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+    return free_segment(map, a, b);
+  }
   /// The edge cost between two poses (time, plus the drift terms) [-].
   double edge_cost(const Waypoint& from, const Waypoint& to) const;
   /// Values of every node given the gains and costs (the value computer).
