@@ -33,11 +33,15 @@ struct LocalizeOptions {
 
 nlohmann::ordered_json figures(const evaluation::PlanarError& e) {
   return {{"translation",
-           {{"rmse_m", e.translation.rmse}, {"mean_m", e.translation.mean},
-            {"median_m", e.translation.median}, {"max_m", e.translation.max}}},
+           {{"rmse_m", e.translation.rmse},
+            {"mean_m", e.translation.mean},
+            {"median_m", e.translation.median},
+            {"max_m", e.translation.max}}},
           {"yaw",
-           {{"rmse_deg", e.yaw_deg.rmse}, {"mean_deg", e.yaw_deg.mean},
-            {"median_deg", e.yaw_deg.median}, {"max_deg", e.yaw_deg.max}}}};
+           {{"rmse_deg", e.yaw_deg.rmse},
+            {"mean_deg", e.yaw_deg.mean},
+            {"median_deg", e.yaw_deg.median},
+            {"max_deg", e.yaw_deg.max}}}};
 }
 
 void run_localize(const LocalizeOptions& o) {
@@ -62,17 +66,21 @@ void run_localize(const LocalizeOptions& o) {
   const std::uint64_t world_seed = summary.value("world_seed", std::uint64_t{0});
   const evaluation::Trajectory gt = evaluation::read_tum((run / "gt.tum").string());
   const evaluation::Trajectory est = evaluation::read_tum((run / "est.tum").string());
-  if (gt.size() != est.size())
-    throw geometry::InputError((run / "est.tum").string(),
-                               "has " + std::to_string(est.size()) + " poses, gt.tum " +
-                                   std::to_string(gt.size()) + " (not the same run?)");
-  for (std::size_t k = 0; k < gt.size(); ++k)
-    if (std::abs(gt.stamps[k] - est.stamps[k]) > 1e-6)
-      throw geometry::InputError((run / "est.tum").string(),
-                                 "line " + std::to_string(k + 1) + ": stamp differs from gt.tum");
+  const evaluation::Trajectory odom = evaluation::read_tum((run / "odom.tum").string());
+  for (const auto& [name, t] : {std::pair{"est.tum", &est}, std::pair{"odom.tum", &odom}}) {
+    const std::string file = (run / name).string();
+    if (t->size() != gt.size())
+      throw geometry::InputError(file, "has " + std::to_string(t->size()) + " poses, gt.tum " +
+                                           std::to_string(gt.size()) + " (not the same run?)");
+    for (std::size_t k = 0; k < gt.size(); ++k)
+      if (std::abs(gt.stamps[k] - t->stamps[k]) > 1e-6)
+        throw geometry::InputError(file,
+                                   "line " + std::to_string(k + 1) + ": stamp differs from gt.tum");
+  }
 
   const floorplan::Plan plan = o.plan.import();
-  const explorer::World world(floorplan::import_environment(env), explorer::WorldConfig{}, world_seed);
+  const explorer::World world(floorplan::import_environment(env), explorer::WorldConfig{},
+                              world_seed);
   const explorer::MappingConfig mapping;
   const render::DepthCamera camera(mapping.camera);
   const geometry::SE3 T_B_C = mapping.camera.T_B_C;
@@ -87,8 +95,8 @@ void run_localize(const LocalizeOptions& o) {
     const geometry::SE3& T_true = gt.poses[k];
     const geometry::SE3& T_est = est.poses[k];
     const render::DepthImage image = camera.render(world.scene(), T_true * T_B_C);
-    reference.add_scan(T_est * T_B_C, T_est, image, camera);
-    const explorer::Waypoint fp = reference.corrected(T_est);
+    reference.add_scan(odom.poses[k], T_est, T_B_C, image, camera);
+    const explorer::Waypoint fp = reference.corrected(odom.poses[k], T_est.translation.z());
     geometry::SE3 T_fp = T_est;
     T_fp.translation.head<2>() = fp.position.head<2>();
     T_fp.rotation = Eigen::AngleAxisd(fp.yaw - explorer::yaw_of(T_est.rotation_matrix()),
@@ -126,8 +134,9 @@ void run_localize(const LocalizeOptions& o) {
               fp.translation.median, fp.translation.rmse, fp.translation.max, fp.yaw_deg.median);
   std::printf("odometry:   median %.3f m, rmse %.3f m, max %.3f m, yaw median %.2f deg\n",
               od.translation.median, od.translation.rmse, od.translation.max, od.yaw_deg.median);
-  std::printf("%zu of %zu updates accepted; wrote %s/{localization.json,floorplan.tum,odometry.tum}\n",
-              st.by_status[0], st.attempts, o.output.c_str());
+  std::printf(
+      "%zu of %zu updates accepted; wrote %s/{localization.json,floorplan.tum,odometry.tum}\n",
+      st.by_status[0], st.attempts, o.output.c_str());
 }
 
 }  // namespace
@@ -138,12 +147,15 @@ void add_localize_command(CLI::App& app) {
       "localize",
       "Replay a run's depth frames through the floor-plan localizer; errors against ground truth "
       "next to the odometry's (localization.json, floorplan.tum, odometry.tum)");
-  c->add_option("run", o->run_dir, "Run folder of fpx explore or fpx simulate (summary.json, gt.tum, est.tum)")
+  c->add_option(
+       "run", o->run_dir,
+       "Run folder of fpx explore or fpx simulate (summary.json, gt.tum, est.tum, odom.tum)")
       ->required();
   add_import_options(*c, o->plan, "--plan");
   c->add_option("--env", o->env,
                 "Environment the run flew in, for rendering (default: the run's summary.json)");
-  c->add_option("--rate", o->rate_hz, "Depth frames per simulated second (default 2, the mapping rate)");
+  c->add_option("--rate", o->rate_hz,
+                "Depth frames per simulated second (default 2, the mapping rate)");
   c->add_option("-o,--output", o->output, "Output folder")->required();
   c->callback([o] { run_localize(*o); });
 }

@@ -49,9 +49,11 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
                                       const render::DepthImage& image,
                                       const render::DepthCamera& camera) {
         const geometry::SE3 T_W_B_est = sim.estimate();
-        floorplan_reference->add_scan(T_W_C_est, T_W_B_est, image, camera);
+        const geometry::SE3& T_O_B = sim.odometry().odometry_pose();
+        floorplan_reference->add_scan(T_O_B, T_W_B_est, sim.config().mapping.camera.T_B_C, image,
+                                      camera);
         // Evaluation bookkeeping: the reference next to the truth.
-        const Waypoint fp = floorplan_reference->corrected(T_W_B_est);
+        const Waypoint fp = floorplan_reference->corrected(T_O_B, T_W_B_est.translation.z());
         geometry::SE3 T_fp = T_W_B_est;
         T_fp.translation.head<2>() = fp.position.head<2>();
         T_fp.rotation = Eigen::AngleAxisd(fp.yaw - yaw_of(T_W_B_est.rotation_matrix()),
@@ -105,7 +107,8 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
       const Waypoint agent = as_waypoint(sim.estimate());
       switch (phase) {
         case Phase::kPlan: {
-          if (floorplan_reference) floorplan_reference->set_estimate(sim.estimate());
+          if (floorplan_reference)
+            floorplan_reference->set_pose(sim.odometry().odometry_pose(), sim.estimate());
           goal = planner.next(sim.map(), agent);
           const Eigen::Vector2d move = (goal.position - agent.position).head<2>();
           if (!config.face_the_move || move.norm() <= config.turn_min_distance_m) {

@@ -8,16 +8,20 @@ namespace fpx::explorer {
 
 namespace {
 
-floorplan::Pose2 planar(const geometry::SE3& T) {
-  return {T.translation.x(), T.translation.y(), yaw_of(T.rotation_matrix())};
+Eigen::Matrix3d homogeneous(double x, double y, double yaw) {
+  Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
+  M.block<2, 2>(0, 0) = Eigen::Rotation2Dd(yaw).toRotationMatrix();
+  M(0, 2) = x;
+  M(1, 2) = y;
+  return M;
 }
 
-Eigen::Matrix3d homogeneous(const floorplan::Pose2& p) {
-  Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
-  M.block<2, 2>(0, 0) = Eigen::Rotation2Dd(p.yaw).toRotationMatrix();
-  M(0, 2) = p.x;
-  M(1, 2) = p.y;
-  return M;
+Eigen::Matrix3d planar(const geometry::SE3& T) {
+  return homogeneous(T.translation.x(), T.translation.y(), yaw_of(T.rotation_matrix()));
+}
+
+floorplan::Pose2 pose_of(const Eigen::Matrix3d& M) {
+  return {M(0, 2), M(1, 2), std::atan2(M(1, 0), M(0, 0))};
 }
 
 }  // namespace
@@ -27,49 +31,50 @@ FloorPlanReference::FloorPlanReference(const floorplan::Plan& plan,
                                        const floorplan::LocalizationTrigger& trigger)
     : localizer_(plan, config), trigger_(trigger) {}
 
-void FloorPlanReference::add_scan(const geometry::SE3& T_W_C_est, const geometry::SE3& T_W_B_est,
-                                  const render::DepthImage& image,
+void FloorPlanReference::add_scan(const geometry::SE3& T_O_B, const geometry::SE3& T_W_B_est,
+                                  const geometry::SE3& T_B_C, const render::DepthImage& image,
                                   const render::DepthCamera& camera) {
-  T_W_B_est_ = T_W_B_est;
-  const floorplan::Pose2 body = planar(T_W_B_est);
-  if (!trigger_.due(body)) return;
-  trigger_.reset(body);
-  // Depth points placed with the estimated camera pose.
+  set_pose(T_O_B, T_W_B_est);
+  // Before the first accepted update the SLAM estimate is the best guess.
+  if (!localized_) C_ = planar(T_W_B_est) * planar(T_O_B).inverse();
+  const floorplan::Pose2 odometry = pose_of(planar(T_O_B));
+  if (!trigger_.due(odometry)) return;
+  trigger_.reset(odometry);
+  // The predicted pose (the correction carried on the odometry); the depth
+  // points placed with it (roll and pitch from the estimate, which the VIO
+  // observes; the wall band needs the height).
+  const Eigen::Matrix3d B = C_ * planar(T_O_B);
+  geometry::SE3 T_P_B = T_W_B_est;
+  T_P_B.translation.head<2>() = B.block<2, 1>(0, 2);
+  T_P_B.rotation =
+      Eigen::AngleAxisd(std::atan2(B(1, 0), B(0, 0)) - yaw_of(T_W_B_est.rotation_matrix()),
+                        Eigen::Vector3d::UnitZ()) *
+      T_W_B_est.rotation;
+  const geometry::SE3 T_P_C = T_P_B * T_B_C;
   points_.clear();
-  const Eigen::Matrix3f R = T_W_C_est.rotation_matrix().cast<float>();
-  const Eigen::Vector3f t = T_W_C_est.translation.cast<float>();
+  const Eigen::Matrix3f R = T_P_C.rotation_matrix().cast<float>();
+  const Eigen::Vector3f t = T_P_C.translation.cast<float>();
   for (int v = 0; v < image.height; ++v)
     for (int u = 0; u < image.width; ++u)
       if (const float z = image.at(u, v); z > 0.0f)
         points_.push_back(R * (z * camera.pixel_direction(u, v)) + t);
-  // The localizer starts from the corrected prediction (the last correction
-  // carried forward), so its correction is relative to that.
-  const Eigen::Matrix3d B = C_ * homogeneous(body);
-  const Eigen::Matrix3d Cam = C_ * homogeneous(planar(T_W_C_est));
-  std::vector<Eigen::Vector3f> predicted(points_.size());
-  for (std::size_t k = 0; k < points_.size(); ++k) {
-    const Eigen::Vector3d q = C_ * Eigen::Vector3d(points_[k].x(), points_[k].y(), 1.0);
-    predicted[k] =
-        Eigen::Vector3f(static_cast<float>(q.x()), static_cast<float>(q.y()), points_[k].z());
-  }
-  auto pose_of = [](const Eigen::Matrix3d& M) {
-    return floorplan::Pose2{M(0, 2), M(1, 2), std::atan2(M(1, 0), M(0, 0))};
-  };
   // The camera's heading: its optical axis (z) projected on the floor.
-  const Eigen::Vector3d axis = T_W_C_est.rotation_matrix().col(2);
-  floorplan::Pose2 predicted_camera = pose_of(Cam);
-  predicted_camera.yaw = std::atan2(axis.y(), axis.x()) + std::atan2(C_(1, 0), C_(0, 0));
+  const Eigen::Vector3d axis = T_P_C.rotation_matrix().col(2);
+  const floorplan::Pose2 predicted_camera{T_P_C.translation.x(), T_P_C.translation.y(),
+                                          std::atan2(axis.y(), axis.x())};
   const floorplan::LocalizationUpdate u =
-      localizer_.localize(predicted, pose_of(B), predicted_camera);
+      localizer_.localize(points_, pose_of(B), predicted_camera);
   ++stats_.attempts;
   ++stats_.by_status[static_cast<std::size_t>(u.status)];
-  if (u.accepted()) C_ = homogeneous(u.T_W_B) * homogeneous(body).inverse();
+  if (u.accepted()) {
+    C_ = homogeneous(u.T_W_B.x, u.T_W_B.y, u.T_W_B.yaw) * planar(T_O_B).inverse();
+    localized_ = true;
+  }
 }
 
-Waypoint FloorPlanReference::corrected(const geometry::SE3& T_W_B_est) const {
-  const Eigen::Matrix3d M = C_ * homogeneous(planar(T_W_B_est));
-  return {Eigen::Vector3d(M(0, 2), M(1, 2), T_W_B_est.translation.z()),
-          std::atan2(M(1, 0), M(0, 0))};
+Waypoint FloorPlanReference::corrected(const geometry::SE3& T_O_B, double z_est) const {
+  const Eigen::Matrix3d M = C_ * planar(T_O_B);
+  return {Eigen::Vector3d(M(0, 2), M(1, 2), z_est), std::atan2(M(1, 0), M(0, 0))};
 }
 
 }  // namespace fpx::explorer

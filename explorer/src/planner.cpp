@@ -418,7 +418,8 @@ int Planner::shortcut(const VoxelMap& map, const Waypoint& agent, int child) con
   for (auto it = branch.rbegin(); it != branch.rend(); ++it) {
     const Eigen::Vector3d& p = nodes_[static_cast<std::size_t>(*it)].position;
     if (*it == child) return child;
-    if ((p - agent.position).norm() <= config_.max_segment_m && free_segment(map, agent.position, p))
+    if ((p - agent.position).norm() <= config_.max_segment_m &&
+        free_segment(map, agent.position, p))
       return *it;
   }
   return child;

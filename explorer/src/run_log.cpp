@@ -86,6 +86,7 @@ void write_run_logs(const std::string& dir, const SimulationResult& result) {
   const std::filesystem::path d(dir);
   evaluation::write_tum((d / "gt.tum").string(), result.ground_truth);
   evaluation::write_tum((d / "est.tum").string(), result.estimate);
+  evaluation::write_tum((d / "odom.tum").string(), result.odometry);
   geometry::write_file_atomically((d / "keyframes.json").string(),
                                   format_keyframes_json(result.keyframes));
   geometry::write_file_atomically((d / "events.jsonl").string(),

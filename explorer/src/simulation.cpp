@@ -213,6 +213,7 @@ struct FlightSimulator::Impl {
     const double t = static_cast<double>(tick) * config.dt;
     result.ground_truth.push_back(t, T_true);
     result.estimate.push_back(t, T_est);
+    result.odometry.push_back(t, odometry.odometry_pose());
     result.tracked.push_back(static_cast<std::uint16_t>(std::min<std::size_t>(tracked_now, 65535)));
   }
 

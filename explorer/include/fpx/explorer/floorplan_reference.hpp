@@ -3,9 +3,11 @@
 // the SLAM estimate corrected by floor-plan localization. Every 0.3 m or
 // 30 deg of estimated motion, the current depth image (placed with the
 // estimate) is matched against the plan's visible walls; an accepted match
-// sets the planar correction C = T_W_B_fp T_W_B_est^-1, which is carried
-// forward on the estimate until the next accepted update. Agent knowledge
-// only: the estimate, the depth image and the plan.
+// sets the planar correction C = T_W_B_fp T_O_B^-1 on the raw odometry pose
+// T_O_B (continuous, unlike the SLAM estimate, which jumps at loop
+// closures), carried forward on it until the next accepted update; before
+// the first one, C is the SLAM correction. Agent knowledge only: the
+// odometry, the estimate, the depth image and the plan.
 
 #include <array>
 #include <vector>
@@ -26,16 +28,21 @@ class FloorPlanReference final : public ReferencePose {
   FloorPlanReference(const floorplan::Plan& plan, const floorplan::PlanLocalizerConfig& config = {},
                      const floorplan::LocalizationTrigger& trigger = {});
 
-  /// One depth image with the estimated camera pose, and the estimated body
-  /// pose of the same instant.
-  void add_scan(const geometry::SE3& T_W_C_est, const geometry::SE3& T_W_B_est,
-                const render::DepthImage& image, const render::DepthCamera& camera);
-  /// The corrected pose of a body estimate (the current correction applied).
-  Waypoint corrected(const geometry::SE3& T_W_B_est) const;
-  /// Keeps the estimate `now()` corrects (the agent's current one).
-  void set_estimate(const geometry::SE3& T_W_B_est) { T_W_B_est_ = T_W_B_est; }
+  /// One depth image of camera mount T_B_C, with the raw odometry pose T_O_B
+  /// and the SLAM estimate T_W_B_est of the same instant.
+  void add_scan(const geometry::SE3& T_O_B, const geometry::SE3& T_W_B_est,
+                const geometry::SE3& T_B_C, const render::DepthImage& image,
+                const render::DepthCamera& camera);
+  /// The floor-plan pose of an odometry pose (the current correction
+  /// applied); the height is the estimate's `z_est`.
+  Waypoint corrected(const geometry::SE3& T_O_B, double z_est) const;
+  /// Keeps the odometry pose (and estimate) `now()` corrects: the agent's current one.
+  void set_pose(const geometry::SE3& T_O_B, const geometry::SE3& T_W_B_est) {
+    T_O_B_ = T_O_B;
+    z_est_ = T_W_B_est.translation.z();
+  }
 
-  Waypoint now() const override { return corrected(T_W_B_est_); }
+  Waypoint now() const override { return corrected(T_O_B_, z_est_); }
   bool is_oracle() const override { return false; }
   const FloorPlanReferenceStats& stats() const { return stats_; }
 
@@ -43,7 +50,9 @@ class FloorPlanReference final : public ReferencePose {
   floorplan::PlanLocalizer localizer_;
   floorplan::LocalizationTrigger trigger_;
   Eigen::Matrix3d C_ = Eigen::Matrix3d::Identity();  // planar correction (homogeneous)
-  geometry::SE3 T_W_B_est_;
+  bool localized_ = false;                           // an update was accepted
+  geometry::SE3 T_O_B_;
+  double z_est_ = 0.0;
   std::vector<Eigen::Vector3f> points_;
   FloorPlanReferenceStats stats_;
 };

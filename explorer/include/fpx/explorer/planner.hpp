@@ -57,14 +57,14 @@ struct PlannerConfig {
   /// RRT*: the executed segment may skip ahead along the chosen branch to a
   /// node this far away when the straight line there is free [m].
   double max_segment_m = 4.0;
-  double rewire_range_m = 1.6;                         ///< RRT* neighbourhood radius [m]
-  int rewire_neighbours = 20;                          ///< RRT* neighbours considered [-]
-  double sampling_radius_m = 5.0;                      ///< semilocal sampling around the agent [m]
-  double clearance_m = 0.4;   ///< segments keep this from unknown/occupied voxels [m]
-  double min_height_m = 0.5;  ///< node height limits [m]
-  double max_height_m = 2.5;  ///< [m]
-  int expansions_per_s = 20;  ///< planning budget: tree expansions per simulated second [1/s]
-  int max_nodes = 400;        ///< tree size cap (oldest far nodes are not kept beyond it) [-]
+  double rewire_range_m = 1.6;     ///< RRT* neighbourhood radius [m]
+  int rewire_neighbours = 20;      ///< RRT* neighbours considered [-]
+  double sampling_radius_m = 5.0;  ///< semilocal sampling around the agent [m]
+  double clearance_m = 0.4;        ///< segments keep this from unknown/occupied voxels [m]
+  double min_height_m = 0.5;       ///< node height limits [m]
+  double max_height_m = 2.5;       ///< [m]
+  int expansions_per_s = 20;       ///< planning budget: tree expansions per simulated second [1/s]
+  int max_nodes = 400;             ///< tree size cap (oldest far nodes are not kept beyond it) [-]
   /// Back tracker: when nothing near is worth a move, fly a path through the
   /// own map to the nearest view that still sees unknown space (AEP's global
   /// step) before reversing along the flown path. RH-NBVP has no such step.
@@ -146,7 +146,8 @@ class Planner {
 
   /// Whether the segment a -> b keeps the clearance in the map and from the
   /// obstacle memory (what every planned segment is checked against).
-  bool segment_clear(const VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  bool segment_clear(const VoxelMap& map, const Eigen::Vector3d& a,
+                     const Eigen::Vector3d& b) const {
     return free_segment(map, a, b);
   }
   /// The edge cost between two poses (time, plus the drift terms) [-].

@@ -95,8 +95,10 @@ struct SimulationStats {
 struct SimulationResult {
   evaluation::Trajectory ground_truth;  ///< true body poses at the log rate (evaluation only)
   evaluation::Trajectory estimate;      ///< online SLAM estimate at the same stamps
-  std::vector<std::uint16_t> tracked;   ///< landmarks observed, at the same stamps [-]
-  std::vector<Keyframe> keyframes;      ///< with their final (optimized) estimates
+  /// Raw VIO pose T_O_B at the same stamps (continuous: no loop-closure jumps).
+  evaluation::Trajectory odometry;
+  std::vector<std::uint16_t> tracked;  ///< landmarks observed, at the same stamps [-]
+  std::vector<Keyframe> keyframes;     ///< with their final (optimized) estimates
   std::vector<OdometryEvent> odometry_events;
   std::vector<CollisionEvent> collisions;
   std::unique_ptr<VoxelMap> map;  ///< the agent's map
