@@ -5,11 +5,25 @@ holding fpx explore's summary.json (and coverage.csv).
 usage: scripts/explore_table.py GRID_DIR
 Prints markdown: per environment and planner the coverage, collisions,
 divergences and distance over the seeds; then the floor-plan localization
-figures of the runs that have them (dafp, dafp-tsp)."""
+figures of the runs that have them (dafp, dafp-tsp); then the revisiting
+figures: new free area per minute and the true position error at the loop
+closures (tracking.csv at each loop_closure event of events.jsonl)."""
 import json
 import os
+import re
 import statistics
+import subprocess
 import sys
+
+FPX = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "bin", "fpx")
+
+
+def free_area_m2(env, summary):
+    """The plan's free area: summary.json's free_area_m2, else `fpx info ENV`."""
+    if "free_area_m2" in summary:
+        return summary["free_area_m2"]
+    out = subprocess.run([FPX, "info", env], capture_output=True, text=True, check=True).stdout
+    return float(re.search(r"free area\s+([0-9.]+)", out).group(1))
 
 
 def main(grid):
@@ -51,6 +65,40 @@ def main(grid):
                 print(f"| {env} | {planner} | {seed} | {fp['median_m']:.3f} / {fp['rmse_m']:.3f} / {fp['max_m']:.2f} | "
                       f"{od['median_m']:.3f} / {od['rmse_m']:.3f} / {od['max_m']:.2f} | "
                       f"{up['accepted']} of {up['attempts']} | {'yes' if r['diverged'] else 'no'} |")
+
+    print()
+    print("| env | planner | new free area [m^2/min] | position error at loop closures: mean / median [m] | loop closures (mean) | online ATE RMSE (mean) [m] |")
+    print("| --- | --- | ---: | --- | ---: | ---: |")
+    for env in ("maze", "warehouse"):
+        for planner in order:
+            rs = runs.get((env, planner), [])
+            if not rs:
+                continue
+            rate, errors, closures, ate = [], [], [], []
+            for seed, r in rs:
+                folder = os.path.join(grid, f"{env}-{planner}-{seed}")
+                minutes = r["simulated_s"] / 60.0
+                rate.append(r["free_area_fraction"] * free_area_m2(env, r) / minutes)
+                error_at = {}
+                with open(os.path.join(folder, "tracking.csv")) as f:
+                    next(f)
+                    for line in f:
+                        t, _, e = line.strip().split(",")
+                        error_at[round(float(t), 1)] = float(e)
+                n = 0
+                with open(os.path.join(folder, "events.jsonl")) as f:
+                    for line in f:
+                        ev = json.loads(line)
+                        if ev["kind"] != "loop_closure":
+                            continue
+                        n += 1
+                        t = round(round(ev["time"] * 10.0) / 10.0, 1)
+                        if t in error_at:
+                            errors.append(error_at[t])
+                closures.append(n)
+                ate.append(r["ate_online"]["rmse_m"])
+            err = f"{statistics.mean(errors):.2f} / {statistics.median(errors):.2f}" if errors else "-"
+            print(f"| {env} | {planner} | {statistics.mean(rate):.1f} | {err} | {statistics.mean(closures):.0f} | {statistics.mean(ate):.2f} |")
 
 
 if __name__ == "__main__":

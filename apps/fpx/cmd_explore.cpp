@@ -19,6 +19,7 @@
 #include "fpx/explorer/explore.hpp"
 #include "fpx/explorer/run_log.hpp"
 #include "fpx/geometry/atomic_write.hpp"
+#include "fpx/geometry/polygon.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "import_options.hpp"
 #include "progress_bar.hpp"
@@ -126,6 +127,7 @@ void run_explore(const ExploreOptions& o) {
   j["simulated_s"] = sim.stats.duration_s;
   j["distance_m"] = sim.stats.distance_m;
   j["free_area_fraction"] = coverage;
+  j["free_area_m2"] = geometry::area(world.plan().free);
   j["keyframes"] = sim.keyframes.size();
   j["loop_closures"] = closures;
   j["diverged"] = sim.diverged;
