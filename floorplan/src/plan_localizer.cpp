@@ -85,7 +85,7 @@ std::vector<Eigen::Vector2d> PlanLocalizer::source_cloud(
   std::unordered_set<std::int64_t> cells;
   const double inv = 1.0 / config_.spacing_m;
   for (const Eigen::Vector3f& p : points_W) {
-    if (!(p.z() >= config_.band_min_m && p.z() <= config_.band_max_m)) continue;
+    if (!p.allFinite() || !(p.z() >= config_.band_min_m && p.z() <= config_.band_max_m)) continue;
     const auto i = static_cast<std::int64_t>(std::floor(p.x() * inv));
     const auto j = static_cast<std::int64_t>(std::floor(p.y() * inv));
     if (cells.insert((i << 32) ^ (j & 0xffffffff)).second) out.emplace_back(p.x(), p.y());
@@ -96,6 +96,7 @@ std::vector<Eigen::Vector2d> PlanLocalizer::source_cloud(
 PlanLocalizer::Target PlanLocalizer::target_cloud(const Pose2& T_W_C) const {
   Target out;
   const geometry::Point2 c(T_W_C.x, T_W_C.y);
+  if (!c.allFinite() || !std::isfinite(T_W_C.yaw)) return out;
   if (!impl_->visibility.contains(c)) return out;  // the prediction is inside a wall
   geometry::SectorConfig sector;
   sector.range_m = config_.range_m;
@@ -155,7 +156,8 @@ LocalizationUpdate PlanLocalizer::localize(std::span<const Eigen::Vector3f> poin
                                     : std::max(0.25, 0.25 * config_.max_correspondence_m);
     const detail::GicpResult g =
         detail::gicp_align(moved, target.points, config_.spacing_m, reach, config_.max_iterations);
-    converged = g.converged;
+    converged = g.converged && g.T.allFinite();
+    if (!converged) break;  // a failed optimization (NaN) is no update
     T = g.T * T;
     if (!converged || round == config_.refinements) break;
     const Eigen::Vector2d c =

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace fpx::floorplan {
@@ -158,6 +159,21 @@ TEST(PlanLocalizer, TargetIsTheVisibleWallsInTheSector) {
   }
   // Two walls of (x_far - 2) each, one sample per spacing.
   EXPECT_NEAR(visible_length, 2.0 * (x_far - 2.0), 2.0 * c.spacing_m);
+}
+
+TEST(PlanLocalizer, NonFinitePointsAndPosesAreNoUpdateNotACrash) {
+  // A diverged estimator can hand over NaN or infinite coordinates.
+  const Plan plan = hall();
+  const PlanLocalizer localizer(plan);
+  const Pose2 truth{7.5, 1.6, 120.0 * kDeg};
+  auto points = depth_points(plan, truth, truth);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t k = 0; k < points.size(); k += 3) points[k].x() = nan;
+  points.emplace_back(std::numeric_limits<float>::infinity(), 1.0f, 1.0f);
+  const LocalizationUpdate ok = localizer.localize(points, truth, truth);
+  EXPECT_TRUE(ok.accepted()) << to_string(ok.status);  // the finite two thirds still match
+  const Pose2 lost{std::nan(""), 1.0, 0.0};
+  EXPECT_FALSE(localizer.localize(points, lost, lost).accepted());
 }
 
 TEST(LocalizationTrigger, FiresEveryThirtyCentimetresOrThirtyDegrees) {
