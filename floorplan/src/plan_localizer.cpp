@@ -33,6 +33,23 @@ geometry::PolygonWithHoles localization_region(const Plan& plan, double min_heig
   return region;
 }
 
+// Smallest eigenvalue of the per-point information of (x, y, yaw) from
+// point-to-wall residuals at `points` with wall normals `normals`:
+// J = [n_x, n_y, n . perp(p - c)], c the camera position (yaw lever in metres).
+double information_of(const std::vector<Eigen::Vector2d>& points,
+                      const std::vector<Eigen::Vector2d>& normals, const Eigen::Vector2d& c) {
+  if (points.empty()) return 0.0;
+  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Eigen::Vector2d& n = normals[k];
+    const Eigen::Vector2d lever = points[k] - c;
+    const Eigen::Vector3d J(n.x(), n.y(), n.dot(Eigen::Vector2d(-lever.y(), lever.x())));
+    H += J * J.transpose();
+  }
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(H / static_cast<double>(points.size()))
+      .eigenvalues()(0);
+}
+
 }  // namespace
 
 std::string to_string(LocalizationStatus status) {
@@ -141,6 +158,14 @@ LocalizationUpdate PlanLocalizer::localize(std::span<const Eigen::Vector3f> poin
   }
   if (source.size() < config_.min_points || target.points.size() < config_.min_points) {
     u.status = LocalizationStatus::kTooFewPoints;
+    return u;
+  }
+  // The walls in view must constrain x, y and yaw before any matching: a
+  // single flat wall (or a corridor seen along its axis) cannot, and GICP's
+  // optimizer runs off along the free direction on such input.
+  if (information_of(target.points, target.normals, {T_W_C_est.x, T_W_C_est.y}) <
+      config_.min_information) {
+    u.status = LocalizationStatus::kDegenerate;
     return u;
   }
   // GICP, then the target again from the corrected camera pose (what is
