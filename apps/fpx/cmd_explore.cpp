@@ -19,9 +19,10 @@
 #include "fpx/explorer/explore.hpp"
 #include "fpx/explorer/run_log.hpp"
 #include "fpx/geometry/atomic_write.hpp"
-#include "fpx/geometry/polygon.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/polygon.hpp"
 #include "import_options.hpp"
+#include "localization_json.hpp"
 #include "progress_bar.hpp"
 
 namespace fpx::cli {
@@ -137,25 +138,11 @@ void run_explore(const ExploreOptions& o) {
     // The floor-plan reference against the truth, next to the odometry it corrects.
     const auto fp = evaluation::planar_error(result.floorplan_truth, result.floorplan_estimate);
     const auto od = evaluation::planar_error(result.floorplan_truth, result.floorplan_odometry);
-    auto figures = [](const evaluation::PlanarError& e) {
-      return nlohmann::ordered_json{{"translation",
-                                     {{"rmse_m", e.translation.rmse},
-                                      {"median_m", e.translation.median},
-                                      {"max_m", e.translation.max}}},
-                                    {"yaw",
-                                     {{"rmse_deg", e.yaw_deg.rmse},
-                                      {"median_deg", e.yaw_deg.median},
-                                      {"max_deg", e.yaw_deg.max}}}};
-    };
     const auto& st = result.floorplan_stats;
-    nlohmann::ordered_json updates{{"attempts", st.attempts}};
-    for (std::size_t k = 0; k < st.by_status.size(); ++k)
-      updates[floorplan::to_string(static_cast<floorplan::LocalizationStatus>(k))] =
-          st.by_status[k];
     j["localization"] = {{"samples", result.floorplan_truth.size()},
-                         {"updates", updates},
-                         {"floorplan", figures(fp)},
-                         {"odometry", figures(od)}};
+                         {"updates", localization_updates_json(st)},
+                         {"floorplan", planar_error_json(fp)},
+                         {"odometry", planar_error_json(od)}};
     evaluation::write_tum((dir / "floorplan.tum").string(), result.floorplan_estimate);
   }
   j["wall_time_s"] = wall_s;

@@ -17,6 +17,7 @@
 #include "fpx/geometry/atomic_write.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "import_options.hpp"
+#include "localization_json.hpp"
 #include "progress_bar.hpp"
 
 namespace fpx::cli {
@@ -30,19 +31,6 @@ struct LocalizeOptions {
   std::string output;
   double rate_hz = 2.0;
 };
-
-nlohmann::ordered_json figures(const evaluation::PlanarError& e) {
-  return {{"translation",
-           {{"rmse_m", e.translation.rmse},
-            {"mean_m", e.translation.mean},
-            {"median_m", e.translation.median},
-            {"max_m", e.translation.max}}},
-          {"yaw",
-           {{"rmse_deg", e.yaw_deg.rmse},
-            {"mean_deg", e.yaw_deg.mean},
-            {"median_deg", e.yaw_deg.median},
-            {"max_deg", e.yaw_deg.max}}}};
-}
 
 void run_localize(const LocalizeOptions& o) {
   namespace fs = std::filesystem;
@@ -96,14 +84,8 @@ void run_localize(const LocalizeOptions& o) {
     const geometry::SE3& T_est = est.poses[k];
     const render::DepthImage image = camera.render(world.scene(), T_true * T_B_C);
     reference.add_scan(odom.poses[k], T_est, T_B_C, image, camera);
-    const explorer::Waypoint fp = reference.corrected(odom.poses[k], T_est.translation.z());
-    geometry::SE3 T_fp = T_est;
-    T_fp.translation.head<2>() = fp.position.head<2>();
-    T_fp.rotation = Eigen::AngleAxisd(fp.yaw - explorer::yaw_of(T_est.rotation_matrix()),
-                                      Eigen::Vector3d::UnitZ()) *
-                    T_est.rotation;
     truth.push_back(gt.stamps[k], T_true);
-    floorplan_estimate.push_back(gt.stamps[k], T_fp);
+    floorplan_estimate.push_back(gt.stamps[k], reference.corrected_pose(odom.poses[k], T_est));
     odometry.push_back(gt.stamps[k], T_est);
     if (k % 50 == 0) bar(k + 1, gt.size());
   }
@@ -112,9 +94,6 @@ void run_localize(const LocalizeOptions& o) {
   const fs::path out(o.output);
   fs::create_directories(out);
   const auto& st = reference.stats();
-  nlohmann::ordered_json updates{{"attempts", st.attempts}};
-  for (std::size_t k = 0; k < st.by_status.size(); ++k)
-    updates[floorplan::to_string(static_cast<floorplan::LocalizationStatus>(k))] = st.by_status[k];
   const auto fp = evaluation::planar_error(truth, floorplan_estimate);
   const auto od = evaluation::planar_error(truth, odometry);
   nlohmann::ordered_json j;
@@ -124,9 +103,9 @@ void run_localize(const LocalizeOptions& o) {
   j["environment"] = env;
   j["samples"] = truth.size();
   j["rate_hz"] = o.rate_hz;
-  j["updates"] = updates;
-  j["floorplan"] = figures(fp);
-  j["odometry"] = figures(od);
+  j["updates"] = localization_updates_json(st);
+  j["floorplan"] = planar_error_json(fp);
+  j["odometry"] = planar_error_json(od);
   evaluation::write_tum((out / "floorplan.tum").string(), floorplan_estimate);
   evaluation::write_tum((out / "odometry.tum").string(), odometry);
   geometry::write_file_atomically((out / "localization.json").string(), j.dump(2) + "\n");

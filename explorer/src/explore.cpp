@@ -53,13 +53,8 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
         floorplan_reference->add_scan(T_O_B, T_W_B_est, sim.config().mapping.camera.T_B_C, image,
                                       camera);
         // Evaluation bookkeeping: the reference next to the truth.
-        const Waypoint fp = floorplan_reference->corrected(T_O_B, T_W_B_est.translation.z());
-        geometry::SE3 T_fp = T_W_B_est;
-        T_fp.translation.head<2>() = fp.position.head<2>();
-        T_fp.rotation = Eigen::AngleAxisd(fp.yaw - yaw_of(T_W_B_est.rotation_matrix()),
-                                          Eigen::Vector3d::UnitZ()) *
-                        T_W_B_est.rotation;
-        result.floorplan_estimate.push_back(t, T_fp);
+        result.floorplan_estimate.push_back(t,
+                                            floorplan_reference->corrected_pose(T_O_B, T_W_B_est));
         result.floorplan_odometry.push_back(t, T_W_B_est);
         result.floorplan_truth.push_back(t, sim.true_pose());
       });

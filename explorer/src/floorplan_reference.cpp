@@ -77,4 +77,15 @@ Waypoint FloorPlanReference::corrected(const geometry::SE3& T_O_B, double z_est)
   return {Eigen::Vector3d(M(0, 2), M(1, 2), z_est), std::atan2(M(1, 0), M(0, 0))};
 }
 
+geometry::SE3 FloorPlanReference::corrected_pose(const geometry::SE3& T_O_B,
+                                                 const geometry::SE3& T_W_B_est) const {
+  const Waypoint fp = corrected(T_O_B, T_W_B_est.translation.z());
+  geometry::SE3 T = T_W_B_est;
+  T.translation.head<2>() = fp.position.head<2>();
+  T.rotation =
+      Eigen::AngleAxisd(fp.yaw - yaw_of(T_W_B_est.rotation_matrix()), Eigen::Vector3d::UnitZ()) *
+      T_W_B_est.rotation;
+  return T;
+}
+
 }  // namespace fpx::explorer

@@ -36,6 +36,9 @@ class FloorPlanReference final : public ReferencePose {
   /// The floor-plan pose of an odometry pose (the current correction
   /// applied); the height is the estimate's `z_est`.
   Waypoint corrected(const geometry::SE3& T_O_B, double z_est) const;
+  /// The full pose of the reference: x, y, yaw corrected; z, roll and pitch
+  /// of the estimate (for trajectory files and evaluation).
+  geometry::SE3 corrected_pose(const geometry::SE3& T_O_B, const geometry::SE3& T_W_B_est) const;
   /// Keeps the odometry pose (and estimate) `now()` corrects: the agent's current one.
   void set_pose(const geometry::SE3& T_O_B, const geometry::SE3& T_W_B_est) {
     T_O_B_ = T_O_B;
