@@ -50,6 +50,19 @@ double information_of(const std::vector<Eigen::Vector2d>& points,
       .eigenvalues()(0);
 }
 
+// The source seen is one straight wall: the spread across its principal
+// direction is below half a sample spacing.
+bool is_a_line(const std::vector<Eigen::Vector2d>& points, double spacing) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+  for (const auto& p : points) C += (p - mean) * (p - mean).transpose();
+  C /= static_cast<double>(points.size());
+  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(C).eigenvalues()(0);
+  return !(smallest >= 0.25 * spacing * spacing);
+}
+
 }  // namespace
 
 std::string to_string(LocalizationStatus status) {
@@ -164,7 +177,8 @@ LocalizationUpdate PlanLocalizer::localize(std::span<const Eigen::Vector3f> poin
   // single flat wall (or a corridor seen along its axis) cannot, and GICP's
   // optimizer runs off along the free direction on such input.
   if (information_of(target.points, target.normals, {T_W_C_est.x, T_W_C_est.y}) <
-      config_.min_information) {
+          config_.min_information ||
+      is_a_line(source, config_.spacing_m)) {
     u.status = LocalizationStatus::kDegenerate;
     return u;
   }
@@ -179,6 +193,24 @@ LocalizationUpdate PlanLocalizer::localize(std::span<const Eigen::Vector3f> poin
     // Coarse to fine: the first round reaches across the whole prior error.
     const double reach = round == 0 ? config_.max_correspondence_m
                                     : std::max(0.25, 0.25 * config_.max_correspondence_m);
+    // GICP needs correspondences within its reach in every iteration (with
+    // none, PCL's optimizer divides by zero and its next search aborts on
+    // NaN): a good share of the source must start within the reach.
+    // First round: a quarter within the reach (the prior may be a metre
+    // off); refinements: half within half the reach.
+    const double share_reach = round == 0 ? reach : 0.5 * reach;
+    const std::size_t share = round == 0 ? 4 : 2;
+    std::size_t near = 0;
+    for (const Eigen::Vector2d& p : moved)
+      for (const Eigen::Vector2d& q : target.points)
+        if ((p - q).squaredNorm() <= share_reach * share_reach) {
+          ++near;
+          break;
+        }
+    if (share * near < moved.size() || near < config_.min_points) {
+      converged = false;
+      break;
+    }
     const detail::GicpResult g =
         detail::gicp_align(moved, target.points, config_.spacing_m, reach, config_.max_iterations);
     converged = g.converged && g.T.allFinite();
