@@ -38,17 +38,29 @@ GicpResult gicp_align(const std::vector<Eigen::Vector2d>& source,
   gicp.setInputSource(layered(s, layer_spacing_m));
   gicp.setInputTarget(layered(t, layer_spacing_m));
   gicp.setMaxCorrespondenceDistance(max_correspondence_m);
-  gicp.setMaximumIterations(max_iterations);
-  gicp.setTransformationEpsilon(1e-9);
-  gicp.setEuclideanFitnessEpsilon(1e-10);
   gicp.setCorrespondenceRandomness(10);
+  // One iteration per align() call (the covariances and the target tree are
+  // kept between calls): PCL's optimizer can return NaN (no correspondences
+  // left in reach), and its next correspondence search would abort on it;
+  // stepping lets us stop at the last finite transform instead.
+  gicp.setMaximumIterations(1);
   pcl::PointCloud<pcl::PointXYZ> aligned;
-  gicp.align(aligned);
-
+  Eigen::Matrix4f guess = Eigen::Matrix4f::Identity();
   GicpResult out;
-  out.converged = gicp.hasConverged();
+  for (int k = 0; k < max_iterations; ++k) {
+    gicp.align(aligned, guess);
+    const Eigen::Matrix4f next = gicp.getFinalTransformation();
+    if (!next.allFinite()) {
+      out.converged = false;
+      return out;
+    }
+    const float step = (next - guess).cwiseAbs().maxCoeff();
+    guess = next;
+    out.converged = true;
+    if (step < 1e-6f) break;
+  }
   out.fitness = gicp.getFitnessScore();
-  const Eigen::Matrix4d M = gicp.getFinalTransformation().cast<double>();
+  const Eigen::Matrix4d M = guess.cast<double>();
   // Planar part: yaw from the rotation's x axis, x and y of the translation;
   // then undo the centring: p_t = R (p_s - c) + t + c.
   const double yaw = std::atan2(M(1, 0), M(0, 0));
