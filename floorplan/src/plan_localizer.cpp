@@ -230,12 +230,11 @@ LocalizationUpdate PlanLocalizer::localize(std::span<const Eigen::Vector3f> poin
   const double dyaw = std::atan2(R(1, 0), R(0, 0));
 
   // Fit: point-to-wall distance of each aligned source point to its nearest
-  // target sample's wall; information of (x, y, yaw) from the inliers,
-  // J = [n_x, n_y, n . perp(p - c)] with c the corrected camera position.
+  // target sample's wall; the information of (x, y, yaw) from the inliers
+  // about the corrected camera position.
   const Eigen::Vector2d camera = R * Eigen::Vector2d(T_W_C_est.x, T_W_C_est.y) + t;
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
+  std::vector<Eigen::Vector2d> inlier_points, inlier_normals;
   double sse = 0.0;
-  std::size_t inliers = 0;
   for (const Eigen::Vector2d& p0 : source) {
     const Eigen::Vector2d p = R * p0 + t;
     std::size_t best = 0;
@@ -251,18 +250,14 @@ LocalizationUpdate PlanLocalizer::localize(std::span<const Eigen::Vector3f> poin
     const Eigen::Vector2d& n = target.normals[best];
     const double r = n.dot(p - target.points[best]);
     if (std::abs(r) > config_.inlier_distance_m) continue;
-    ++inliers;
     sse += r * r;
-    const Eigen::Vector2d lever = p - camera;
-    const Eigen::Vector3d J(n.x(), n.y(), n.dot(Eigen::Vector2d(-lever.y(), lever.x())));
-    H += J * J.transpose();
+    inlier_points.push_back(p);
+    inlier_normals.push_back(n);
   }
+  const std::size_t inliers = inlier_points.size();
   u.inlier_fraction = static_cast<double>(inliers) / static_cast<double>(source.size());
   u.rmse_m = inliers > 0 ? std::sqrt(sse / static_cast<double>(inliers)) : 0.0;
-  if (inliers > 0) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(H / static_cast<double>(inliers));
-    u.min_information = eig.eigenvalues()(0);
-  }
+  u.min_information = information_of(inlier_points, inlier_normals, camera);
   const Eigen::Vector2d body(T_W_B_est.x, T_W_B_est.y);
   const Eigen::Vector2d corrected = R * body + t;
   u.correction_m = (corrected - body).norm();
