@@ -138,7 +138,8 @@ bool OdometrySimulator::try_loop_closure(std::int64_t tick) {
   const Keyframe& old = keyframes_[*match];
   Eigen::Matrix3Xd p_old, p_new;
   shared_measurements(old, query, p_old, p_new);
-  const RelativePoseEstimate rel = ransac_relative_pose(p_old, p_new, lc, rngs_.loop_closure);
+  const geometry::RigidFit rel =
+      geometry::ransac_rigid(p_old, p_new, lc.ransac, rngs_.loop_closure);
   if (!rel.ok) return false;
 
   // 4-DoF edge old -> new. With R = R_W_old (roll/pitch exact in the raw

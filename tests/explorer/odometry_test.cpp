@@ -129,7 +129,7 @@ TEST(Odometry, LoopClosureFiresAndShrinksTheError) {
     // the matched one in the first pass (t < 12 s).
     EXPECT_GT(f.distance[std::size_t(e.tick)], 35.0);
     EXPECT_LT(f.keyframes[e.matched_keyframe].time, 12.0);
-    EXPECT_GE(e.inliers, with.loop_closure.min_inliers);
+    EXPECT_GE(e.inliers, with.loop_closure.ransac.min_inliers);
     // Same seed, same raw odometry until the closure.
     EXPECT_EQ(f.error(std::size_t(e.tick) - 1), g.error(std::size_t(e.tick) - 1));
     before += f.error(std::size_t(e.tick) - 1) / seeds;

@@ -1,8 +1,8 @@
 #pragma once
 // Loop closure of the simulated SLAM: find an older, non-recent keyframe that
 // shares enough landmark measurements with a new one (inverted index), and
-// estimate their relative pose by RANSAC over Umeyama on the shared 3D-3D
-// measurements.
+// estimate their relative pose (geometry::ransac_rigid on the shared 3D-3D
+// measurements).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fpx/explorer/keyframes.hpp"
+#include "fpx/geometry/ransac_rigid.hpp"
 #include "fpx/geometry/se3.hpp"
 
 namespace fpx::explorer {
@@ -20,27 +21,10 @@ struct LoopClosureConfig {
   std::uint32_t min_keyframe_gap = 20;    ///< candidate is at least this many keyframes older [-]
   double min_time_gap = 10.0;             ///< ... and at least this much older [s]
   std::uint32_t min_keyframes_between_closures = 10;  ///< throttle successive closures [-]
-  int ransac_iterations = 100;                        ///< minimal 3-point samples [-]
-  double inlier_threshold = 0.3;                      ///< |p_a - T_ab p_b| for an inlier [m]
-  std::size_t min_inliers = 8;                        ///< [-]
-  double min_inlier_ratio = 0.5;                      ///< inliers / shared [-]
+  geometry::RansacRigidConfig ransac;                 ///< relative pose of the shared measurements
   double edge_sigma_translation = 0.05;               ///< loop-edge std per axis [m]
   double edge_sigma_yaw = 0.01;                       ///< loop-edge yaw std [rad]
 };
-
-struct RelativePoseEstimate {
-  bool ok = false;                        ///< enough inliers
-  geometry::SE3 T_a_b;                    ///< maps points of frame b into frame a
-  std::size_t inliers = 0;                ///< [-]
-  double inlier_rmse = 0.0;               ///< [m]
-  std::vector<std::uint8_t> inlier_mask;  ///< one per point pair
-};
-
-/// RANSAC: `iterations` random 3-point Umeyama (rigid) fits of p_a ~ T p_b,
-/// keep the one with most inliers (|p_a - T p_b| < threshold; ties keep the
-/// first), refit on its inliers. Columns of `p_a` and `p_b` correspond.
-RelativePoseEstimate ransac_relative_pose(const Eigen::Matrix3Xd& p_a, const Eigen::Matrix3Xd& p_b,
-                                          const LoopClosureConfig& config, std::mt19937_64& rng);
 
 /// Shared measurements of two keyframes (both lists sorted by landmark id):
 /// columns are the same landmark seen from a and from b.
