@@ -88,10 +88,11 @@ void run_explore(const ExploreOptions& o) {
 
   const std::filesystem::path dir(o.output);
   explorer::write_run_logs(o.output, result.simulation);
-  std::string csv = "t_s,free_area_fraction\n";
+  std::string csv = "t_s,free_area_fraction,wall_length_fraction\n";
   for (std::size_t k = 0; k < result.observed_fraction.size(); ++k) {
-    char line[64];
-    std::snprintf(line, sizeof line, "%zu,%.6f\n", k, result.observed_fraction[k]);
+    char line[80];
+    std::snprintf(line, sizeof line, "%zu,%.6f,%.6f\n", k, result.observed_fraction[k],
+                  result.observed_wall_fraction[k]);
     csv += line;
   }
   geometry::write_file_atomically((dir / "coverage.csv").string(), csv);
@@ -129,6 +130,8 @@ void run_explore(const ExploreOptions& o) {
   j["distance_m"] = sim.stats.distance_m;
   j["free_area_fraction"] = coverage;
   j["free_area_m2"] = geometry::area(world.plan().free);
+  j["wall_length_fraction"] =
+      result.observed_wall_fraction.empty() ? 0.0 : result.observed_wall_fraction.back();
   j["keyframes"] = sim.keyframes.size();
   j["loop_closures"] = closures;
   j["diverged"] = sim.diverged;
@@ -165,7 +168,8 @@ void add_explore_command(CLI::App& app) {
       "Run one exploration: a planner (rcp, aep, rh-nbvp, frontier, dap; or a preset YAML) "
       "explores the environment on the agent's drifting estimate and its own OctoMap for a "
       "simulated duration. Writes the simulation's run logs, coverage.csv (t_s, "
-      "free_area_fraction per simulated second), planner.json and summary.json into DIR.");
+      "free_area_fraction, wall_length_fraction per simulated second), planner.json and "
+      "summary.json into DIR.");
   add_import_options(*c, o->env, "--env");
   c->add_option("--planner", o->planner, "Planner preset name (assets/planners/) or YAML file")
       ->capture_default_str();

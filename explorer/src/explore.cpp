@@ -90,6 +90,7 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
   const auto per_second = static_cast<std::int64_t>(std::llround(1.0 / dt));
   const auto end = static_cast<std::int64_t>(std::llround(config.duration_s / dt));
   result.observed_fraction.push_back(observed.fraction());
+  result.observed_wall_fraction.push_back(observed.wall_fraction());
   while (sim.ticks() < end) {
     if (sim.ticks() % per_second == 0) {
       // The planning budget of one simulated second.
@@ -149,6 +150,7 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
     }
     if (sim.ticks() % per_second == 0) {
       result.observed_fraction.push_back(observed.fraction());
+      result.observed_wall_fraction.push_back(observed.wall_fraction());
       if (progress) progress(sim.time(), observed.fraction());
     }
   }

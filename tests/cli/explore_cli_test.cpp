@@ -19,7 +19,7 @@ TEST(ExploreCli, ShortRunWritesCoverageCurveAndSummary) {
   std::istringstream csv(read_text(dir.path() / "out" / "coverage.csv"));
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "t_s,free_area_fraction");
+  EXPECT_EQ(line, "t_s,free_area_fraction,wall_length_fraction");
   int rows = 0;
   double last = -1.0;
   while (std::getline(csv, line)) {

@@ -5,12 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "fpx/explorer/explore.hpp"
+#include "fpx/explorer/landmarks_observation.hpp"
 #include "fpx/explorer/observed_area.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/render/depth_camera.hpp"
 
 namespace fpx::explorer {
 namespace {
@@ -102,8 +106,7 @@ TEST(Planner, TourCostPullsTowardsTheNextTourVertex) {
   PlannerConfig c;
   c.cost = CostKind::kTourDistance;
   EXPECT_THROW(Planner(c, 1), std::invalid_argument);  // needs the reference and the tour
-  Planner planner(c, 1, std::make_shared<FixedPose>(),
-                  coverage::TourFollower({{10, 0}, {10, 10}}));
+  Planner planner(c, 1, std::make_shared<FixedPose>(), coverage::TourFollower({{10, 0}, {10, 10}}));
   planner.set_tree(n);
   planner.compute_values();
   EXPECT_EQ(planner.best_child(), 2);
@@ -144,6 +147,9 @@ TEST(Explore, SameSeedSameRunAndTheAgentExplores) {
   const World world(std::move(env), {}, 7);
   // The observed-area grid holds exactly the free cells: 12 x 9 - 6 x 3 = 90 m^2 at 0.1 m.
   EXPECT_EQ(ObservedArea(world.plan(), 0.1).free_cells(), 9000u);
+  // Wall cells by hand: the 4-neighbour ring of the 120 x 90 free block (2 x 120 + 2 x 90)
+  // plus the rim of the 60 x 30 hole (2 x 60 + 2 x 30 - 4).
+  EXPECT_EQ(ObservedArea(world.plan(), 0.1).wall_cells(), 420u + 176u);
   ExploreConfig c;
   c.planner = load_planner_preset("rcp");
   c.simulation.follow = FollowMode::kEstimate;
@@ -152,13 +158,33 @@ TEST(Explore, SameSeedSameRunAndTheAgentExplores) {
   const ExploreResult b = explore(world, c, 3);
   EXPECT_EQ(a.simulation.estimate.poses.size(), b.simulation.estimate.poses.size());
   for (std::size_t i = 0; i < a.simulation.estimate.poses.size(); ++i)
-    ASSERT_EQ(a.simulation.estimate.poses[i].translation, b.simulation.estimate.poses[i].translation);
+    ASSERT_EQ(a.simulation.estimate.poses[i].translation,
+              b.simulation.estimate.poses[i].translation);
   EXPECT_EQ(a.simulation.map->binary(), b.simulation.map->binary());
   EXPECT_EQ(a.observed_fraction, b.observed_fraction);
   ASSERT_EQ(a.observed_fraction.size(), 61u);  // t = 0..60 s
   EXPECT_GT(a.simulation.stats.distance_m, 5.0);
   EXPECT_GT(a.observed_fraction.back(), a.observed_fraction.front());
   EXPECT_TRUE(a.simulation.collisions.empty());
+  EXPECT_GT(a.observed_wall_fraction.back(), a.observed_wall_fraction.front());
+  EXPECT_LE(a.observed_wall_fraction.back(), 1.0);
+}
+
+TEST(ObservedArea, ADepthImageOfOneWallMarksItsCells) {
+  floorplan::EnvironmentPlan env;
+  env.plan.free.outer = {{{0, 0}, {12, 0}, {12, 9}, {0, 9}}};
+  const World world(std::move(env), {}, 7);
+  ObservedArea observed(world.plan(), 0.1, 1);
+  // At (1.5, 1.5, 1.5) looking along -x: the 90 deg camera sees the wall x = 0 from
+  // y = 0 to y = 3 (30 cells of 0.1 m); its outermost rays end in the corner.
+  const render::DepthCamera camera(render::DepthCameraConfig{});
+  const geometry::SE3 T_W_B(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ())),
+                            Eigen::Vector3d(1.5, 1.5, 1.5));
+  const geometry::SE3 T_W_C = T_W_B * default_camera_in_body();
+  observed.add_scan(T_W_C, camera.render(world.scene(), T_W_C), camera);
+  const double seen = observed.wall_fraction() * double(observed.wall_cells());
+  EXPECT_GE(seen, 30.0 - 0.5);
+  EXPECT_LE(seen, 32.0 + 0.5);  // the corner cells of the bottom wall may be grazed
 }
 
 }  // namespace

@@ -34,6 +34,8 @@ struct ExploreResult {
   PlannerStats planner;
   /// Per simulated second: fraction of the plan's free area observed [-].
   std::vector<double> observed_fraction;
+  /// Per simulated second: fraction of the plan's wall length observed [-].
+  std::vector<double> observed_wall_fraction;
   /// Floor-plan reference (dafp, dafp-tsp): its pose at every depth image
   /// (x, y, yaw corrected; z, roll, pitch of the estimate), and the true and
   /// estimated poses of the same instants (evaluation only).

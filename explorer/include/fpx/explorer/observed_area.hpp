@@ -2,8 +2,10 @@
 // Evaluation side: how much of the plan's free area the camera has observed.
 // The plan is rasterized (cell centres inside the free region); each depth
 // ray marks the cells its horizontal projection crosses from the camera up
-// to its hit (or the camera range when it has no return). Ground truth in,
-// a coverage curve out; no agent reads it.
+// to its hit (or the camera range when it has no return); a return above the
+// floor marks the wall cell it lands on (wall cells: blocked cells next to a
+// free one), which gives the observed fraction of the wall length. Ground
+// truth in, a coverage curve out; no agent reads it.
 
 #include <cstdint>
 #include <vector>
@@ -19,16 +21,20 @@ class ObservedArea {
   ObservedArea(const floorplan::Plan& plan, double cell_m = 0.1, int stride = 2);
   void add_scan(const geometry::SE3& T_W_C, const render::DepthImage& image,
                 const render::DepthCamera& camera);
-  double fraction() const;  ///< observed free cells / free cells [-]
+  double fraction() const;       ///< observed free cells / free cells [-]
+  double wall_fraction() const;  ///< observed wall cells / wall cells [-]
   std::size_t free_cells() const { return free_cells_; }
+  std::size_t wall_cells() const { return wall_cells_; }
 
  private:
   Eigen::Vector2d origin_;
   double cell_;
   int stride_;
   int cols_ = 0, rows_ = 0;
-  std::vector<std::uint8_t> state_;  // 0 blocked, 1 free unseen, 2 free seen
-  std::size_t free_cells_ = 0, seen_cells_ = 0;
+  enum : std::uint8_t { kBlocked, kFreeUnseen, kFreeSeen, kWallUnseen, kWallSeen };
+  static constexpr double kFloorBand = 0.1;  // returns below this height are floor [m]
+  std::vector<std::uint8_t> state_;
+  std::size_t free_cells_ = 0, seen_cells_ = 0, wall_cells_ = 0, seen_wall_cells_ = 0;
 };
 
 }  // namespace fpx::explorer
