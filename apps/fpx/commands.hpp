@@ -18,6 +18,7 @@ void add_route_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_explore_command(CLI::App& app);
 void add_localize_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 
 }  // namespace fpx::cli

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   fpx::cli::add_simulate_command(app);
   fpx::cli::add_explore_command(app);
   fpx::cli::add_localize_command(app);
+  fpx::cli::add_report_command(app);
   fpx::cli::add_sweep_command(app);
   try {
     app.parse(argc, argv);
