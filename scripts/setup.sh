@@ -11,6 +11,7 @@ PACKAGES=(
   libeigen3-dev libopencv-dev libembree-dev liboctomap-dev libpcl-dev libceres-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libtbb-dev
   libgtest-dev libbenchmark-dev
+  slurm-wlm munge
 )
 
 missing=()

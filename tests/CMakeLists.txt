@@ -30,3 +30,8 @@ endif()
 if(TARGET cli_test)
   add_dependencies(cli_test fpx)
 endif()
+# fpx sweep --slurm against a real slurmctld + slurmd on localhost (needs root and slurm-wlm +
+# munge; exits 77 = skipped otherwise).
+add_test(NAME slurm_localhost
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_localhost_test.sh $<TARGET_FILE:fpx>)
+set_tests_properties(slurm_localhost PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 420)
