@@ -20,5 +20,8 @@ void add_explore_command(CLI::App& app);
 void add_localize_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_queries_command(CLI::App& app);
+/// `fpx eval reloc`, a subcommand of `fpx eval` (cmd_eval_reloc.cpp).
+void add_eval_reloc_command(CLI::App& eval);
 
 }  // namespace fpx::cli

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   fpx::cli::add_localize_command(app);
   fpx::cli::add_report_command(app);
   fpx::cli::add_sweep_command(app);
+  fpx::cli::add_queries_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

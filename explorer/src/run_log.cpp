@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/geometry/atomic_write.hpp"
@@ -31,9 +32,7 @@ const char* kind_name(OdometryEvent::Kind kind) {
   return "unknown";
 }
 
-}  // namespace
-
-std::string format_keyframes_json(const std::vector<Keyframe>& keyframes) {
+Json keyframes_json(const std::vector<Keyframe>& keyframes) {
   Json list = Json::array();
   for (const Keyframe& k : keyframes) {
     Json measurements = Json::array();
@@ -47,10 +46,50 @@ std::string format_keyframes_json(const std::vector<Keyframe>& keyframes) {
                         {"measurements", std::move(measurements)},
                         {"truth", {{"T_W_B", pose_json(k.truth.T_W_B)}}}});
   }
+  return list;
+}
+
+const Json kMeasurementFields = {"landmark_id", "x_B", "y_B", "z_B", "sigma"};
+
+}  // namespace
+
+std::string format_keyframes_json(const std::vector<Keyframe>& keyframes) {
   Json doc{{"format", "fpx-keyframes"},
            {"version", 1},
-           {"measurement_fields", {"landmark_id", "x_B", "y_B", "z_B", "sigma"}},
-           {"keyframes", std::move(list)}};
+           {"measurement_fields", kMeasurementFields},
+           {"keyframes", keyframes_json(keyframes)}};
+  return doc.dump(1) + "\n";
+}
+
+std::string format_queries_json(const std::vector<QueryTrajectory>& queries,
+                                const std::string& environment, std::uint64_t world_seed,
+                                std::uint64_t seed, const QueryConfig& config) {
+  Json list = Json::array();
+  for (const QueryTrajectory& q : queries)
+    list.push_back(Json{{"id", q.id}, {"keyframes", keyframes_json(q.keyframes)}});
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  Json doc{{"format", "fpx-queries"},
+           {"version", 1},
+           {"environment", environment},
+           {"world_seed", world_seed},
+           {"seed", seed},
+           {"config",
+            {{"count", config.count},
+             {"length_m", config.length_m},
+             {"duration_s", config.duration_s},
+             {"clearance_m", config.clearance_m},
+             {"min_height_m", config.min_height_m},
+             {"max_height_m", config.max_height_m},
+             {"max_climb_m", config.max_climb_m},
+             {"max_heading_offset_deg", config.max_heading_offset_rad * kDeg},
+             {"max_turn_deg", config.max_turn_rad * kDeg},
+             {"keyframe_spacing_m", config.keyframe_spacing_m},
+             {"keyframe_rotation_deg", config.keyframe_rotation_rad * kDeg}}},
+           {"measurement_fields", kMeasurementFields},
+           {"frames",
+            "T_O_B = T_W_B: the query's odometry relative to its first keyframe; "
+            "truth.T_W_B: ground truth, for the evaluator only"},
+           {"queries", std::move(list)}};
   return doc.dump(1) + "\n";
 }
 
@@ -58,7 +97,8 @@ std::string format_events_jsonl(const std::vector<OdometryEvent>& odometry,
                                 const std::vector<CollisionEvent>& collisions) {
   std::vector<std::pair<std::int64_t, Json>> events;
   for (const OdometryEvent& e : odometry) {
-    Json j{{"kind", kind_name(e.kind)}, {"tick", e.tick}, {"time", e.time}, {"keyframe", e.keyframe}};
+    Json j{
+        {"kind", kind_name(e.kind)}, {"tick", e.tick}, {"time", e.time}, {"keyframe", e.keyframe}};
     if (e.kind == OdometryEvent::Kind::kLoopClosure) {
       j["matched_keyframe"] = e.matched_keyframe;
       j["shared_landmarks"] = e.shared_landmarks;

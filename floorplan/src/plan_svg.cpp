@@ -75,6 +75,7 @@ std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
   // Legend of the paths, right of the scale bar.
   double lx = bx + bar + 4.0 * m;
   for (const SvgPolyline& path : style.paths) {
+    if (path.label.empty()) continue;  // unlabelled paths stay out of the legend
     out << "<rect x=\"" << lx << "\" y=\"" << -by - 0.3 * text << "\" width=\"" << text
         << "\" height=\"" << 0.3 * text << "\" fill=\"" << geometry::xml_escape(path.colour)
         << "\"/>\n<text x=\"" << lx + 1.3 * text << "\" y=\"" << -by << "\">"

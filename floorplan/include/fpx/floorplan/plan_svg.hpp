@@ -14,7 +14,7 @@ namespace fpx::floorplan {
 struct SvgPolyline {
   std::vector<geometry::Point2> points;  ///< [m]
   std::string colour = "#1f77b4";        ///< SVG colour
-  std::string label;                     ///< legend text
+  std::string label;                     ///< legend text (empty: not in the legend)
 };
 
 struct SvgStyle {
