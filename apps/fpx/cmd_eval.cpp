@@ -200,11 +200,14 @@ void add_rpe(CLI::App& eval) {
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
-  CLI::App* eval = app.add_subcommand(
-      "eval", "Evaluate an estimated trajectory against ground truth (ATE, RPE)");
+  CLI::App* eval =
+      app.add_subcommand("eval",
+                         "Evaluate a run: trajectory error against ground truth (ATE, RPE) and the "
+                         "re-localization metric of its map (reloc)");
   eval->require_subcommand(1);
   add_ate(*eval);
   add_rpe(*eval);
+  add_eval_reloc_command(*eval);
 }
 
 }  // namespace fpx::cli
