@@ -12,6 +12,7 @@ PACKAGES=(
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libtbb-dev
   libgtest-dev libbenchmark-dev
   slurm-wlm munge
+  chromium  # the fpx report test opens report.html in headless Chromium
 )
 
 missing=()
