@@ -24,6 +24,9 @@ h3 { margin-top: 28px; }
 table { border-collapse: collapse; margin: 8px 0 16px; }
 th, td { border: 1px solid #bbb; padding: 4px 10px; text-align: right; }
 th { background: #eee; } td:first-child, th:first-child { text-align: left; }
+caption { text-align: left; padding: 4px 0; color: #444; }
+#tab-floorplan-loc td:nth-child(2), #tab-floorplan-loc th:nth-child(2),
+#tab-runs-missing td:not(:nth-child(3)), #tab-runs-missing th:not(:nth-child(3)) { text-align: left; }
 figure { margin: 12px 0 24px; }
 figcaption { font-size: 14px; color: #444; max-width: 1100px; margin-top: 6px; }
 .panels { display: flex; flex-wrap: wrap; gap: 10px; align-items: flex-start; }
@@ -223,16 +226,23 @@ void ate_section(std::ostream& out, const SweepResults& sweep, const Environment
 void coverage_section(std::ostream& out, const SweepResults& sweep, const EnvironmentAggregate& e) {
   const std::string id = html_id(e.env);
   out << "<h3>Efficiency</h3>\n";
+  // Minutes as in the seed thesis, seconds for runs shorter than two minutes.
+  double t_end = 0.0;
+  for (const PlannerAggregate& p : e.planners)
+    if (p.coverage && !p.coverage->t_s.empty()) t_end = std::max(t_end, p.coverage->t_s.back());
+  const bool minutes = t_end >= 120.0;
+  const double t_unit = minutes ? 60.0 : 1.0;
+  const std::string t_label = minutes ? "simulated time [min]" : "simulated time [s]";
   BandChart free, wall;
   free.frame = {"svg-coverage-" + id,
                 "Coverage over time, " + e.env,
-                "simulated time [min]",
+                t_label,
                 "free area covered [%]",
                 980.0,
                 360.0};
   wall.frame = {"svg-coverage-wall-" + id,
                 "Wall coverage over time, " + e.env,
-                "simulated time [min]",
+                t_label,
                 "wall length seen [%]",
                 980.0,
                 360.0};
@@ -247,7 +257,7 @@ void coverage_section(std::ostream& out, const SweepResults& sweep, const Enviro
                  {},
                  c.free_mean,
                  c.free_std};
-    for (double t : c.t_s) s.x.push_back(t / 60.0);
+    for (double t : c.t_s) s.x.push_back(t / t_unit);
     free.series.push_back(s);
     table +=
         "<tr><td>" + xml_escape(p.planner) + "</td><td>" + std::to_string(c.runs) + "</td><td>" +
@@ -261,6 +271,7 @@ void coverage_section(std::ostream& out, const SweepResults& sweep, const Enviro
         "</td></tr>\n";
     if (!c.wall_mean.empty()) {
       any_wall = true;
+      s.label = p.planner + " (" + std::to_string(c.final_wall ? c.final_wall->n : 0) + ")";
       s.mean = c.wall_mean;
       s.std = c.wall_std;
       wall.series.push_back(std::move(s));
