@@ -6,7 +6,10 @@ wall_height_m: 9.0
 wall_texture: sparse
 floor_texture: sparse
 ceiling_texture: untextured
-obstacle_texture: sparse
+# The shelves are stocked (boxes, labels): textured. With sparse shelves every
+# run diverged within a minute (2-6 landmarks in view across the open aisles);
+# the seed saw 0-3 of 5 runs diverge per planner. Walls and floor stay sparse.
+obstacle_texture: textured
 texture_zones:
   # A textured loading-dock wall at the south end gives some features.
   - {min: [0.0, -0.5], max: [20.0, 0.5], texture: textured}
