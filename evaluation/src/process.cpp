@@ -37,12 +37,19 @@ SignalBlock::SignalBlock() {
 SignalBlock::~SignalBlock() { sigprocmask(SIG_SETMASK, &previous_, nullptr); }
 
 int SignalBlock::wait_signal() const {
-  while (true) {
-    const int s = sigwaitinfo(&blocked_, nullptr);
-    if (s > 0) return s;
+  int s = 0;
+  while ((s = sigwaitinfo(&blocked_, nullptr)) <= 0)
     if (errno != EINTR)
       throw std::runtime_error(std::string("sigwaitinfo: ") + std::strerror(errno));
-  }
+  if (s != SIGCHLD) return s;
+  // A terminal's ^C reaches the children too: their exits must not count as
+  // failures when the sweep itself is being stopped.
+  sigset_t stop;
+  sigemptyset(&stop);
+  for (int t : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&stop, t);
+  const timespec now{0, 0};
+  const int pending = sigtimedwait(&stop, nullptr, &now);
+  return pending > 0 ? pending : s;
 }
 
 pid_t spawn(const Spawn& spawn, const SignalBlock& signals) {

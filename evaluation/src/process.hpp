@@ -21,7 +21,8 @@ class SignalBlock {
   SignalBlock(const SignalBlock&) = delete;
   SignalBlock& operator=(const SignalBlock&) = delete;
   const sigset_t& previous_mask() const { return previous_; }
-  /// Waits for one of the blocked signals; returns its number.
+  /// Waits for one of the blocked signals; returns its number. A pending
+  /// SIGINT, SIGTERM or SIGHUP is returned before SIGCHLD.
   int wait_signal() const;
 
  private:

@@ -42,7 +42,7 @@ std::string differ(const char* what, const T& wanted, const T& existing) {
 std::string differ_value(const char* what, const auto& wanted, const auto& existing) {
   if (wanted == existing) return {};
   std::ostringstream s;
-  s << what << " is " << wanted << " here but " << existing << " in the manifest";
+  s << std::boolalpha << what << " is " << wanted << " here but " << existing << " in the manifest";
   return s.str();
 }
 

@@ -111,6 +111,42 @@ TEST(SweepCli, TinySweepCompletesAndASecondStartDoesNothing) {
   EXPECT_EQ(count_named(out, "DONE"), 2u);
 }
 
+TEST(SweepCli, WithRelocTheQuerySetIsMadeOnceAndEveryRunIsEvaluated) {
+  TempDir dir("sweep_reloc");
+  if (run_fpx("queries --help", dir.path()).status != 0 ||
+      run_fpx("eval reloc --help", dir.path()).status != 0)
+    GTEST_SKIP() << "fpx queries / fpx eval reloc are not built";
+  const std::string args =
+      "sweep --envs maze --planners rcp,aep --seeds 1 --duration 20s --queries-n 4 --queries-seed "
+      "3 -j 2 -o out";
+  const CommandResult r = run_fpx(args, dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path out = dir.path() / "out";
+  const auto queries = nlohmann::json::parse(read_text(out / "queries/maze/queries.json"));
+  EXPECT_EQ(queries["format"], "fpx-queries");
+  EXPECT_NE(read_text(out / "queries/maze.log").find("$ fpx queries --env maze -n 4 --seed 3"),
+            std::string::npos);
+  for (const char* planner : {"rcp", "aep"}) {
+    const fs::path run = out / "runs/maze" / planner / "seed-1";
+    ASSERT_TRUE(fs::exists(run / "DONE")) << run;
+    const auto reloc = nlohmann::json::parse(read_text(run / "reloc/reloc.json"));
+    EXPECT_EQ(reloc["format"], "fpx-reloc");
+    EXPECT_EQ(reloc["queries"], 4);
+    EXPECT_EQ(reloc["d_thresh_m"], 5.0);
+    EXPECT_TRUE(fs::exists(run / "reloc/queries.csv"));
+    EXPECT_TRUE(fs::exists(run / "ate.json"));
+  }
+  EXPECT_EQ(count_named(out, ".partial"), 0u);
+  const auto stamp = fs::last_write_time(out / "queries/maze/queries.json");
+  // A restart with a reloc-less grid is another sweep; the same one redoes nothing.
+  expect_one_line_error(
+      run_fpx("sweep --envs maze --planners rcp,aep --seeds 1 --duration 20s --no-reloc -o out",
+              dir.path()),
+      "reloc is false here but true in the manifest");
+  ASSERT_EQ(run_fpx(args, dir.path()).status, 0);
+  EXPECT_EQ(fs::last_write_time(out / "queries/maze/queries.json"), stamp);
+}
+
 TEST(SweepCli, KilledWithItsChildrenThenRestartedFinishesEveryRunOnce) {
   TempDir dir("sweep_kill");
   const fs::path out = dir.path() / "out";
@@ -159,25 +195,32 @@ TEST(SweepCli, KilledWithItsChildrenThenRestartedFinishesEveryRunOnce) {
   EXPECT_EQ(run_dirs, 6u);
 }
 
-TEST(SweepCli, TerminatedSweepStopsItsChildrenAndLeavesNoPartialRun) {
-  TempDir dir("sweep_term");
-  const fs::path out = dir.path() / "out";
-  const pid_t pid =
-      start_in_own_group({"sweep", "--envs", "maze", "--planners", "rcp,aep", "--seeds", "1-3",
-                          "--duration", "60s", "--no-reloc", "-j", "2", "-o", out.string()},
-                         dir.path());
-  const bool running =
-      wait_until([&] { return count_named(out, ".partial") >= 1; }, std::chrono::seconds(60));
-  ::kill(pid, SIGTERM);  // the parent only: it has to stop its children itself
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(running) << read_text(dir.path() / "bg.stderr");
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
-  EXPECT_EQ(count_named(out, ".partial"), 0u);
-  // No child is left in the group writing into the sweep.
-  EXPECT_TRUE(wait_until([&] { return ::kill(-pid, 0) != 0; }, std::chrono::seconds(5)));
-  EXPECT_NE(read_text(dir.path() / "bg.stderr").find("the same command resumes"),
-            std::string::npos);
+// SIGTERM to the sweep alone (it must stop its children itself) and SIGINT to
+// the whole group (a terminal's ^C: the children die too, which is no failure).
+TEST(SweepCli, StoppedSweepStopsItsChildrenAndLeavesNoPartialRun) {
+  for (const bool group : {false, true}) {
+    const int signal = group ? SIGINT : SIGTERM;
+    TempDir dir(group ? "sweep_int" : "sweep_term");
+    const fs::path out = dir.path() / "out";
+    const pid_t pid =
+        start_in_own_group({"sweep", "--envs", "maze", "--planners", "rcp,aep", "--seeds", "1-3",
+                            "--duration", "60s", "--no-reloc", "-j", "2", "-o", out.string()},
+                           dir.path());
+    const bool running =
+        wait_until([&] { return count_named(out, ".partial") >= 1; }, std::chrono::seconds(60));
+    ::kill(group ? -pid : pid, signal);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(running) << read_text(dir.path() / "bg.stderr");
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << status;
+    EXPECT_EQ(count_named(out, ".partial"), 0u);
+    EXPECT_EQ(count_named(out, ".failed"), 0u) << read_text(dir.path() / "bg.stderr");
+    // No child is left in the group writing into the sweep.
+    EXPECT_TRUE(wait_until([&] { return ::kill(-pid, 0) != 0; }, std::chrono::seconds(5)));
+    const std::string err = read_text(dir.path() / "bg.stderr");
+    EXPECT_NE(err.find("the same command resumes"), std::string::npos) << err;
+    EXPECT_EQ(err.find("failed in"), std::string::npos) << err;
+  }
 }
 
 TEST(SweepCli, FailingRunsAreListedWithTheirLogsAndTheSweepGoesOn) {
