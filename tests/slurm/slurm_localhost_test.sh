@@ -109,8 +109,11 @@ done
 echo "slurm up: node localhost idle, $CPUS CPUs"
 
 # The sweep: 1 planner x 2 seeds of 10 simulated seconds, at most 2 tasks at a time.
+# FPX_SLURM_TEST_RELOC=1: with a query set of 4 (both tasks race for it under its lock).
+RELOC=(--no-reloc)
+[ -n "${FPX_SLURM_TEST_RELOC:-}" ] && RELOC=(--queries-n 4)
 SWEEP="$WORK/sweep"
-"$FPX" sweep --envs maze --planners rcp --seeds 1-2 --duration 10s --no-reloc -j 2 --slurm \
+"$FPX" sweep --envs maze --planners rcp --seeds 1-2 --duration 10s "${RELOC[@]}" -j 2 --slurm \
   -o "$SWEEP" | tee "$WORK/log/sweep.out"
 grep -q "^sbatch $SWEEP/sweep.sbatch\$" "$WORK/log/sweep.out"
 grep -q '^#SBATCH --array=0-1%2$' "$SWEEP/sweep.sbatch"
@@ -126,7 +129,9 @@ done
 fail=0
 for seed in 1 2; do
   run="$SWEEP/runs/maze/rcp/seed-$seed"
-  for f in DONE summary.json ate.json run.log gt.tum est.tum; do
+  files=(DONE summary.json ate.json run.log gt.tum est.tum)
+  [ -n "${FPX_SLURM_TEST_RELOC:-}" ] && files+=(reloc/reloc.json)
+  for f in "${files[@]}"; do
     [ -f "$run/$f" ] || { echo "FAIL: $run/$f missing"; fail=1; }
   done
   [ -e "$run.partial" ] && { echo "FAIL: $run.partial left behind"; fail=1; }
@@ -134,7 +139,7 @@ done
 n_done=$(find "$SWEEP/runs" -name DONE | wc -l)
 [ "$n_done" -eq 2 ] || { echo "FAIL: $n_done DONE markers, want 2"; fail=1; }
 # Writing the script again finds nothing left to do.
-"$FPX" sweep --envs maze --planners rcp --seeds 1-2 --duration 10s --no-reloc -j 2 --slurm \
+"$FPX" sweep --envs maze --planners rcp --seeds 1-2 --duration 10s "${RELOC[@]}" -j 2 --slurm \
   -o "$SWEEP" | grep -q "nothing to submit" || { echo "FAIL: a second --slurm still submits"; fail=1; }
 [ "$fail" -eq 0 ] || exit 1
 echo "PASS: slurm job array $JOB completed 2 of 2 runs"
