@@ -10,7 +10,7 @@ set -euo pipefail
 FPX=${1:?usage: $0 /path/to/fpx}
 skip() { echo "SKIP: $*"; exit 77; }
 [ "$(id -u)" -eq 0 ] || skip "needs root to start slurmctld, slurmd and munged"
-for tool in slurmctld slurmd sbatch squeue scontrol munged mungekey; do
+for tool in slurmctld slurmd sbatch squeue sinfo munged mungekey; do
   command -v "$tool" > /dev/null || PATH=$PATH:/usr/sbin command -v "$tool" > /dev/null \
     || skip "$tool not found (apt-get install slurm-wlm munge)"
 done
