@@ -29,11 +29,13 @@ struct RelocOptions {
 
 // The run's environment and world seed from its summary.json (when present),
 // which must be the query set's: landmark ids only correspond within one world.
-void check_same_world(const std::filesystem::path& run, const evaluation::QuerySet& set,
-                      const std::string& queries_file) {
+// Returns the run's name, "<environment>/<planner>/seed-<N>" (the folder
+// name without a summary: a sweep evaluates runs before renaming them).
+std::string check_same_world(const std::filesystem::path& run, const evaluation::QuerySet& set,
+                             const std::string& queries_file) {
   const std::filesystem::path summary = run / "summary.json";
   std::ifstream in(summary);
-  if (!in) return;  // a bare keyframes.json folder (e.g. fpx simulate without a summary)
+  if (!in) return run.string();  // a bare keyframes.json folder
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
@@ -47,6 +49,8 @@ void check_same_world(const std::filesystem::path& run, const evaluation::QueryS
   if (j.contains("world_seed") && j["world_seed"].get<std::uint64_t>() != set.world_seed)
     throw geometry::InputError(queries_file,
                                "the queries' world seed differs from the run's (landmarks differ)");
+  return env + "/" + j.value("planner", std::string("?")) + "/seed-" +
+         std::to_string(j.value("seed", std::uint64_t(0)));
 }
 
 void run_reloc(RelocOptions o) {
@@ -62,7 +66,7 @@ void run_reloc(RelocOptions o) {
   o.config.max_view_angle_rad = o.max_view_angle_deg * std::numbers::pi / 180.0;
   const auto map = evaluation::read_keyframes_json((run / "keyframes.json").string());
   const evaluation::QuerySet set = evaluation::read_queries_json(queries_file.string());
-  check_same_world(run, set, queries_file.string());
+  const std::string name = check_same_world(run, set, queries_file.string());
   const evaluation::RelocalizationResult r =
       evaluation::evaluate_relocalization(map, set, o.config);
   const std::filesystem::path out(o.output);
@@ -70,7 +74,7 @@ void run_reloc(RelocOptions o) {
   geometry::write_file_atomically((out / "queries.csv").string(),
                                   evaluation::format_relocalization_csv(r));
   geometry::write_file_atomically((out / "reloc.json").string(),
-                                  evaluation::format_relocalization_json(r, o.config, o.run));
+                                  evaluation::format_relocalization_json(r, o.config, name));
   std::printf(
       "%zu of %zu queries localized (%zu map landmarks); error mean %.2f m, median %.2f m\n",
       r.localized, r.queries.size(), r.map_landmarks, r.mean_error_m, r.median_error_m);
