@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Tables of an exploration grid: one folder per run named ENV-PLANNER-SEED
-holding fpx explore's summary.json (and coverage.csv).
+"""Tables of an exploration grid: an fpx sweep directory, or one folder per
+run named ENV-PLANNER-SEED holding fpx explore's summary.json (and
+coverage.csv).
 
 usage: scripts/explore_table.py GRID_DIR
 Prints markdown: per environment and planner the coverage, collisions,
@@ -26,16 +27,36 @@ def free_area_m2(env, summary):
     return float(re.search(r"free area\s+([0-9.]+)", out).group(1))
 
 
-def main(grid):
-    runs = {}
+def run_folders(grid):
+    """(env, planner, seed, folder) of every finished run: an fpx sweep
+    directory (runs/ENV/PLANNER/seed-N with DONE) or a flat folder of
+    ENV-PLANNER-SEED runs."""
+    found = []
+    runs = os.path.join(grid, "runs")
+    if os.path.isdir(runs):
+        for env in sorted(os.listdir(runs)):
+            for planner in sorted(os.listdir(os.path.join(runs, env))):
+                base = os.path.join(runs, env, planner)
+                for name in sorted(os.listdir(base)):
+                    m = re.fullmatch(r"seed-(\d+)", name)
+                    if m and os.path.isfile(os.path.join(base, name, "DONE")):
+                        found.append((env, planner, int(m.group(1)), os.path.join(base, name)))
+        return found
     for name in sorted(os.listdir(grid)):
-        path = os.path.join(grid, name, "summary.json")
-        if not os.path.isfile(path):
+        if not os.path.isfile(os.path.join(grid, name, "summary.json")):
             continue
         env, rest = name.split("-", 1)
         planner, seed = rest.rsplit("-", 1)
-        with open(path) as f:
-            runs.setdefault((env, planner), []).append((int(seed), json.load(f)))
+        found.append((env, planner, int(seed), os.path.join(grid, name)))
+    return found
+
+
+def main(grid):
+    runs, folders = {}, {}
+    for env, planner, seed, run_dir in run_folders(grid):
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            runs.setdefault((env, planner), []).append((seed, json.load(f)))
+        folders[(env, planner, seed)] = run_dir
     order = ["rcp", "aep", "rh-nbvp", "frontier", "dap", "dap-tsp", "dafp", "dafp-tsp"]
     print("| env | planner | seeds | free area observed (mean, min-max) | collisions (per seed) | diverged | metres flown (mean) |")
     print("| --- | --- | ---: | --- | --- | ---: | ---: |")
@@ -76,7 +97,7 @@ def main(grid):
                 continue
             rate, errors, closures, ate = [], [], [], []
             for seed, r in rs:
-                folder = os.path.join(grid, f"{env}-{planner}-{seed}")
+                folder = folders[(env, planner, seed)]
                 minutes = r["simulated_s"] / 60.0
                 rate.append(r["free_area_fraction"] * free_area_m2(env, r) / minutes)
                 error_at = {}

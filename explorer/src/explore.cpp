@@ -137,7 +137,8 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
           }
           break;
         case Phase::kFlying:
-          sim.command({agent.position, goal.yaw});  // the view the node was chosen for
+          if (config.turn_to_view_yaw)
+            sim.command({agent.position, goal.yaw});  // the view the node was chosen for
           phase = Phase::kPlan;
           break;
       }

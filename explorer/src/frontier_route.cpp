@@ -153,6 +153,12 @@ FrontierRoute route_to_frontier(const VoxelMap& map, const ViewGainEvaluator& ga
     return true;
   };
   const double max_cells = config.leg_m / h;
+  if (si != half || sj != half) {
+    const Eigen::Vector3d c = centre(si, sj);
+    out.waypoints.push_back(
+        {c, std::atan2(c.y() - agent.position.y(), c.x() - agent.position.x())});
+    out.starts_with_escape = true;
+  }
   std::size_t from = 0;
   while (from + 1 < path.size()) {
     std::size_t to = from + 1;

@@ -25,7 +25,8 @@ Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
       rng_(seed),
       reference_(std::move(reference)),
       obstacles_(obstacles),
-      tour_(std::move(tour)) {
+      tour_(std::move(tour)),
+      rotations_left_(config.back_track_turns) {
   if ((config.cost == CostKind::kDrift || config.cost == CostKind::kTourDistance) && !reference_)
     throw std::invalid_argument("planner " + config.name + ": a drift cost needs a reference pose");
   if (config.cost == CostKind::kTourDistance && !tour_)
@@ -75,6 +76,10 @@ bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
   }
   if (length > 1e-9 && !map.segment_free(b, b + config_.clearance_m / length * d)) return false;
   return !obstacles_ || obstacles_->clear(a, b, config_.clearance_m);
+}
+
+bool Planner::escape_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  return !obstacles_ || obstacles_->clear(a, b, 0.75 * config_.clearance_m);
 }
 
 void Planner::apply_correction(const geometry::SE3& C) {
@@ -331,6 +336,7 @@ void Planner::reroot(int new_root) {
 }
 
 Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
+  escape_target_.reset();
   executed_.push_back(agent);
   // On a global route: its next leg, while the map and the obstacle memory
   // still let it through.
@@ -372,7 +378,7 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
   if (!worth ||
       !free_segment(map, agent.position, nodes_[static_cast<std::size_t>(child)].position))
     return back_track(map, agent);
-  rotations_left_ = 4;
+  rotations_left_ = config_.back_track_turns;
   ++stats_.segments;
   if (config_.tree != TreeKind::kRrtStar) {
     const PlannerNode target = nodes_[static_cast<std::size_t>(child)];
@@ -448,10 +454,19 @@ Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
     FrontierRoute route = route_to_frontier(map, *gain_, agent, rc);
     ++stats_.global_searches;
     stats_.gain_evaluations += route.gains_evaluated;
-    if (!route.waypoints.empty() &&
-        free_segment(map, agent.position, route.waypoints.front().position)) {
+    // An agent its own map puts within the clearance of something (drift
+    // moved a wall into it) can only leave by the escape step; it is checked
+    // against what the camera saw lately, with three quarters of the clearance.
+    const auto first_leg_ok = [&] {
+      const Eigen::Vector3d& first = route.waypoints.front().position;
+      if (free_segment(map, agent.position, first)) return true;
+      if (!route.starts_with_escape || !escape_clear(agent.position, first)) return false;
+      escape_target_ = first;
+      return true;
+    };
+    if (!route.waypoints.empty() && first_leg_ok()) {
       ++stats_.global_routes;
-      rotations_left_ = 4;
+      rotations_left_ = config_.back_track_turns;
       route_.assign(route.waypoints.rbegin(), route.waypoints.rend());
       const Waypoint leg = route_.back();
       route_.pop_back();
@@ -464,7 +479,7 @@ Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
   while (!executed_.empty() && (executed_.back().position - agent.position).norm() < 0.5)
     executed_.pop_back();
   if (executed_.empty()) {
-    rotations_left_ = 4;
+    rotations_left_ = config_.back_track_turns;
     return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
   }
   const Waypoint back = executed_.back();

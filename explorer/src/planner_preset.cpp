@@ -114,6 +114,7 @@ PlannerConfig read_planner_preset(const std::string& path) {
   number("min_gain_m3", c.min_gain_m3);
   fields["global_frontier"] = [&](const YAML::Node& n) { c.global_frontier = n.as<bool>(); };
   number("global_search_radius_m", c.global_search_radius_m);
+  integer("back_track_turns", c.back_track_turns);
   number("drift_lambda", c.drift_lambda);
   number("drift_beta", c.drift_beta);
   for (const auto& kv : doc) {

@@ -147,6 +147,24 @@ TEST(FrontierRoute, LeadsToTheOpenSideInShortLegsWithClearance) {
   EXPECT_GT(route.gains_evaluated, 0u);
 }
 
+TEST(FrontierRoute, AnAgentInsideTheClearanceStepsOutFirst) {
+  // 0.2 m from the y = 2 wall (clearance 0.4 m): the first waypoint is the
+  // nearest passable cell, marked as the escape step, then the route proper.
+  const VoxelMap map = room(true);
+  const ViewGainEvaluator gain(map, ViewGainConfig{});
+  FrontierRouteConfig rc;
+  rc.search_radius_m = 8.0;
+  const Waypoint agent{{-2.0, 1.8, 1.5}, 0.0};
+  const FrontierRoute route = route_to_frontier(map, gain, agent, rc);
+  ASSERT_GE(route.waypoints.size(), 2u);
+  EXPECT_TRUE(route.starts_with_escape);
+  const Eigen::Vector3d step = route.waypoints.front().position - agent.position;
+  EXPECT_LE(step.norm(), 1.0);
+  EXPECT_LT(route.waypoints.front().position.y(), 2.0 - rc.clearance_m + 0.15);  // out of it
+  // From a passable start there is no escape step.
+  EXPECT_FALSE(route_to_frontier(map, gain, {{-2.0, 0.0, 1.5}, 0.0}, rc).starts_with_escape);
+}
+
 TEST(FrontierRoute, AClosedRoomHasNoFrontier) {
   const VoxelMap map = room(false);
   const ViewGainEvaluator gain(map, ViewGainConfig{});

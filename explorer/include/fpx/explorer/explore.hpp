@@ -24,6 +24,9 @@ struct ExploreConfig {
   /// node's view yaw. A camera that looks where the MAV goes is what keeps a
   /// drifting agent off walls its map has in the wrong place.
   bool face_the_move = true;
+  /// After a move, turn in place to the node's view yaw (the view its gain was
+  /// computed for); false: plan the next move facing the way the MAV came.
+  bool turn_to_view_yaw = true;
   double turn_min_distance_m = 0.5;  ///< [m]
   /// No turn when the move already lies within this of the camera axis [rad].
   double look_ahead_half_angle_rad = 0.52;

@@ -34,6 +34,10 @@ struct FrontierRoute {
   std::vector<Waypoint> waypoints;  ///< agent frame, the goal (with its view yaw) last; empty: none
   std::size_t cells_searched = 0;   ///< [-]
   std::size_t gains_evaluated = 0;  ///< [-]
+  /// The agent stands off the passable cells (within the clearance of
+  /// something in its map): the first waypoint is the nearest passable cell,
+  /// at most 1 m away, a step out of the corner before the route proper.
+  bool starts_with_escape = false;
 };
 
 FrontierRoute route_to_frontier(const VoxelMap& map, const ViewGainEvaluator& gain,

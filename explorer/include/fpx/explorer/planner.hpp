@@ -69,6 +69,9 @@ struct PlannerConfig {
   /// own map to the nearest view that still sees unknown space (AEP's global
   /// step) before reversing along the flown path. RH-NBVP has no such step.
   bool global_frontier = true;
+  /// Back tracker: quarter turns in place (new views) before the global step
+  /// or the reversal [-].
+  int back_track_turns = 2;
   double global_search_radius_m = 60.0;  ///< the global step's search window around the agent [m]
   double update_radius_m = 5.0;  ///< the updater recomputes gains within this of the agent [m]
   double discount_lambda = 0.5;  ///< kExponentialDiscount: lambda [1/s]
@@ -146,9 +149,12 @@ class Planner {
 
   /// Whether the segment a -> b keeps the clearance in the map and from the
   /// obstacle memory (what every planned segment is checked against).
+  /// The escape step of a global route (FrontierRoute::starts_with_escape)
+  /// is checked against the obstacle memory alone.
   bool segment_clear(const VoxelMap& map, const Eigen::Vector3d& a,
                      const Eigen::Vector3d& b) const {
-    return free_segment(map, a, b);
+    return free_segment(map, a, b) ||
+           (escape_target_ && (*escape_target_ - b).norm() < 1e-9 && escape_clear(a, b));
   }
   /// The edge cost between two poses (time, plus the drift terms) [-].
   double edge_cost(const Waypoint& from, const Waypoint& to) const;
@@ -161,6 +167,7 @@ class Planner {
  private:
   void reset_root(const Waypoint& agent);
   bool free_segment(const VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  bool escape_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   void evaluate_gain(const VoxelMap& map, int node);
   void update_path_sums(int node);
   void reroot(int new_root);
@@ -176,8 +183,9 @@ class Planner {
   std::vector<PlannerNode> nodes_;  // node 0 is the root
   std::vector<Waypoint> executed_;  // for reversing when stuck
   std::vector<Waypoint> route_;     // the global step's remaining path (next waypoint last)
-  std::optional<coverage::TourFollower> tour_;  // dap-tsp: the floor-plan tour
-  int rotations_left_ = 4;
+  std::optional<coverage::TourFollower> tour_;    // dap-tsp: the floor-plan tour
+  std::optional<Eigen::Vector3d> escape_target_;  // the escape step last returned
+  int rotations_left_ = 0;  // set from config_.back_track_turns in the constructor
   PlannerStats stats_;
 };
 
