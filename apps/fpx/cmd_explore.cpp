@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "fpx/evaluation/ate.hpp"
 #include "fpx/evaluation/planar_error.hpp"
+#include "fpx/evaluation/sweep_grid.hpp"
 #include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/explorer/explore.hpp"
 #include "fpx/explorer/run_log.hpp"
@@ -39,27 +40,8 @@ struct ExploreOptions {
   bool progress = false;
 };
 
-// "30m", "20m", "90s", "1800" (seconds), "1h".
-double parse_duration(const std::string& text) {
-  std::size_t used = 0;
-  double value = 0.0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    throw geometry::InputError(text, "--duration must look like 30m, 90s, 1h or 1800");
-  }
-  const std::string unit = text.substr(used);
-  const double scale = unit.empty() || unit == "s" ? 1.0
-                       : unit == "m"               ? 60.0
-                       : unit == "h"               ? 3600.0
-                                                   : -1.0;
-  if (scale < 0.0 || !(value > 0.0) || !std::isfinite(value))
-    throw geometry::InputError(text, "--duration must look like 30m, 90s, 1h or 1800");
-  return value * scale;
-}
-
 void run_explore(const ExploreOptions& o) {
-  const double duration_s = parse_duration(o.duration);
+  const double duration_s = evaluation::parse_duration_s(o.duration, "--duration");
   explorer::ExploreConfig config;
   config.planner = explorer::load_planner_preset(o.planner);
   config.duration_s = duration_s;
