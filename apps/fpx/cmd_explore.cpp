@@ -38,6 +38,7 @@ struct ExploreOptions {
   std::uint64_t seed = 1;
   std::uint64_t world_seed = 0;
   bool progress = false;
+  bool floorplan_aided_slam = false;
 };
 
 void run_explore(const ExploreOptions& o) {
@@ -46,6 +47,13 @@ void run_explore(const ExploreOptions& o) {
   config.planner = explorer::load_planner_preset(o.planner);
   config.duration_s = duration_s;
   config.simulation.follow = explorer::FollowMode::kEstimate;  // the agent flies on its estimate
+  if (o.floorplan_aided_slam) {
+    if (config.planner.reference != explorer::ReferenceKind::kFloorPlan ||
+        config.planner.cost == explorer::CostKind::kTime)
+      throw geometry::InputError(
+          o.planner, "--floorplan-aided-slam needs a floor-plan planner (dafp, dafp-tsp)");
+    config.simulation.odometry.floorplan_fix.enabled = true;
+  }
   floorplan::EnvironmentPlan env = o.env.import_environment();
   const std::string env_name = env.environment.name;
   const explorer::World world(std::move(env), explorer::WorldConfig{}, o.world_seed);
@@ -124,10 +132,10 @@ void run_explore(const ExploreOptions& o) {
     const auto fp = evaluation::planar_error(result.floorplan_truth, result.floorplan_estimate);
     const auto od = evaluation::planar_error(result.floorplan_truth, result.floorplan_odometry);
     const auto& st = result.floorplan_stats;
-    j["localization"] = {{"samples", result.floorplan_truth.size()},
-                         {"updates", localization_updates_json(st)},
-                         {"floorplan", planar_error_json(fp)},
-                         {"odometry", planar_error_json(od)}};
+    j["localization"] = {
+        {"samples", result.floorplan_truth.size()}, {"aided_slam", o.floorplan_aided_slam},
+        {"slam_fixes", sim.floorplan_fixes},        {"updates", localization_updates_json(st)},
+        {"floorplan", planar_error_json(fp)},       {"odometry", planar_error_json(od)}};
     evaluation::write_tum((dir / "floorplan.tum").string(), result.floorplan_estimate);
   }
   j["wall_time_s"] = wall_s;
@@ -163,6 +171,10 @@ void add_explore_command(CLI::App& app) {
       ->capture_default_str();
   c->add_flag("--progress", o->progress,
               "Show the progress bar even when stderr is not a terminal");
+  c->add_flag("--floorplan-aided-slam", o->floorplan_aided_slam,
+              "dafp, dafp-tsp: accepted floor-plan localizations also enter the SLAM pose graph "
+              "as absolute x, y, yaw constraints (one per 5 keyframes), so the map is built on a "
+              "plan-corrected estimate");
   c->callback([o] { run_explore(*o); });
 }
 

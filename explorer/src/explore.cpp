@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "fpx/coverage/route.hpp"
 #include "fpx/explorer/observed_area.hpp"
@@ -40,6 +41,7 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
   ExploreResult result;
   std::shared_ptr<const ReferencePose> reference;
   std::shared_ptr<FloorPlanReference> floorplan_reference;
+  std::optional<Waypoint> pending_fix;  // floor-plan-aided SLAM: applied after the tick
   std::optional<coverage::TourFollower> tour;
   if (config.planner.cost != CostKind::kTime) {
     if (config.planner.reference == ReferenceKind::kFloorPlan) {
@@ -50,8 +52,10 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
                                       const render::DepthCamera& camera) {
         const geometry::SE3 T_W_B_est = sim.estimate();
         const geometry::SE3& T_O_B = sim.odometry().odometry_pose();
-        floorplan_reference->add_scan(T_O_B, T_W_B_est, sim.config().mapping.camera.T_B_C, image,
-                                      camera);
+        if (floorplan_reference->add_scan(T_O_B, T_W_B_est, sim.config().mapping.camera.T_B_C,
+                                          image, camera) &&
+            config.simulation.odometry.floorplan_fix.enabled)
+          pending_fix = floorplan_reference->corrected(T_O_B, T_W_B_est.translation.z());
         // Evaluation bookkeeping: the reference next to the truth.
         result.floorplan_estimate.push_back(t,
                                             floorplan_reference->corrected_pose(T_O_B, T_W_B_est));
@@ -144,6 +148,10 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
       }
     }
     sim.tick();
+    if (pending_fix) {
+      sim.add_floorplan_fix(*pending_fix);
+      pending_fix.reset();
+    }
     if (const geometry::SE3& now = sim.odometry().correction();
         now.translation != T_W_O.translation || now.rotation.coeffs() != T_W_O.rotation.coeffs()) {
       planner.apply_correction(now * T_W_O.inverse());  // a loop closure moved the estimate

@@ -31,14 +31,14 @@ FloorPlanReference::FloorPlanReference(const floorplan::Plan& plan,
                                        const floorplan::LocalizationTrigger& trigger)
     : localizer_(plan, config), trigger_(trigger) {}
 
-void FloorPlanReference::add_scan(const geometry::SE3& T_O_B, const geometry::SE3& T_W_B_est,
+bool FloorPlanReference::add_scan(const geometry::SE3& T_O_B, const geometry::SE3& T_W_B_est,
                                   const geometry::SE3& T_B_C, const render::DepthImage& image,
                                   const render::DepthCamera& camera) {
   set_pose(T_O_B, T_W_B_est);
   // Before the first accepted update the SLAM estimate is the best guess.
   if (!localized_) C_ = planar(T_W_B_est) * planar(T_O_B).inverse();
   const floorplan::Pose2 odometry = pose_of(planar(T_O_B));
-  if (!trigger_.due(odometry)) return;
+  if (!trigger_.due(odometry)) return false;
   trigger_.reset(odometry);
   // The predicted pose (the correction carried on the odometry); the depth
   // points placed with it (roll and pitch from the estimate, which the VIO
@@ -66,10 +66,10 @@ void FloorPlanReference::add_scan(const geometry::SE3& T_O_B, const geometry::SE
       localizer_.localize(points_, pose_of(B), predicted_camera);
   ++stats_.attempts;
   ++stats_.by_status[static_cast<std::size_t>(u.status)];
-  if (u.accepted()) {
-    C_ = homogeneous(u.T_W_B.x, u.T_W_B.y, u.T_W_B.yaw) * planar(T_O_B).inverse();
-    localized_ = true;
-  }
+  if (!u.accepted()) return false;
+  C_ = homogeneous(u.T_W_B.x, u.T_W_B.y, u.T_W_B.yaw) * planar(T_O_B).inverse();
+  localized_ = true;
+  return true;
 }
 
 Waypoint FloorPlanReference::corrected(const geometry::SE3& T_O_B, double z_est) const {

@@ -160,25 +160,11 @@ bool OdometrySimulator::try_loop_closure(std::int64_t tick) {
 
   // Optimize the newest keyframes after the matched one (at most max_window),
   // warm-started from the current estimates; older ones stay fixed.
-  std::vector<Pose4> poses;
-  poses.reserve(keyframes_.size());
-  for (const Keyframe& kf : keyframes_) poses.push_back(to_pose4(kf.T_W_B));
-  std::vector<PoseGraphEdge> edges = odometry_edges_;
-  edges.insert(edges.end(), loop_edges_.begin(), loop_edges_.end());
-  const std::uint32_t n_kf = static_cast<std::uint32_t>(keyframes_.size());
-  const std::uint32_t window_start =
-      n_kf > config_.pose_graph.max_window ? n_kf - config_.pose_graph.max_window : 0;
-  const PoseGraphResult res =
-      optimize_pose_graph(poses, edges, config_.pose_graph, std::max(old.id + 1, window_start));
-  if (!res.usable) {
+  const geometry::SE3 before = estimate();
+  if (!optimize_and_apply(old.id + 1)) {
     loop_edges_.pop_back();
     return false;
   }
-  const geometry::SE3 before = estimate();
-  for (std::size_t k = 0; k < keyframes_.size(); ++k)
-    keyframes_[k].T_W_B = apply_pose4(keyframes_[k].T_W_B, poses[k]);
-  // The current estimate follows the last keyframe's correction.
-  T_corr_ = keyframes_.back().T_W_B * keyframes_.back().T_O_B.inverse();
   const geometry::SE3 after = estimate();
   last_closure_keyframe_ = query.id;
 
@@ -194,6 +180,51 @@ bool OdometrySimulator::try_loop_closure(std::int64_t tick) {
   e.correction_yaw = geometry::rotation_angle(before.rotation.inverse() * after.rotation);
   events_.push_back(e);
   return true;
+}
+
+bool OdometrySimulator::optimize_and_apply(std::uint32_t first_free) {
+  std::vector<Pose4> poses;
+  poses.reserve(keyframes_.size());
+  for (const Keyframe& kf : keyframes_) poses.push_back(to_pose4(kf.T_W_B));
+  std::vector<PoseGraphEdge> edges = odometry_edges_;
+  edges.insert(edges.end(), loop_edges_.begin(), loop_edges_.end());
+  edges.insert(edges.end(), fix_edges_.begin(), fix_edges_.end());
+  const std::uint32_t n_kf = static_cast<std::uint32_t>(keyframes_.size());
+  const std::uint32_t window_start =
+      n_kf > config_.pose_graph.max_window ? n_kf - config_.pose_graph.max_window : 0;
+  const PoseGraphResult res =
+      optimize_pose_graph(poses, edges, config_.pose_graph, std::max(first_free, window_start));
+  if (!res.usable) return false;
+  for (std::size_t k = 0; k < keyframes_.size(); ++k)
+    keyframes_[k].T_W_B = apply_pose4(keyframes_[k].T_W_B, poses[k]);
+  // The current estimate follows the last keyframe's correction.
+  T_corr_ = keyframes_.back().T_W_B * keyframes_.back().T_O_B.inverse();
+  return true;
+}
+
+bool OdometrySimulator::add_floorplan_fix(const Pose4& fix) {
+  const FloorPlanFixConfig& c = config_.floorplan_fix;
+  if (!c.enabled || diverged_ || keyframes_.size() < 2) return false;
+  const Keyframe& newest = keyframes_.back();
+  if (last_fix_keyframe_ >= 0 &&
+      newest.id < std::uint32_t(last_fix_keyframe_) + c.min_keyframes_between)
+    return false;
+  // The fix of the body now, carried back to the newest keyframe along the
+  // odometry: T_W_Bk = T_W_B(now) T_O_B(now)^-1 T_O_Bk.
+  Pose4 now = fix;
+  now.position.z() = estimate().translation.z();
+  const geometry::SE3 T_W_B_fix = apply_pose4(estimate(), now);
+  const geometry::SE3 T_W_Bk = T_W_B_fix * T_O_B_.inverse() * newest.T_O_B;
+  PoseGraphEdge e =
+      relative_edge(0, newest.id, to_pose4(keyframes_.front().T_W_B), to_pose4(T_W_Bk));
+  e.sigma_translation = Eigen::Vector3d(c.sigma_xy_m, c.sigma_xy_m, c.sigma_z_m);
+  e.sigma_yaw = c.sigma_yaw_rad;
+  e.robust = true;  // a wrong accepted match must not drag the whole graph
+  fix_edges_.push_back(e);
+  last_fix_keyframe_ = newest.id;
+  if (optimize_and_apply(1)) return true;
+  fix_edges_.pop_back();
+  return false;
 }
 
 }  // namespace fpx::explorer

@@ -309,6 +309,9 @@ const geometry::SE3& FlightSimulator::true_pose() const { return impl_->follower
 double FlightSimulator::distance_m() const { return impl_->result.stats.distance_m; }
 std::size_t FlightSimulator::collisions() const { return impl_->result.collisions.size(); }
 const OdometrySimulator& FlightSimulator::odometry() const { return impl_->odometry; }
+bool FlightSimulator::add_floorplan_fix(const Waypoint& fix) {
+  return impl_->odometry.add_floorplan_fix({fix.position, fix.yaw});
+}
 const SimulationConfig& FlightSimulator::config() const { return impl_->config; }
 
 const VoxelMap& FlightSimulator::map() {
@@ -334,6 +337,7 @@ SimulationResult FlightSimulator::finish() {
   result.keyframes = m.odometry.keyframes();
   result.odometry_events = m.odometry.events();
   result.diverged = m.odometry.diverged();
+  result.floorplan_fixes = m.odometry.floorplan_fixes();
   return result;
 }
 

@@ -10,6 +10,7 @@
 
 #include "box_world.hpp"
 #include "fpx/explorer/kinematics.hpp"
+#include "fpx/explorer/pose_graph.hpp"
 
 namespace fpx::explorer {
 namespace {
@@ -149,6 +150,50 @@ TEST(Odometry, LoopClosureFiresAndShrinksTheError) {
                 before, after, end_with, end_without);
   EXPECT_LT(after, 0.5 * before) << "before " << before << " after " << after;
   EXPECT_LT(end_with, 0.8 * end_without) << "with " << end_with << " without " << end_without;
+}
+
+TEST(Odometry, AFloorPlanFixPullsTheEstimateOntoThePlanPose) {
+  // Pure VIO along the loop: drift grows to decimetres. A fix at the true
+  // planar pose (what an exact floor-plan localization gives) moves the
+  // current estimate and the newest keyframe onto it, within the fix's sigma.
+  const World w = loop_world();
+  std::mt19937_64 lm_rng(3);
+  const LandmarkGrid grid(sample_landmarks(w.mesh, {}, lm_rng));
+  const test::BoxLineOfSight los(w.solids);
+  for (const bool enabled : {false, true}) {
+    OdometryConfig cfg;
+    cfg.enable_loop_closure = false;
+    cfg.floorplan_fix.enabled = enabled;
+    const std::vector<Waypoint> path = loop_path();
+    WaypointFollower follower({}, path.front());
+    for (std::size_t i = 1; i < 5; ++i) follower.push(path[i]);  // half a lap
+    OdometrySimulator odo(cfg, grid, los, OdometryRngs::from_seed(5), follower.state().T_W_B);
+    geometry::SE3 truth;
+    while (!follower.idle()) {
+      const MavState& st = follower.step();
+      odo.step(st.tick, st.T_W_B);
+      truth = st.T_W_B;
+    }
+    const double before = (odo.estimate().translation - truth.translation).head<2>().norm();
+    ASSERT_GT(before, 0.05) << "no drift to correct";
+    const Pose4 fix{truth.translation + Eigen::Vector3d(0, 0, 5.0),
+                    yaw_of(truth.rotation_matrix())};
+    const double z_before = odo.estimate().translation.z();
+    EXPECT_EQ(odo.add_floorplan_fix(fix), enabled);
+    const double after = (odo.estimate().translation - truth.translation).head<2>().norm();
+    if (!enabled) {
+      EXPECT_EQ(after, before);
+      continue;
+    }
+    EXPECT_LT(after, 0.05) << "before " << before;
+    EXPECT_NEAR(odo.estimate().translation.z(), z_before, 0.05);  // the plan has no height
+    EXPECT_NEAR(std::remainder(yaw_of(odo.estimate().rotation_matrix()) - fix.yaw, 2 * kPi), 0.0,
+                0.02);
+    const Keyframe& k = odo.keyframes().back();
+    EXPECT_LT((k.T_W_B.translation - k.truth.T_W_B.translation).head<2>().norm(), 0.06);
+    EXPECT_EQ(odo.floorplan_fixes(), 1u);
+    EXPECT_FALSE(odo.add_floorplan_fix(fix));  // one fix per min_keyframes_between keyframes
+  }
 }
 
 TEST(Odometry, TexturelessCorridorDiverges) {

@@ -30,7 +30,8 @@ class FloorPlanReference final : public ReferencePose {
 
   /// One depth image of camera mount T_B_C, with the raw odometry pose T_O_B
   /// and the SLAM estimate T_W_B_est of the same instant.
-  void add_scan(const geometry::SE3& T_O_B, const geometry::SE3& T_W_B_est,
+  /// Returns whether a localization was accepted with this image.
+  bool add_scan(const geometry::SE3& T_O_B, const geometry::SE3& T_W_B_est,
                 const geometry::SE3& T_B_C, const render::DepthImage& image,
                 const render::DepthCamera& camera);
   /// The floor-plan pose of an odometry pose (the current correction

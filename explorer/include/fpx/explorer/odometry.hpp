@@ -47,6 +47,18 @@ struct DivergenceConfig {
   double sigma_yaw_per_sqrt_s = 0.03;      ///< s_yt [rad/sqrt(s)]
 };
 
+/// Floor-plan-aided SLAM (optional): accepted floor-plan localizations enter
+/// the pose graph as absolute (x, y, yaw) constraints on the newest keyframe,
+/// expressed as edges from the fixed gauge node 0 (so no unary factor is needed).
+struct FloorPlanFixConfig {
+  bool enabled = false;         ///< off: the plan only feeds the dafp cost
+  double sigma_xy_m = 0.05;     ///< std of a fix per horizontal axis [m]
+  double sigma_yaw_rad = 0.01;  ///< std of a fix's yaw [rad]
+  double sigma_z_m = 1000.0;    ///< the plan says nothing of the height [m]
+  std::uint32_t min_keyframes_between =
+      5;  ///< one fix (and optimization) per this many keyframes [-]
+};
+
 struct OdometryConfig {
   double dt = 0.05;  ///< simulation step [s]; must equal the kinematics step
   ObservationConfig observation;
@@ -56,6 +68,7 @@ struct OdometryConfig {
   LoopClosureConfig loop_closure;
   PoseGraphConfig pose_graph;
   bool enable_loop_closure = true;  ///< false: pure VIO (no pose graph)
+  FloorPlanFixConfig floorplan_fix;
   /// Floors on the odometry-edge stds in the pose graph.
   double min_edge_sigma_translation = 1e-3;  ///< [m]
   double min_edge_sigma_yaw = 1e-4;          ///< [rad]
@@ -102,6 +115,13 @@ class OdometrySimulator {
 
   /// Advances one tick to the true pose `T_W_B_true`.
   OdometryStep step(std::int64_t tick, const geometry::SE3& T_W_B_true);
+  /// Floor-plan-aided SLAM: `fix` is the body's planar pose (x, y, yaw; its
+  /// z is ignored) from the floor plan, now. Moved onto the newest keyframe
+  /// along the odometry, it becomes an absolute constraint and the pose graph
+  /// is optimized (at most once per min_keyframes_between keyframes; a
+  /// keyframe takes one fix). Returns whether the estimate was updated.
+  bool add_floorplan_fix(const Pose4& fix);
+  std::size_t floorplan_fixes() const { return fix_edges_.size(); }
 
   geometry::SE3 estimate() const { return T_corr_ * T_O_B_; }
   /// The raw VIO pose T_O_B (odometry frame, before loop-closure corrections).
@@ -119,6 +139,9 @@ class OdometrySimulator {
  private:
   void add_keyframe(std::int64_t tick, const geometry::SE3& T_W_B_true);
   bool try_loop_closure(std::int64_t tick);
+  // Optimizes the keyframes from `first_free` on with every edge; on success
+  // moves them and the current estimate. False: Ceres found no usable solution.
+  bool optimize_and_apply(std::uint32_t first_free);
 
   OdometryConfig config_;
   LandmarkObserver observer_;
@@ -134,6 +157,8 @@ class OdometrySimulator {
   std::vector<Keyframe> keyframes_;
   std::vector<PoseGraphEdge> odometry_edges_;
   std::vector<PoseGraphEdge> loop_edges_;
+  std::vector<PoseGraphEdge> fix_edges_;  // floor-plan fixes (edges from node 0)
+  std::int64_t last_fix_keyframe_ = -1;
   LoopCandidateIndex candidates_;
   std::int64_t last_closure_keyframe_ = -1;
   std::vector<OdometryEvent> events_;

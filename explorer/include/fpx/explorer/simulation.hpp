@@ -103,6 +103,7 @@ struct SimulationResult {
   std::vector<CollisionEvent> collisions;
   std::unique_ptr<VoxelMap> map;  ///< the agent's map
   bool diverged = false;
+  std::size_t floorplan_fixes = 0;  ///< floor-plan fixes in the pose graph (aided SLAM) [-]
   SimulationStats stats;
 };
 
@@ -139,6 +140,9 @@ class FlightSimulator {
   double distance_m() const;       ///< true path length so far [m]
   std::size_t collisions() const;  ///< contact episodes so far [-]
   const OdometrySimulator& odometry() const;
+  /// Floor-plan-aided SLAM (OdometryConfig::floorplan_fix): an accepted
+  /// floor-plan pose of the body now (x, y, yaw) enters the pose graph.
+  bool add_floorplan_fix(const Waypoint& fix);
   const SimulationConfig& config() const;
 
   /// Called with every depth image and the true camera pose it was rendered
