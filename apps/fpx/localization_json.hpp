@@ -27,6 +27,7 @@ inline nlohmann::ordered_json localization_updates_json(
   nlohmann::ordered_json updates{{"attempts", st.attempts}};
   for (std::size_t k = 0; k < st.by_status.size(); ++k)
     updates[floorplan::to_string(static_cast<floorplan::LocalizationStatus>(k))] = st.by_status[k];
+  updates["recoveries"] = st.recoveries;
   return updates;
 }
 

@@ -21,12 +21,16 @@ namespace fpx::explorer {
 struct FloorPlanReferenceStats {
   std::size_t attempts = 0;                ///< localizations run [-]
   std::array<std::size_t, 6> by_status{};  ///< counts per floorplan::LocalizationStatus [-]
+  std::size_t recoveries = 0;  ///< updates accepted from the SLAM estimate after a lost stretch [-]
 };
 
 class FloorPlanReference final : public ReferencePose {
  public:
+  /// `lost_after_m`: travel without an accepted update after which a failed
+  /// match is retried from the SLAM estimate [m].
   FloorPlanReference(const floorplan::Plan& plan, const floorplan::PlanLocalizerConfig& config = {},
-                     const floorplan::LocalizationTrigger& trigger = {});
+                     const floorplan::LocalizationTrigger& trigger = {},
+                     double lost_after_m = 10.0);
 
   /// One depth image of camera mount T_B_C, with the raw odometry pose T_O_B
   /// and the SLAM estimate T_W_B_est of the same instant.
@@ -59,6 +63,10 @@ class FloorPlanReference final : public ReferencePose {
   double z_est_ = 0.0;
   std::vector<Eigen::Vector3f> points_;
   FloorPlanReferenceStats stats_;
+  double lost_after_m_ = 10.0;
+  double stale_m_ = 0.0;  // planar odometry travel since the last accepted update [m]
+  geometry::SE3 last_T_O_B_;
+  bool has_last_ = false;
 };
 
 }  // namespace fpx::explorer
