@@ -58,9 +58,9 @@ def main(path):
         print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
         rcp_bin0 = None
         for p in planners:
-            if p["planner"] == "rcp":
-                rcp_bin0 = get(p, "reloc", "histogram", "bins", 0, "mean") if get(
-                    p, "reloc", "histogram", "bins") else None
+            bins = get(p, "reloc", "histogram", "bins")
+            if p["planner"] == "rcp" and bins:
+                rcp_bin0 = bins[0]["mean"]
         for p in planners:
             loc = get(p, "reloc", "localized")
             seed = SEED.get(name, {}).get(p["planner"])
