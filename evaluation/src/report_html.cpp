@@ -118,7 +118,8 @@ void reloc_section(std::ostream& out, const SweepResults& sweep, const Environme
     }
     BarChart c;
     c.frame = {"svg-reloc-hist-" + id + "-" + html_id(p.planner),
-               p.planner + " (" + std::to_string(p.reloc->runs) + " runs)",
+               p.planner + " (" + std::to_string(p.reloc->runs) +
+                   (p.reloc->runs == 1 ? " run)" : " runs)"),
                "mean re-localization error [m]",
                "query trajectories",
                320.0,
