@@ -1,0 +1,68 @@
+#include "fpx/explorer/floorplan_reference.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "fpx/explorer/pose_graph.hpp"
+#include "fpx/explorer/world.hpp"
+#include "fpx/render/depth_camera.hpp"
+
+namespace fpx::explorer {
+namespace {
+
+geometry::SE3 pose(double x, double y, double yaw) {
+  return geometry::SE3(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())),
+                       Eigen::Vector3d(x, y, 1.5));
+}
+
+// A 6 m x 4 m room with a 1 m pillar: the walls in view fix x, y and yaw.
+World room() {
+  floorplan::EnvironmentPlan env;
+  env.plan.free.outer = {{{0, 0}, {6, 0}, {6, 4}, {0, 4}}};
+  env.plan.free.holes = {{{{4.5, 1}, {4.5, 2}, {5.5, 2}, {5.5, 1}}}};
+  return World(std::move(env), {}, 3);
+}
+
+// Flies back and forth looking along +x; from scan `jump` on, the odometry
+// frame is rotated 30 deg (beyond the 20 deg plausibility gate), so matches
+// from the carried correction fail. Returns the planar error of the
+// reference at the end.
+double fly(const World& world, FloorPlanReference& reference, int scans, int jump) {
+  render::DepthCameraConfig cc;
+  cc.width = 96;
+  cc.height = 72;
+  const render::DepthCamera camera(cc);
+  const geometry::SE3 T_B_C = camera.config().T_B_C;
+  const geometry::SE3 T_O_W(Eigen::Quaterniond(Eigen::AngleAxisd(0.52, Eigen::Vector3d::UnitZ())),
+                            Eigen::Vector3d(0.4, -0.3, 0.0));
+  geometry::SE3 truth;
+  for (int k = 0; k < scans; ++k) {
+    const double x = 1.2 + 0.5 * (k % 4);
+    const double y = 1.6 + 0.2 * ((k / 4) % 3);
+    truth = pose(x, y, 0.05 * ((k % 3) - 1));
+    const geometry::SE3 T_O_B = k < jump ? truth : T_O_W * truth;
+    reference.add_scan(T_O_B, truth, T_B_C, camera.render(world.scene(), truth * T_B_C), camera);
+    reference.set_pose(T_O_B, truth);
+  }
+  const Waypoint now = reference.now();
+  return (now.position - truth.translation).head<2>().norm();
+}
+
+TEST(FloorPlanReference, ALostCorrectionIsRecoveredFromTheSlamEstimate) {
+  const World world = room();
+  // 40 scans 0.5 m apart: the jump at scan 6 leaves > 10 m of travel to recover in.
+  FloorPlanReference recovering(world.plan());
+  const double error = fly(world, recovering, 40, 6);
+  EXPECT_GT(recovering.stats().by_status[0], 0u);  // matches were accepted before the jump
+  EXPECT_GE(recovering.stats().recoveries, 1u);
+  EXPECT_LT(error, 0.1);
+  // Without the retry the carried correction stays 30 deg off.
+  FloorPlanReference stuck(world.plan(), {}, {}, 1e9);
+  EXPECT_GT(fly(world, stuck, 40, 6), 0.5);
+  EXPECT_EQ(stuck.stats().recoveries, 0u);
+}
+
+}  // namespace
+}  // namespace fpx::explorer
