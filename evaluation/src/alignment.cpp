@@ -34,15 +34,20 @@ geometry::Sim3 estimate_alignment(const Trajectory& gt, const Trajectory& est,
                                   Alignment alignment) {
   if (gt.size() != est.size())
     throw std::invalid_argument("alignment needs associated trajectories of equal length");
+  return estimate_alignment(est.positions(), gt.positions(), alignment);
+}
+
+geometry::Sim3 estimate_alignment(const Eigen::Matrix3Xd& source, const Eigen::Matrix3Xd& target,
+                                  Alignment alignment) {
   switch (alignment) {
     case Alignment::none:
       return geometry::Sim3::identity();
     case Alignment::se3:
-      return geometry::umeyama_alignment(est.positions(), gt.positions(), false);
+      return geometry::umeyama_alignment(source, target, false);
     case Alignment::sim3:
-      return geometry::umeyama_alignment(est.positions(), gt.positions(), true);
+      return geometry::umeyama_alignment(source, target, true);
     case Alignment::posyaw:
-      return geometry::position_yaw_alignment(est.positions(), gt.positions());
+      return geometry::position_yaw_alignment(source, target);
   }
   return geometry::Sim3::identity();
 }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "fpx/evaluation/statistics.hpp"
 #include "fpx/geometry/umeyama.hpp"
 
 namespace fpx::evaluation {
@@ -107,21 +108,6 @@ struct Edge {
   std::size_t inliers = 0;
 };
 
-geometry::Sim3 align(const Eigen::Matrix3Xd& source, const Eigen::Matrix3Xd& target,
-                     Alignment alignment) {
-  switch (alignment) {
-    case Alignment::none:
-      return geometry::Sim3{};
-    case Alignment::se3:
-      return geometry::umeyama_alignment(source, target, false);
-    case Alignment::sim3:
-      return geometry::umeyama_alignment(source, target, true);
-    case Alignment::posyaw:
-      return geometry::position_yaw_alignment(source, target);
-  }
-  return geometry::Sim3{};
-}
-
 QueryLocalization localize_query(const LandmarkMap& map,
                                  const std::vector<KeyframeRecord>& map_keyframes,
                                  const QueryRecord& query, const RelocalizationConfig& config) {
@@ -183,7 +169,7 @@ QueryLocalization localize_query(const LandmarkMap& map,
   }
   geometry::Sim3 S;
   try {
-    S = align(source, target, config.alignment);
+    S = estimate_alignment(source, target, config.alignment);
   } catch (const geometry::DegenerateAlignment&) {
     return out;  // the edges do not fix the alignment: not localized
   }
@@ -216,12 +202,9 @@ RelocalizationResult evaluate_relocalization(const std::vector<KeyframeRecord>& 
     result.queries.push_back(r);
   }
   if (!errors.empty()) {
-    double sum = 0.0;
-    for (const double e : errors) sum += e;
-    result.mean_error_m = sum / double(errors.size());
-    std::sort(errors.begin(), errors.end());
-    const std::size_t n = errors.size();
-    result.median_error_m = n % 2 ? errors[n / 2] : 0.5 * (errors[n / 2 - 1] + errors[n / 2]);
+    const ErrorStatistics st = compute_statistics(errors);
+    result.mean_error_m = st.mean;
+    result.median_error_m = st.median;
   }
   return result;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Aligning an estimated trajectory onto ground truth before computing errors.
 
+#include <Eigen/Core>
 #include <string_view>
 
 #include "fpx/evaluation/trajectory.hpp"
@@ -23,6 +24,9 @@ const char* to_string(Alignment alignment);
 /// family, from the positions of two equal-length (associated) trajectories.
 /// Throws geometry::DegenerateAlignment when the positions do not determine it.
 geometry::Sim3 estimate_alignment(const Trajectory& gt, const Trajectory& est, Alignment alignment);
+/// The same for corresponding point columns: S minimizing sum_i |target_i - S(source_i)|^2.
+geometry::Sim3 estimate_alignment(const Eigen::Matrix3Xd& source, const Eigen::Matrix3Xd& target,
+                                  Alignment alignment);
 
 /// Every pose moved by S: rotation R_S R, position s R_S p + t_S.
 Trajectory transform(const Trajectory& trajectory, const geometry::Sim3& s);
