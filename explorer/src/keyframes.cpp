@@ -1,6 +1,6 @@
 #include "fpx/explorer/keyframes.hpp"
 
-#include "random_draws.hpp"
+#include "fpx/geometry/portable_random.hpp"
 
 namespace fpx::explorer {
 
@@ -18,9 +18,10 @@ std::vector<LandmarkMeasurement> measure_landmarks(std::span<const ObservedLandm
   out.reserve(observed.size());
   for (const ObservedLandmark& o : observed) {
     const double sigma = config.measurement_sigma_0 + config.measurement_sigma_per_m * o.distance;
-    const bool outlier = detail::uniform01(rng) < config.outlier_probability;
+    const bool outlier = geometry::uniform01(rng) < config.outlier_probability;
     const double s = outlier ? config.outlier_sigma : sigma;
-    const Eigen::Vector3d n(detail::normal01(rng), detail::normal01(rng), detail::normal01(rng));
+    const Eigen::Vector3d n(geometry::normal01(rng), geometry::normal01(rng),
+                            geometry::normal01(rng));
     out.push_back({o.id, o.p_B + s * n, sigma});
   }
   return out;

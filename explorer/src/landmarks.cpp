@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "random_draws.hpp"
+#include "fpx/geometry/portable_random.hpp"
 
 namespace fpx::explorer {
 
@@ -33,10 +33,10 @@ void sample_layer(const geometry::TriangleMesh& mesh, const LandmarkConfig& conf
     const Eigen::Vector3d normal = cross.normalized();
     const double expected = area * density;
     std::size_t count = static_cast<std::size_t>(std::floor(expected));
-    if (detail::uniform01(rng) < expected - std::floor(expected)) ++count;
+    if (geometry::uniform01(rng) < expected - std::floor(expected)) ++count;
     for (std::size_t i = 0; i < count; ++i) {
-      const double su = std::sqrt(detail::uniform01(rng));
-      const double v = detail::uniform01(rng);
+      const double su = std::sqrt(geometry::uniform01(rng));
+      const double v = geometry::uniform01(rng);
       Landmark lm;
       lm.id = static_cast<std::uint32_t>(out.size());
       lm.position = (1.0 - su) * a + su * (1.0 - v) * b + su * v * c;
@@ -48,7 +48,6 @@ void sample_layer(const geometry::TriangleMesh& mesh, const LandmarkConfig& conf
 }
 
 }  // namespace
-
 
 std::vector<Landmark> sample_landmarks(const geometry::TriangleMesh& mesh,
                                        const LandmarkConfig& config, std::mt19937_64& rng) {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "random_draws.hpp"
+#include "fpx/geometry/portable_random.hpp"
 
 namespace fpx::explorer {
 
@@ -71,11 +71,11 @@ void LandmarkObserver::observe(const geometry::SE3& T_W_B, std::mt19937_64& rng,
     const double cos_alpha = -lm.normal.dot(d_W) / dist;
     if (cos_alpha < cos_max_grazing_) continue;
     const double alpha = std::acos(std::min(1.0, cos_alpha));
-    const double p = config_.detection_probability_max *
-                     (1.0 - config_.detection_distance_falloff * dist /
-                                std::min(cam.max_range, lm.max_range)) *
-                     (1.0 - config_.detection_angle_falloff * alpha / config_.max_grazing_angle);
-    if (!(detail::uniform01(rng) < p)) continue;
+    const double p =
+        config_.detection_probability_max *
+        (1.0 - config_.detection_distance_falloff * dist / std::min(cam.max_range, lm.max_range)) *
+        (1.0 - config_.detection_angle_falloff * alpha / config_.max_grazing_angle);
+    if (!(geometry::uniform01(rng) < p)) continue;
     candidates_.push_back({lm.id, T_B_W * lm.position, dist});
   }
   // Cells are visited in a fixed order; sort by id so the order does not
@@ -85,7 +85,7 @@ void LandmarkObserver::observe(const geometry::SE3& T_W_B, std::mt19937_64& rng,
   if (candidates_.size() > config_.max_observations) {
     // Partial Fisher-Yates: a uniform random subset of max_observations.
     for (std::size_t k = 0; k < config_.max_observations; ++k) {
-      const std::size_t j = k + detail::uniform_index(rng, candidates_.size() - k);
+      const std::size_t j = k + geometry::uniform_index(rng, candidates_.size() - k);
       std::swap(candidates_[k], candidates_[j]);
     }
     candidates_.resize(config_.max_observations);

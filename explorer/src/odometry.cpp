@@ -5,7 +5,7 @@
 #include <cmath>
 #include <utility>
 
-#include "random_draws.hpp"
+#include "fpx/geometry/portable_random.hpp"
 
 namespace fpx::explorer {
 namespace {
@@ -19,10 +19,10 @@ Eigen::Matrix3d rot_z(double yaw) {
 OdometryRngs OdometryRngs::from_seed(std::uint64_t seed) {
   std::uint64_t s = seed;
   OdometryRngs r;
-  r.observation.seed(detail::splitmix64(s));
-  r.drift.seed(detail::splitmix64(s));
-  r.measurement.seed(detail::splitmix64(s));
-  r.loop_closure.seed(detail::splitmix64(s));
+  r.observation.seed(geometry::splitmix64(s));
+  r.drift.seed(geometry::splitmix64(s));
+  r.measurement.seed(geometry::splitmix64(s));
+  r.loop_closure.seed(geometry::splitmix64(s));
   return r;
 }
 
@@ -86,10 +86,10 @@ OdometryStep OdometrySimulator::step(std::int64_t tick, const geometry::SE3& T_W
   // yaw-aligned frame, so roll and pitch stay exact.
   T_O_B_ = T_O_B_ * delta;
   const double sxy = std::sqrt(var_xy), sz = std::sqrt(var_z), syaw = std::sqrt(var_yaw);
-  const double n_yaw = syaw * detail::normal01(rngs_.drift);
-  const Eigen::Vector3d n_p(sxy * detail::normal01(rngs_.drift),
-                            sxy * detail::normal01(rngs_.drift),
-                            sz * detail::normal01(rngs_.drift));
+  const double n_yaw = syaw * geometry::normal01(rngs_.drift);
+  const Eigen::Vector3d n_p(sxy * geometry::normal01(rngs_.drift),
+                            sxy * geometry::normal01(rngs_.drift),
+                            sz * geometry::normal01(rngs_.drift));
   const Eigen::Matrix3d R_yaw = rot_z(yaw_of(T_O_B_.rotation_matrix()));
   T_O_B_ = geometry::SE3(Eigen::Quaterniond(rot_z(n_yaw)) * T_O_B_.rotation,
                          T_O_B_.translation + R_yaw * n_p);

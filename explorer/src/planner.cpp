@@ -8,7 +8,7 @@
 
 #include "fpx/explorer/frontier_route.hpp"
 #include "fpx/explorer/pose_graph.hpp"
-#include "random_draws.hpp"
+#include "fpx/geometry/portable_random.hpp"
 
 namespace fpx::explorer {
 
@@ -151,10 +151,10 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
     ++stats_.expansions;
     // Semilocal sample: uniform in a box of half-width r around the agent.
     const Eigen::Vector3d sample(
-        agent.position.x() + r * (2.0 * detail::uniform01(rng_) - 1.0),
-        agent.position.y() + r * (2.0 * detail::uniform01(rng_) - 1.0),
+        agent.position.x() + r * (2.0 * geometry::uniform01(rng_) - 1.0),
+        agent.position.y() + r * (2.0 * geometry::uniform01(rng_) - 1.0),
         config_.min_height_m +
-            (config_.max_height_m - config_.min_height_m) * detail::uniform01(rng_));
+            (config_.max_height_m - config_.min_height_m) * geometry::uniform01(rng_));
     // Nearest node, then step at most extension_range towards the sample.
     int nearest = 0;
     double best = std::numeric_limits<double>::infinity();

@@ -7,14 +7,14 @@
 
 #include "fpx/explorer/simulation.hpp"
 #include "fpx/geometry/polygon.hpp"
+#include "fpx/geometry/portable_random.hpp"
 #include "fpx/geometry/validate.hpp"
-#include "random_draws.hpp"
 
 namespace fpx::explorer {
 namespace {
 
 double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * detail::uniform01(rng);
+  return lo + (hi - lo) * geometry::uniform01(rng);
 }
 
 // The straight path keeps `clearance` from every wall segment (the plan's
@@ -66,7 +66,7 @@ std::vector<QueryTrajectory> generate_queries(const World& world, const QueryCon
   queries.reserve(config.count);
   std::uint64_t seed_state = seed;
   for (std::size_t i = 0; i < config.count; ++i) {
-    std::mt19937_64 rng(detail::splitmix64(seed_state));
+    std::mt19937_64 rng(geometry::splitmix64(seed_state));
     bool done = false;
     for (std::size_t attempt = 0; attempt < config.max_attempts && !done; ++attempt) {
       const geometry::Point2 a(uniform(rng, box.min().x(), box.max().x()),

@@ -11,7 +11,7 @@
 
 #include "fpx/explorer/pose_graph.hpp"
 #include "fpx/explorer/scene_line_of_sight.hpp"
-#include "random_draws.hpp"
+#include "fpx/geometry/portable_random.hpp"
 
 namespace fpx::explorer {
 
@@ -157,8 +157,8 @@ struct FlightSimulator::Impl {
         T_W_B_start(body_pose(start)),
         follower(config.kinematics, start),
         odometry(config.odometry, world.landmarks(), line_of_sight,
-                 OdometryRngs::from_seed(detail::splitmix64(seeds)), T_W_B_start),
-        depth_noise(detail::splitmix64(seeds)),
+                 OdometryRngs::from_seed(geometry::splitmix64(seeds)), T_W_B_start),
+        depth_noise(geometry::splitmix64(seeds)),
         camera(config.mapping.camera),
         T_B_C(config.mapping.camera.T_B_C),
         noisy(config.mapping.camera.noise_stddev_m > 0.0 ||

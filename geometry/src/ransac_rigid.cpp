@@ -4,19 +4,11 @@
 #include <cmath>
 #include <cstdint>
 
+#include "fpx/geometry/portable_random.hpp"
 #include "fpx/geometry/umeyama.hpp"
 
 namespace fpx::geometry {
 namespace {
-
-// Uniform integer in [0, n) by rejection (n > 0); the same draws as the
-// explorer's portable generators, so runs are byte-identical across libraries.
-std::uint64_t uniform_index(std::mt19937_64& rng, std::uint64_t n) {
-  const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
-  std::uint64_t x = rng();
-  while (x >= limit) x = rng();
-  return x % n;
-}
 
 SE3 rigid_fit(const Eigen::Matrix3Xd& p_a, const Eigen::Matrix3Xd& p_b) {
   const Sim3 s = umeyama_alignment(p_b, p_a, false);

@@ -1,14 +1,15 @@
 #pragma once
 // Portable draws from std::mt19937_64. The engine's output sequence is fixed
-// by the standard, but std::*_distribution algorithms are not, so the explorer
-// uses these to keep runs byte-identical across standard libraries.
+// by the standard, but std::*_distribution algorithms are not, so the
+// simulation and every seeded algorithm use these to stay byte-identical
+// across standard libraries.
 
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <random>
 
-namespace fpx::explorer::detail {
+namespace fpx::geometry {
 
 /// splitmix64 (Steele, Lea, Flood 2014): advances `state` and returns a
 /// well-mixed 64-bit value; used to derive independent generator seeds.
@@ -39,4 +40,4 @@ inline std::uint64_t uniform_index(std::mt19937_64& rng, std::uint64_t n) {
   return x % n;
 }
 
-}  // namespace fpx::explorer::detail
+}  // namespace fpx::geometry
