@@ -1,5 +1,6 @@
 #include "fpx/explorer/explore.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -115,15 +116,28 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
             sim.command(goal);
             break;
           }
-          heading = std::atan2(move.y(), move.x());
-          if (std::abs(std::remainder(heading - agent.yaw, 2.0 * std::numbers::pi)) <=
-              config.look_ahead_half_angle_rad) {
-            // The camera already looks along the move: check it, fly facing forward.
+          const double move_heading = std::atan2(move.y(), move.x());
+          const double cone = config.look_ahead_half_angle_rad;
+          const double off = std::remainder(agent.yaw - move_heading, 2.0 * std::numbers::pi);
+          if (config.yaw_while_flying) {
+            // Fly towards the node's view yaw as far as the cone allows:
+            // yaw_fly = heading + clamp(wrap(yaw_goal - heading), -cone, cone).
+            const double to_view = std::remainder(goal.yaw - move_heading, 2.0 * std::numbers::pi);
+            heading = move_heading + std::clamp(to_view, -cone, cone);
+          } else {
+            heading = move_heading;
+          }
+          if (std::abs(off) <= cone) {
+            // The camera already looks along the move: check it, then fly.
             phase = Phase::kLooking;
             look_until = sim.time();
             break;
           }
-          sim.command({agent.position, heading});
+          // Turn until the move is inside the cone (its near edge when yawing
+          // while flying; straight at it otherwise).
+          const double turn_to =
+              config.yaw_while_flying ? move_heading + std::copysign(cone, off) : move_heading;
+          sim.command({agent.position, turn_to});
           phase = Phase::kTurned;
           break;
         }

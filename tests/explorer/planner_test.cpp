@@ -170,6 +170,59 @@ TEST(Explore, SameSeedSameRunAndTheAgentExplores) {
   EXPECT_LE(a.observed_wall_fraction.back(), 1.0);
 }
 
+// The executor keeps the camera on the way ahead: whenever the MAV moves,
+// its true heading of motion lies within the look-ahead cone of its yaw,
+// whether it yaws while flying or flies facing the move.
+class ExploreLookAhead : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ExploreLookAhead, TheMoveStaysInsideTheCameraCone) {
+  floorplan::EnvironmentPlan env;
+  env.plan.free.outer = {{{0, 0}, {12, 0}, {12, 9}, {0, 9}}};
+  env.plan.free.holes = {{{{3, 3}, {3, 6}, {9, 6}, {9, 3}}}};
+  const World world(std::move(env), {}, 7);
+  ExploreConfig c;
+  c.planner = load_planner_preset("rcp");
+  c.simulation.follow = FollowMode::kEstimate;  // as fpx explore flies
+  c.yaw_while_flying = GetParam();
+  c.duration_s = 90.0;
+  const ExploreResult r = explore(world, c, 5);
+  const auto& poses = r.simulation.ground_truth.poses;
+  // Runs of motion above 0.2 m/s (the MAV stops between moves); moves no longer than
+  // turn_min_distance_m are flown without turning first and are skipped.
+  std::size_t moving = 0, off_axis = 0;
+  std::size_t i = 1;
+  while (i < poses.size()) {
+    auto step = [&](std::size_t k) { return poses[k].translation - poses[k - 1].translation; };
+    if (step(i).head<2>().norm() < 0.02) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    double length = 0.0;
+    while (end < poses.size() && step(end).head<2>().norm() >= 0.02)
+      length += step(end++).head<2>().norm();
+    if (length > c.turn_min_distance_m + 0.1)
+      for (std::size_t k = i; k < end; ++k) {
+        ++moving;
+        const Eigen::Vector3d d = step(k);
+        const double off = std::abs(std::remainder(
+            std::atan2(d.y(), d.x()) - yaw_of(poses[k].rotation_matrix()), 2.0 * std::numbers::pi));
+        EXPECT_LE(off, c.look_ahead_half_angle_rad + 0.05) << "t = " << 0.1 * double(k) << " s";
+        off_axis += off > 0.1;
+      }
+    i = end;
+  }
+  EXPECT_GT(moving, 100u);
+  // Yawing while flying turns the camera off the motion axis on the way; facing
+  // the move keeps it on the axis.
+  if (GetParam())
+    EXPECT_GT(off_axis, moving / 10);
+  else
+    EXPECT_LT(off_axis, moving / 20);
+}
+
+INSTANTIATE_TEST_SUITE_P(YawWhileFlying, ExploreLookAhead, ::testing::Bool());
+
 TEST(ObservedArea, ADepthImageOfOneWallMarksItsCells) {
   floorplan::EnvironmentPlan env;
   env.plan.free.outer = {{{0, 0}, {12, 0}, {12, 9}, {0, 9}}};

@@ -27,6 +27,12 @@ struct ExploreConfig {
   /// After a move, turn in place to the node's view yaw (the view its gain was
   /// computed for); false: plan the next move facing the way the MAV came.
   bool turn_to_view_yaw = true;
+  /// Yaw while flying: turn in place only until the move lies inside the
+  /// look-ahead cone, and turn towards the node's view yaw during the flight
+  /// as far as the move stays inside the cone (the camera keeps seeing the
+  /// way ahead; the turn costs no extra time when the flight is longer).
+  /// false: face the move exactly, fly straight ahead.
+  bool yaw_while_flying = true;
   double turn_min_distance_m = 0.5;  ///< [m]
   /// No turn when the move already lies within this of the camera axis [rad].
   double look_ahead_half_angle_rad = 0.52;
