@@ -15,7 +15,8 @@ enum Cell : std::uint8_t { kBlocked = 0, kFree = 1, kUnknown = 2 };
 }  // namespace
 
 FrontierRoute route_to_frontier(const VoxelMap& map, const ViewGainEvaluator& gain,
-                                const Waypoint& agent, const FrontierRouteConfig& config) {
+                                const Waypoint& agent, const FrontierRouteConfig& config,
+                                const ObstacleMemory* obstacles) {
   FrontierRoute out;
   const double h = map.config().resolution_m;
   const int half = static_cast<int>(std::ceil(config.search_radius_m / h));
@@ -39,6 +40,14 @@ FrontierRoute route_to_frontier(const VoxelMap& map, const ViewGainEvaluator& ga
                  map.state(c - Eigen::Vector3d(0, 0, 0.3)) == VoxelState::kFree) {
         cell[index(i, j)] = kFree;
       }
+    }
+  // What the camera saw lately blocks its cell (the map may have drifted away from it).
+  if (obstacles)
+    for (const Eigen::Vector3d& p :
+         obstacles->points_in_band(z - config.clearance_m, z + config.clearance_m)) {
+      const auto i = static_cast<int>(std::lround((p.x() - x0) / h));
+      const auto j = static_cast<int>(std::lround((p.y() - y0) / h));
+      if (i >= 0 && j >= 0 && i < n && j < n) cell[index(i, j)] = kBlocked;
     }
   // Passable: free with no blocked or unknown cell within the clearance (a disc).
   const int r = static_cast<int>(std::ceil(config.clearance_m / h));

@@ -112,4 +112,17 @@ std::size_t ObstacleMemory::points() const {
   return n;
 }
 
+std::vector<Eigen::Vector3d> ObstacleMemory::points_in_band(double z_min, double z_max) const {
+  const auto oldest = static_cast<float>(now_s_ - config_.horizon_s);
+  const geometry::SE3 T_W_O = T_O_W_.inverse();
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& [k, cell] : cells_)
+    for (const Point& q : cell) {
+      if (q.time_s < oldest) continue;
+      const Eigen::Vector3d p_W = T_W_O * q.p_O.cast<double>();
+      if (p_W.z() >= z_min && p_W.z() <= z_max) out.push_back(p_W);
+    }
+  return out;
+}
+
 }  // namespace fpx::explorer

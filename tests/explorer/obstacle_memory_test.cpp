@@ -1,6 +1,7 @@
 // The short-term obstacle memory against a brute-force distance to the
 // image's points, its loop-closure correction and its horizon; the global
-// frontier step on a synthetic room with one open side.
+// frontier step on a synthetic room with one open side, with and without
+// the obstacle memory.
 
 #include "fpx/explorer/obstacle_memory.hpp"
 
@@ -163,6 +164,51 @@ TEST(FrontierRoute, AnAgentInsideTheClearanceStepsOutFirst) {
   EXPECT_LT(route.waypoints.front().position.y(), 2.0 - rc.clearance_m + 0.15);  // out of it
   // From a passable start there is no escape step.
   EXPECT_FALSE(route_to_frontier(map, gain, {{-2.0, 0.0, 1.5}, 0.0}, rc).starts_with_escape);
+}
+
+TEST(FrontierRoute, WhatTheCameraSawLatelyBlocksARouteTheMapWouldAllow) {
+  // The map is open at x = 3; the obstacle memory holds a wall across the
+  // room at x = 2.5 (camera at the centre looking along +x, every pixel at
+  // 2.5 m): the only way out is shut and no route is returned.
+  const VoxelMap map = room(true);
+  const ViewGainEvaluator gain(map, ViewGainConfig{});
+  FrontierRouteConfig rc;
+  rc.search_radius_m = 8.0;
+  const Waypoint agent{{-2.0, 0.0, 1.5}, 0.0};
+  ASSERT_FALSE(route_to_frontier(map, gain, agent, rc).waypoints.empty());
+
+  const render::DepthCamera camera(small_camera());
+  geometry::SE3 T_O_C;
+  T_O_C.translation = {0.0, 0.0, 1.5};
+  Eigen::Matrix3d R;
+  R.col(0) = -Eigen::Vector3d::UnitY();  // camera x right
+  R.col(1) = -Eigen::Vector3d::UnitZ();  // camera y down
+  R.col(2) = Eigen::Vector3d::UnitX();   // camera z forward
+  T_O_C.rotation = Eigen::Quaterniond(R);
+  ObstacleMemoryConfig config;
+  config.spacing_m = 0.0;
+  ObstacleMemory memory(config);
+  const render::DepthImage wall{16, 12, std::vector<float>(16 * 12, 2.5f)};
+  memory.add_scan(0.0, T_O_C, wall, camera);
+  // The band query returns exactly the points within the height band.
+  std::size_t in_band = 0;
+  for (int v = 0; v < 12; ++v)
+    for (int u = 0; u < 16; ++u) {
+      const Eigen::Vector3d p = T_O_C * (2.5 * camera.pixel_direction(u, v).cast<double>());
+      in_band += p.z() >= 1.1 && p.z() <= 1.9;
+    }
+  const std::vector<Eigen::Vector3d> band = memory.points_in_band(1.1, 1.9);
+  EXPECT_EQ(band.size(), in_band);
+  EXPECT_GT(in_band, 0u);
+  for (const Eigen::Vector3d& p : band) EXPECT_NEAR(p.x(), 2.5, 1e-5);
+
+  EXPECT_TRUE(route_to_frontier(map, gain, agent, rc, &memory).waypoints.empty());
+  // Moved out of the way by a correction (2 m further along x), the points
+  // block nothing the map does not already block.
+  geometry::SE3 T_W_O;
+  T_W_O.translation = {2.0, 0.0, 0.0};
+  memory.set_correction(T_W_O);
+  EXPECT_FALSE(route_to_frontier(map, gain, agent, rc, &memory).waypoints.empty());
 }
 
 TEST(FrontierRoute, AClosedRoomHasNoFrontier) {

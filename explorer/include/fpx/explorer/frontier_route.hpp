@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "fpx/explorer/kinematics.hpp"
+#include "fpx/explorer/obstacle_memory.hpp"
 #include "fpx/explorer/view_gain.hpp"
 #include "fpx/explorer/voxel_map.hpp"
 
@@ -40,7 +41,11 @@ struct FrontierRoute {
   bool starts_with_escape = false;
 };
 
+/// `obstacles` (may be null): the agent's recent surface points block the
+/// slice cells they lie in (within the clearance of the slice height), so the
+/// route agrees with the obstacle check every leg must pass before it is flown.
 FrontierRoute route_to_frontier(const VoxelMap& map, const ViewGainEvaluator& gain,
-                                const Waypoint& agent, const FrontierRouteConfig& config);
+                                const Waypoint& agent, const FrontierRouteConfig& config,
+                                const ObstacleMemory* obstacles = nullptr);
 
 }  // namespace fpx::explorer

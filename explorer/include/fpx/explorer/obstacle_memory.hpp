@@ -42,6 +42,9 @@ class ObstacleMemory {
   /// closest approach is the start) excepted.
   bool clear(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W, double clearance_m) const;
   std::size_t points() const;  ///< points within the horizon [-]
+  /// The remembered points within the horizon whose agent-world height lies
+  /// in [z_min, z_max] [m], in the agent world frame, in no particular order.
+  std::vector<Eigen::Vector3d> points_in_band(double z_min, double z_max) const;
 
  private:
   struct Point {
