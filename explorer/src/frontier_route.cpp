@@ -16,7 +16,7 @@ enum Cell : std::uint8_t { kBlocked = 0, kFree = 1, kUnknown = 2 };
 
 FrontierRoute route_to_frontier(const VoxelMap& map, const ViewGainEvaluator& gain,
                                 const Waypoint& agent, const FrontierRouteConfig& config,
-                                const ObstacleMemory* obstacles) {
+                                const ObstacleMemory* obstacles, const LegCheck& leg_check) {
   FrontierRoute out;
   const double h = map.config().resolution_m;
   const int half = static_cast<int>(std::ceil(config.search_radius_m / h));
@@ -170,15 +170,17 @@ FrontierRoute route_to_frontier(const VoxelMap& map, const ViewGainEvaluator& ga
   }
   std::size_t from = 0;
   while (from + 1 < path.size()) {
+    // Legs start where the agent will be: its position, then each waypoint.
+    const Eigen::Vector3d previous =
+        out.waypoints.empty() ? agent.position : out.waypoints.back().position;
     std::size_t to = from + 1;
     while (to + 1 < path.size() &&
            std::hypot(path[to + 1].first - path[from].first,
                       path[to + 1].second - path[from].second) <= max_cells &&
-           visible(path[from], path[to + 1]))
+           visible(path[from], path[to + 1]) &&
+           (!leg_check || leg_check(previous, centre(path[to + 1].first, path[to + 1].second))))
       ++to;
     const Eigen::Vector3d c = centre(path[to].first, path[to].second);
-    const Eigen::Vector3d previous =
-        out.waypoints.empty() ? agent.position : out.waypoints.back().position;
     out.waypoints.push_back({c, std::atan2(c.y() - previous.y(), c.x() - previous.x())});
     from = to;
   }

@@ -451,7 +451,9 @@ Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
     rc.search_radius_m = config_.global_search_radius_m;
     rc.min_gain_m3 = config_.min_gain_m3;
     rc.leg_m = config_.extension_range_m;
-    FrontierRoute route = route_to_frontier(map, *gain_, agent, rc, obstacles_);
+    FrontierRoute route = route_to_frontier(
+        map, *gain_, agent, rc, obstacles_,
+        [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return free_segment(map, a, b); });
     ++stats_.global_searches;
     stats_.gain_evaluations += route.gains_evaluated;
     // An agent its own map puts within the clearance of something (drift

@@ -211,6 +211,32 @@ TEST(FrontierRoute, WhatTheCameraSawLatelyBlocksARouteTheMapWouldAllow) {
   EXPECT_FALSE(route_to_frontier(map, gain, agent, rc, &memory).waypoints.empty());
 }
 
+TEST(FrontierRoute, LegsPassTheGivenLegCheckFromWhereTheAgentWillBe) {
+  // A check that allows legs up to 0.6 m: the route to the opening is cut
+  // into legs that each pass it, measured from the agent's position for the
+  // first and from the previous waypoint after that.
+  const VoxelMap map = room(true);
+  const ViewGainEvaluator gain(map, ViewGainConfig{});
+  FrontierRouteConfig rc;
+  rc.search_radius_m = 8.0;
+  const Waypoint agent{{-2.03, 0.04, 1.5}, 0.0};
+  std::size_t calls = 0;
+  const LegCheck short_legs = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    ++calls;
+    return (b - a).norm() <= 0.6;
+  };
+  const FrontierRoute route = route_to_frontier(map, gain, agent, rc, nullptr, short_legs);
+  ASSERT_FALSE(route.waypoints.empty());
+  EXPECT_GT(calls, 0u);
+  Eigen::Vector3d previous = agent.position;
+  for (const Waypoint& w : route.waypoints) {
+    EXPECT_TRUE(short_legs(previous, w.position)) << (w.position - previous).norm();
+    previous = w.position;
+  }
+  // Without the check the same route needs fewer, longer legs.
+  EXPECT_LT(route_to_frontier(map, gain, agent, rc).waypoints.size(), route.waypoints.size());
+}
+
 TEST(FrontierRoute, AClosedRoomHasNoFrontier) {
   const VoxelMap map = room(false);
   const ViewGainEvaluator gain(map, ViewGainConfig{});

@@ -12,6 +12,7 @@
 // passes the gain threshold is the goal. The path is shortened by line of sight on the
 // passable cells into legs of at most `leg_m`.
 
+#include <functional>
 #include <vector>
 
 #include "fpx/explorer/kinematics.hpp"
@@ -41,11 +42,19 @@ struct FrontierRoute {
   bool starts_with_escape = false;
 };
 
+/// Whether a straight leg a -> b may be flown (the planner's segment check).
+using LegCheck = std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&)>;
+
 /// `obstacles` (may be null): the agent's recent surface points block the
 /// slice cells they lie in (within the clearance of the slice height), so the
 /// route agrees with the obstacle check every leg must pass before it is flown.
+/// `leg_check` (may be empty): the shortening only merges cells into a leg
+/// that passes it, so each leg passes the check it will meet when it is flown
+/// (the slice is a coarser picture of the same map). A single cell step that
+/// fails it is kept: the cells are passable.
 FrontierRoute route_to_frontier(const VoxelMap& map, const ViewGainEvaluator& gain,
                                 const Waypoint& agent, const FrontierRouteConfig& config,
-                                const ObstacleMemory* obstacles = nullptr);
+                                const ObstacleMemory* obstacles = nullptr,
+                                const LegCheck& leg_check = {});
 
 }  // namespace fpx::explorer
