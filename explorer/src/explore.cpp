@@ -141,10 +141,13 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
           phase = Phase::kTurned;
           break;
         }
-        case Phase::kTurned:
-          look_until = sim.time() + 1.0 / sim.config().mapping.rate_hz;
+        case Phase::kTurned: {
+          // Hover until a depth image from the turned pose is in the map: the
+          // one of this tick if images fall on it, else the next one.
+          look_until = static_cast<double>(sim.next_scan_tick()) * dt;
           phase = Phase::kLooking;
           break;
+        }
         case Phase::kLooking:
           if (sim.time() + 1e-9 < look_until) break;  // hover until a new depth image is in
           if (planner.segment_clear(sim.map(), agent.position, goal.position)) {

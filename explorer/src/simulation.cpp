@@ -303,6 +303,10 @@ void FlightSimulator::set_scan_observer(ScanObserver observer) {
 }
 
 std::int64_t FlightSimulator::ticks() const { return impl_->follower.state().tick; }
+std::int64_t FlightSimulator::next_scan_tick() const {
+  const std::int64_t every = impl_->map_every;
+  return (ticks() + every - 1) / every * every;
+}
 double FlightSimulator::time() const { return static_cast<double>(ticks()) * impl_->config.dt; }
 geometry::SE3 FlightSimulator::estimate() const { return impl_->odometry.estimate(); }
 const geometry::SE3& FlightSimulator::true_pose() const { return impl_->follower.state().T_W_B; }

@@ -127,6 +127,9 @@ class FlightSimulator {
   void tick();
 
   std::int64_t ticks() const;
+  /// The first tick from now on (this one included) whose pose gives a depth
+  /// image for the map: at that tick the map holds what the camera sees there [-].
+  std::int64_t next_scan_tick() const;
   double time() const;             ///< simulated [s]
   geometry::SE3 estimate() const;  ///< agent knowledge: the online SLAM estimate
   const VoxelMap& map();           ///< agent knowledge (waits for queued scans)
