@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -82,7 +83,13 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
         vertices.push_back(v.position);
     if (!vertices.empty()) tour.emplace(std::move(vertices));
   }
-  Planner planner(config.planner, seed ^ 0x9E3779B97F4A7C15ULL, reference, std::move(tour),
+  // The planner's time cost models this executor.
+  PlannerConfig planner_config = config.planner;
+  planner_config.turn_free_half_angle_rad =
+      config.yaw_while_flying ? config.look_ahead_half_angle_rad : 0.0;
+  planner_config.straight_move_max_m =
+      config.face_the_move ? config.turn_min_distance_m : std::numeric_limits<double>::infinity();
+  Planner planner(planner_config, seed ^ 0x9E3779B97F4A7C15ULL, reference, std::move(tour),
                   &sim.obstacles());
   geometry::SE3 T_W_O = sim.odometry().correction();
 

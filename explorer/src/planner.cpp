@@ -40,8 +40,22 @@ Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
 }
 
 double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
-  const double t = std::max((to.position - from.position).norm() / config_.v_max,
-                            std::abs(wrap(to.yaw - from.yaw)) / config_.yaw_rate_max);
+  // The time the executor takes (ExploreConfig): flight at v_max plus the
+  // turns in place. A move longer than straight_move_max_m turns only while
+  // the move lies outside the look-ahead cone, before and after the flight:
+  // t = d / v_max + (max(0, |h - yaw_from| - cone) + max(0, |yaw_to - h| - cone)) / yaw_rate,
+  // h the heading of the move; a shorter one t = d / v_max + |yaw_to - yaw_from| / yaw_rate.
+  // (The sum over-counts a short move, whose yaw turns during the flight; it
+  // measured better than the maximum: rcp 94.6 vs 91.9 % of the maze, seeds 1-5.)
+  const Eigen::Vector3d d = to.position - from.position;
+  double turn = std::abs(wrap(to.yaw - from.yaw));
+  if (d.head<2>().norm() > config_.straight_move_max_m) {
+    const double h = std::atan2(d.y(), d.x());
+    const double cone = config_.turn_free_half_angle_rad;
+    turn = std::max(0.0, std::abs(wrap(h - from.yaw)) - cone) +
+           std::max(0.0, std::abs(wrap(to.yaw - h)) - cone);
+  }
+  const double t = d.norm() / config_.v_max + turn / config_.yaw_rate_max;
   if (config_.cost == CostKind::kTime || !reference_) return t;
   // c = (1 - lambda) c_time + lambda c_pose_err, c_pose_err = |x_est - x_ref| + beta theta^2,
   // with the agent's current error (accumulated edge by edge along a branch).

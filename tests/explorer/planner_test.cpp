@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "fpx/explorer/explore.hpp"
 #include "fpx/explorer/landmarks_observation.hpp"
@@ -51,6 +52,33 @@ TEST(Planner, RrtStarRewiringLowersPathCosts) {
   const double rrt = mean_path_cost(TreeKind::kRrtRebuild);
   const double star = mean_path_cost(TreeKind::kRrtStar);
   EXPECT_LT(star, 0.9 * rrt) << "RRT " << rrt << " RRT* " << star;
+}
+
+TEST(Planner, TimeCostIsTheExecutorsFlightAndTurnTime) {
+  // v_max 1 m/s, yaw rate 1.57 rad/s, cone 0.52 rad, moves over 0.5 m turn first.
+  PlannerConfig c;
+  const Planner planner(c, 1);
+  const double w = c.yaw_rate_max, cone = c.turn_free_half_angle_rad;
+  const Waypoint from{{0, 0, 1}, 0.0};
+  // 2 m straight ahead, viewing ahead: flight only.
+  EXPECT_NEAR(planner.edge_cost(from, {{2, 0, 1}, 0.0}), 2.0, 1e-12);
+  // 2 m straight ahead, then a view to the left (pi/2): the turn beyond the cone afterwards.
+  EXPECT_NEAR(planner.edge_cost(from, {{2, 0, 1}, std::numbers::pi / 2}),
+              2.0 + (std::numbers::pi / 2 - cone) / w, 1e-12);
+  // 2 m behind, viewing on: turn until the move is in the cone, fly.
+  EXPECT_NEAR(planner.edge_cost(from, {{-2, 0, 1}, std::numbers::pi}),
+              2.0 + (std::numbers::pi - cone) / w, 1e-12);
+  // 2 m to the left with the view back to yaw 0: both turns count.
+  EXPECT_NEAR(planner.edge_cost(from, {{0, 2, 1}, 0.0}),
+              2.0 + 2.0 * (std::numbers::pi / 2 - cone) / w, 1e-12);
+  // A heading change inside the cone is free.
+  EXPECT_NEAR(planner.edge_cost(from, {{2, 1, 1}, 0.0}), std::sqrt(5.0), 1e-12);
+  // A short move (0.4 m) does not turn first: its whole yaw change counts.
+  EXPECT_NEAR(planner.edge_cost(from, {{0.4, 0, 1}, std::numbers::pi}), 0.4 + std::numbers::pi / w,
+              1e-12);
+  EXPECT_NEAR(planner.edge_cost(from, {{0.4, 0, 1}, 0.1}), 0.4 + 0.1 / w, 1e-12);
+  // Turning in place only.
+  EXPECT_NEAR(planner.edge_cost(from, {{0, 0, 1}, 1.0}), 1.0 / w, 1e-12);
 }
 
 // root -> a (gain 1, cost 1) -> b (gain 10, cost 1); root -> c (gain 4, cost 1).

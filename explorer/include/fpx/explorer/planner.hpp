@@ -34,7 +34,7 @@ enum class ValueKind : std::uint8_t {
   kNearestFrontier,      ///< baseline: the cheapest node whose gain passes min_gain
 };
 enum class CostKind : std::uint8_t {
-  kTime,          ///< segment time at v_max (translation) and the yaw rate (rotation) [s]
+  kTime,          ///< flight time at v_max plus the executor's turns in place [s]
   kDrift,         ///< (1 - lambda) c_time + lambda c_pose_err (oracle: reads the true pose)
   kTourDistance,  ///< dap-tsp: (1 - lambda) distance to the next unvisited tour vertex / v_max +
                   ///< lambda c_pose_err
@@ -82,6 +82,12 @@ struct PlannerConfig {
   double drift_beta = 1.0;     ///< kDrift: weight of theta^2 in c_pose_err [m/rad^2]
   double v_max = 1.0;          ///< for the time cost [m/s]
   double yaw_rate_max = 1.57;  ///< for the time cost [rad/s]
+  /// The time cost's model of the executor (explore() sets both from its
+  /// ExploreConfig): a move longer than straight_move_max_m turns in place
+  /// only for the part of a heading change beyond turn_free_half_angle_rad,
+  /// before and after the flight; a shorter one is a single segment.
+  double turn_free_half_angle_rad = 0.52;  ///< [rad]
+  double straight_move_max_m = 0.5;        ///< [m]
 };
 
 /// The reference pose of drift-aware costs: the true pose (oracle dap) or,
