@@ -124,12 +124,18 @@ VoxelMap room(bool open) {
   return map;
 }
 
+// The global step's settings for the room: a search window that holds it.
+FrontierRouteConfig room_search() {
+  FrontierRouteConfig rc;
+  rc.search_radius_m = 8.0;
+  return rc;
+}
+
 TEST(FrontierRoute, LeadsToTheOpenSideInShortLegsWithClearance) {
   const VoxelMap map = room(true);
   ViewGainConfig gc;  // naive gain: unknown voxels in view
   const ViewGainEvaluator gain(map, gc);
-  FrontierRouteConfig rc;
-  rc.search_radius_m = 8.0;
+  const FrontierRouteConfig rc = room_search();
   const Waypoint agent{{-2.0, 0.0, 1.5}, 0.0};
   const FrontierRoute route = route_to_frontier(map, gain, agent, rc);
   ASSERT_FALSE(route.waypoints.empty());
@@ -153,8 +159,7 @@ TEST(FrontierRoute, AnAgentInsideTheClearanceStepsOutFirst) {
   // nearest passable cell, marked as the escape step, then the route proper.
   const VoxelMap map = room(true);
   const ViewGainEvaluator gain(map, ViewGainConfig{});
-  FrontierRouteConfig rc;
-  rc.search_radius_m = 8.0;
+  const FrontierRouteConfig rc = room_search();
   const Waypoint agent{{-2.0, 1.8, 1.5}, 0.0};
   const FrontierRoute route = route_to_frontier(map, gain, agent, rc);
   ASSERT_GE(route.waypoints.size(), 2u);
@@ -172,8 +177,7 @@ TEST(FrontierRoute, WhatTheCameraSawLatelyBlocksARouteTheMapWouldAllow) {
   // 2.5 m): the only way out is shut and no route is returned.
   const VoxelMap map = room(true);
   const ViewGainEvaluator gain(map, ViewGainConfig{});
-  FrontierRouteConfig rc;
-  rc.search_radius_m = 8.0;
+  const FrontierRouteConfig rc = room_search();
   const Waypoint agent{{-2.0, 0.0, 1.5}, 0.0};
   ASSERT_FALSE(route_to_frontier(map, gain, agent, rc).waypoints.empty());
 
@@ -217,8 +221,7 @@ TEST(FrontierRoute, LegsPassTheGivenLegCheckFromWhereTheAgentWillBe) {
   // first and from the previous waypoint after that.
   const VoxelMap map = room(true);
   const ViewGainEvaluator gain(map, ViewGainConfig{});
-  FrontierRouteConfig rc;
-  rc.search_radius_m = 8.0;
+  const FrontierRouteConfig rc = room_search();
   const Waypoint agent{{-2.03, 0.04, 1.5}, 0.0};
   std::size_t calls = 0;
   const LegCheck short_legs = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -240,8 +243,7 @@ TEST(FrontierRoute, LegsPassTheGivenLegCheckFromWhereTheAgentWillBe) {
 TEST(FrontierRoute, AClosedRoomHasNoFrontier) {
   const VoxelMap map = room(false);
   const ViewGainEvaluator gain(map, ViewGainConfig{});
-  FrontierRouteConfig rc;
-  rc.search_radius_m = 8.0;
+  const FrontierRouteConfig rc = room_search();
   const FrontierRoute route = route_to_frontier(map, gain, {{-2.0, 0.0, 1.5}, 0.0}, rc);
   EXPECT_TRUE(route.waypoints.empty());
   EXPECT_GT(route.cells_searched, 100u);  // the whole room was searched
