@@ -83,10 +83,12 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
         vertices.push_back(v.position);
     if (!vertices.empty()) tour.emplace(std::move(vertices));
   }
+  // How far off the move the camera may point during a flight: the
+  // look-ahead cone when yawing while flying, else none (face the move).
+  const double flight_cone = config.yaw_while_flying ? config.look_ahead_half_angle_rad : 0.0;
   // The planner's time cost models this executor.
   PlannerConfig planner_config = config.planner;
-  planner_config.turn_free_half_angle_rad =
-      config.yaw_while_flying ? config.look_ahead_half_angle_rad : 0.0;
+  planner_config.turn_free_half_angle_rad = flight_cone;
   planner_config.straight_move_max_m =
       config.face_the_move ? config.turn_min_distance_m : std::numeric_limits<double>::infinity();
   Planner planner(planner_config, seed ^ 0x9E3779B97F4A7C15ULL, reference, std::move(tour),
@@ -126,25 +128,18 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
           const double move_heading = std::atan2(move.y(), move.x());
           const double cone = config.look_ahead_half_angle_rad;
           const double off = std::remainder(agent.yaw - move_heading, 2.0 * std::numbers::pi);
-          if (config.yaw_while_flying) {
-            // Fly towards the node's view yaw as far as the cone allows:
-            // yaw_fly = heading + clamp(wrap(yaw_goal - heading), -cone, cone).
-            const double to_view = std::remainder(goal.yaw - move_heading, 2.0 * std::numbers::pi);
-            heading = move_heading + std::clamp(to_view, -cone, cone);
-          } else {
-            heading = move_heading;
-          }
+          // Fly towards the node's view yaw as far as the flight cone allows:
+          // yaw_fly = heading + clamp(wrap(yaw_goal - heading), -cone, cone).
+          const double to_view = std::remainder(goal.yaw - move_heading, 2.0 * std::numbers::pi);
+          heading = move_heading + std::clamp(to_view, -flight_cone, flight_cone);
           if (std::abs(off) <= cone) {
             // The camera already looks along the move: check it, then fly.
             phase = Phase::kLooking;
             look_until = sim.time();
             break;
           }
-          // Turn until the move is inside the cone (its near edge when yawing
-          // while flying; straight at it otherwise).
-          const double turn_to =
-              config.yaw_while_flying ? move_heading + std::copysign(cone, off) : move_heading;
-          sim.command({agent.position, turn_to});
+          // Turn until the move lies on the flight cone's near edge.
+          sim.command({agent.position, move_heading + std::copysign(flight_cone, off)});
           phase = Phase::kTurned;
           break;
         }
