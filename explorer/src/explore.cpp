@@ -85,10 +85,11 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
   }
   // How far off the move the camera may point during a flight: the
   // look-ahead cone when yawing while flying, else none (face the move).
-  const double flight_cone = config.yaw_while_flying ? config.look_ahead_half_angle_rad : 0.0;
-  // The planner's time cost models this executor.
+  const double planned_flight_cone =
+      config.yaw_while_flying ? config.look_ahead_half_angle_rad : 0.0;
+  // The planner's time cost models this executor (with enough landmarks).
   PlannerConfig planner_config = config.planner;
-  planner_config.turn_free_half_angle_rad = flight_cone;
+  planner_config.turn_free_half_angle_rad = planned_flight_cone;
   planner_config.straight_move_max_m =
       config.face_the_move ? config.turn_min_distance_m : std::numeric_limits<double>::infinity();
   Planner planner(planner_config, seed ^ 0x9E3779B97F4A7C15ULL, reference, std::move(tour),
@@ -126,6 +127,11 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
             break;
           }
           const double move_heading = std::atan2(move.y(), move.x());
+          // This move's flight cone: none while the VIO tracks few landmarks.
+          const double flight_cone =
+              sim.odometry().tracked_landmarks() >= config.yaw_while_flying_min_tracked
+                  ? planned_flight_cone
+                  : 0.0;
           const double cone = config.look_ahead_half_angle_rad;
           const double off = std::remainder(agent.yaw - move_heading, 2.0 * std::numbers::pi);
           // Fly towards the node's view yaw as far as the flight cone allows:

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 
 #include "fpx/explorer/explore.hpp"
@@ -201,7 +202,13 @@ TEST(Explore, SameSeedSameRunAndTheAgentExplores) {
 // The executor keeps the camera on the way ahead: whenever the MAV moves,
 // its true heading of motion lies within the look-ahead cone of its yaw,
 // whether it yaws while flying or flies facing the move.
-class ExploreLookAhead : public ::testing::TestWithParam<bool> {};
+struct LookAheadCase {
+  bool yaw_while_flying;
+  std::size_t min_tracked;  // ExploreConfig::yaw_while_flying_min_tracked [-]
+  bool expect_off_axis;     // the camera turns off the motion axis during flights
+};
+
+class ExploreLookAhead : public ::testing::TestWithParam<LookAheadCase> {};
 
 TEST_P(ExploreLookAhead, TheMoveStaysInsideTheCameraCone) {
   floorplan::EnvironmentPlan env;
@@ -211,7 +218,8 @@ TEST_P(ExploreLookAhead, TheMoveStaysInsideTheCameraCone) {
   ExploreConfig c;
   c.planner = load_planner_preset("rcp");
   c.simulation.follow = FollowMode::kEstimate;  // as fpx explore flies
-  c.yaw_while_flying = GetParam();
+  c.yaw_while_flying = GetParam().yaw_while_flying;
+  c.yaw_while_flying_min_tracked = GetParam().min_tracked;
   c.duration_s = 90.0;
   const ExploreResult r = explore(world, c, 5);
   const auto& poses = r.simulation.ground_truth.poses;
@@ -236,18 +244,26 @@ TEST_P(ExploreLookAhead, TheMoveStaysInsideTheCameraCone) {
         const double off = std::abs(std::remainder(
             std::atan2(d.y(), d.x()) - yaw_of(poses[k].rotation_matrix()), 2.0 * std::numbers::pi));
         EXPECT_LE(off, c.look_ahead_half_angle_rad + 0.05) << "t = " << 0.1 * double(k) << " s";
-        off_axis += off > 0.1;
+        off_axis += off > 0.3;
       }
     i = end;
   }
   EXPECT_GT(moving, 100u);
-  // Yawing while flying turns the camera off the motion axis on the way.
-  if (GetParam()) {
-    EXPECT_GT(off_axis, moving / 10);
+  // Yawing while flying turns the camera off the motion axis on the way;
+  // flying facing the move keeps it on the axis.
+  if (GetParam().expect_off_axis) {
+    EXPECT_GT(off_axis, moving / 5);
+  } else {
+    EXPECT_LT(off_axis, moving / 20);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(YawWhileFlying, ExploreLookAhead, ::testing::Bool());
+// The textured test walls give far more than 12 landmarks in view; a gate no
+// count reaches makes the MAV face every move, as with yaw_while_flying off.
+INSTANTIATE_TEST_SUITE_P(
+    YawWhileFlying, ExploreLookAhead,
+    ::testing::Values(LookAheadCase{false, 12, false}, LookAheadCase{true, 12, true},
+                      LookAheadCase{true, std::numeric_limits<std::size_t>::max(), false}));
 
 TEST(ObservedArea, ADepthImageOfOneWallMarksItsCells) {
   floorplan::EnvironmentPlan env;

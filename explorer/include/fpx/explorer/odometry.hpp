@@ -133,6 +133,9 @@ class OdometrySimulator {
   const std::vector<PoseGraphEdge>& loop_edges() const { return loop_edges_; }
   /// Landmarks observed at the last step (exact, simulator side).
   const std::vector<ObservedLandmark>& last_observations() const { return observed_; }
+  /// How many landmarks the VIO tracked at the last step: a count the
+  /// estimator knows of itself (agent knowledge, unlike the observations).
+  std::size_t tracked_landmarks() const { return observed_.size(); }
   bool diverged() const { return diverged_; }
   const OdometryConfig& config() const { return config_; }
 
