@@ -362,12 +362,16 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
       route_.clear();
       break;
     }
-    if (route_.empty()) nodes_.clear();  // a fresh tree at the goal
+    if (route_.empty()) reset_root(leg);  // a fresh tree at the goal
     return leg;
   }
   if (tour_) tour_->update(agent.position.head<2>());  // tour follower: reached / re-target
-  // A tree grown while the agent flew elsewhere (a global route, a long
-  // reversal) is rooted where the agent no longer is: start afresh.
+  // A tree rooted where the agent no longer is (the estimate moved, or a
+  // move ended off its target) starts afresh. A move that leaves no tree
+  // roots a fresh one at its target, so the expansions during the flight
+  // grow it where they will be used (rooted at the first pose of the flight
+  // instead, it was dropped on arrival, and the agent turned in place to
+  // grow another: rh-nbvp once per segment, a reversal at every step).
   if (!nodes_.empty() && (nodes_[0].position - agent.position).norm() > 0.5) nodes_.clear();
   if (nodes_.empty()) reset_root(agent);
   nodes_[0].position = agent.position;  // the agent is where its estimate says
@@ -396,7 +400,7 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
   ++stats_.segments;
   if (config_.tree != TreeKind::kRrtStar) {
     const PlannerNode target = nodes_[static_cast<std::size_t>(child)];
-    nodes_.clear();  // RH-NBVP rebuilds from the next pose
+    reset_root({target.position, target.yaw});  // RH-NBVP rebuilds from the next pose
     return {target.position, target.yaw};
   }
   // Shortcut (RRT*): fly straight to the deepest node of the chosen branch
@@ -486,6 +490,7 @@ Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
       route_.assign(route.waypoints.rbegin(), route.waypoints.rend());
       const Waypoint leg = route_.back();
       route_.pop_back();
+      if (route_.empty()) reset_root(leg);
       return leg;
     }
   }
@@ -508,6 +513,7 @@ Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
     executed_.clear();
     return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
   }
+  reset_root(back);
   return back;
 }
 

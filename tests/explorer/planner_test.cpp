@@ -120,6 +120,32 @@ TEST(Planner, ExponentialDiscountPrefersTheNearGainWhenLambdaIsLarge) {
   EXPECT_EQ(far.best_child(), 1);
 }
 
+TEST(Planner, ARebuiltTreeIsRootedAtTheMovesTargetAndGrowsDuringTheFlight) {
+  // RH-NBVP drops its tree with each move. The expansions of the flight (the
+  // agent still at its start when the first second's budget comes) must grow
+  // the next tree at the target, where next() is called on arrival; rooted
+  // at the start it was dropped there, and the agent turned in place instead.
+  VoxelMapConfig mc;
+  mc.resolution_m = 0.2;
+  VoxelMap map(mc);
+  map.mark_free({-2, -2, 0.2}, {2, 2, 2.8});  // unknown beyond: gain near the sides
+  PlannerConfig c = load_planner_preset("rh-nbvp");
+  c.gain.ray_spacing_rad = 0.2;
+  Planner planner(c, 2);
+  const Waypoint start{{0, 0, 1.5}, 0.0};
+  planner.expand(map, start, 200);
+  const Waypoint target = planner.next(map, start);
+  ASSERT_EQ(planner.stats().segments, 1u);
+  ASSERT_GT((target.position - start.position).norm(), 0.5);  // far enough to tell the roots apart
+  planner.expand(map, start, 100);
+  ASSERT_FALSE(planner.nodes().empty());
+  EXPECT_EQ(planner.nodes()[0].position, target.position);
+  EXPECT_GT(planner.nodes().size(), 10u);
+  planner.next(map, target);
+  EXPECT_EQ(planner.stats().segments, 2u);
+  EXPECT_EQ(planner.stats().backtracks, 0u);
+}
+
 struct FixedPose final : ReferencePose {
   Waypoint now() const override { return {{0.5, 0, 1}, 0.0}; }
   bool is_oracle() const override { return true; }
