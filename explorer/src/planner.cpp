@@ -349,6 +349,11 @@ void Planner::reroot(int new_root) {
   update_path_sums(0);
 }
 
+Waypoint Planner::route_leg(const Waypoint& leg) {
+  if (route_.empty()) reset_root(leg);  // the last leg: a fresh tree at the goal
+  return leg;
+}
+
 Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
   escape_target_.reset();
   executed_.push_back(agent);
@@ -362,8 +367,7 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
       route_.clear();
       break;
     }
-    if (route_.empty()) reset_root(leg);  // a fresh tree at the goal
-    return leg;
+    return route_leg(leg);
   }
   if (tour_) tour_->update(agent.position.head<2>());  // tour follower: reached / re-target
   // A tree rooted where the agent no longer is (the estimate moved, or a
@@ -490,8 +494,7 @@ Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
       route_.assign(route.waypoints.rbegin(), route.waypoints.rend());
       const Waypoint leg = route_.back();
       route_.pop_back();
-      if (route_.empty()) reset_root(leg);
-      return leg;
+      return route_leg(leg);
     }
   }
   // Back along the own path, skipping poses closer than 0.5 m; one the

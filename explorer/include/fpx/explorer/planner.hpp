@@ -172,6 +172,8 @@ class Planner {
 
  private:
   void reset_root(const Waypoint& agent);
+  // A popped leg of the global route, to fly; the last one roots a fresh tree at its end.
+  Waypoint route_leg(const Waypoint& leg);
   bool free_segment(const VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   bool escape_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   void evaluate_gain(const VoxelMap& map, int node);
