@@ -122,16 +122,18 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
             floorplan_reference->set_pose(sim.odometry().odometry_pose(), sim.estimate());
           goal = planner.next(sim.map(), agent);
           const Eigen::Vector2d move = (goal.position - agent.position).head<2>();
-          if (!config.face_the_move || move.norm() <= config.turn_min_distance_m) {
+          // A well-tracked move may be short and unfaced, and may yaw on the way.
+          const bool well_tracked =
+              sim.odometry().tracked_landmarks() >= config.well_tracked_min_landmarks;
+          const double unfaced_max_m =
+              well_tracked ? config.turn_min_distance_m : config.turn_min_distance_few_landmarks_m;
+          if (!config.face_the_move || move.norm() <= unfaced_max_m) {
             sim.command(goal);
             break;
           }
           const double move_heading = std::atan2(move.y(), move.x());
           // This move's flight cone: none while the VIO tracks few landmarks.
-          const double flight_cone =
-              sim.odometry().tracked_landmarks() >= config.yaw_while_flying_min_tracked
-                  ? planned_flight_cone
-                  : 0.0;
+          const double flight_cone = well_tracked ? planned_flight_cone : 0.0;
           const double cone = config.look_ahead_half_angle_rad;
           const double off = std::remainder(agent.yaw - move_heading, 2.0 * std::numbers::pi);
           // Fly towards the node's view yaw as far as the flight cone allows:

@@ -73,10 +73,12 @@ double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
 
 bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
                            const Eigen::Vector3d& b) const {
+  // No steeper than the camera sees (0.1 m of height change always allowed).
+  const Eigen::Vector3d d = b - a;
+  if (std::abs(d.z()) > std::tan(config_.max_slope_rad) * d.head<2>().norm() + 0.1) return false;
   // The segment and two copies offset by the clearance to either side must
   // run through known free space, and the end must keep the clearance ahead.
   if (!map.segment_free(a, b)) return false;
-  const Eigen::Vector3d d = b - a;
   const double length = d.norm();
   // The side copies start one clearance along the segment: an agent that is
   // already near a wall in its map may still move away from it.
@@ -181,6 +183,9 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
     }
     const Eigen::Vector3d from = nodes_[static_cast<std::size_t>(nearest)].position;
     Eigen::Vector3d to = sample;
+    // No steeper than max_slope: |dz| <= tan(max_slope) |dxy|.
+    const double dz_max = std::tan(config_.max_slope_rad) * (to - from).head<2>().norm();
+    to.z() = from.z() + std::clamp(to.z() - from.z(), -dz_max, dz_max);
     const double length = (to - from).norm();
     if (length < 0.2) continue;
     if (length > config_.extension_range_m)
@@ -473,9 +478,11 @@ Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
     rc.search_radius_m = config_.global_search_radius_m;
     rc.min_gain_m3 = config_.min_gain_m3;
     rc.leg_m = config_.extension_range_m;
-    FrontierRoute route = route_to_frontier(
-        map, *gain_, agent, rc, obstacles_,
-        [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return free_segment(map, a, b); });
+    FrontierRoute route =
+        route_to_frontier(map, *gain_, agent, rc, obstacles_,
+                          [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+                            return free_segment(map, a, b);
+                          });
     ++stats_.global_searches;
     stats_.gain_evaluations += route.gains_evaluated;
     // An agent its own map puts within the clearance of something (drift

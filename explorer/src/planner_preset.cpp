@@ -104,6 +104,7 @@ PlannerConfig read_planner_preset(const std::string& path) {
   integer("rewire_neighbours", c.rewire_neighbours);
   number("sampling_radius_m", c.sampling_radius_m);
   number("clearance_m", c.clearance_m);
+  number("max_slope_deg", c.max_slope_rad, kDeg);
   number("min_height_m", c.min_height_m);
   number("max_height_m", c.max_height_m);
   integer("expansions_per_s", c.expansions_per_s);
@@ -135,6 +136,8 @@ PlannerConfig read_planner_preset(const std::string& path) {
       c.reference == ReferenceKind::kTruePose && !oracle)
     throw InputError(path, "cost '" + doc["cost"].as<std::string>() +
                                "' reads the true pose: the preset must say 'oracle: true'");
+  if (!(c.max_slope_rad > 0.0) || c.max_slope_rad > std::numbers::pi / 2.0)
+    throw InputError(path, "max_slope_deg must lie in (0, 90]");
   if (c.min_height_m >= c.max_height_m)
     throw InputError(path, "min_height_m must be below max_height_m");
   return c;

@@ -55,6 +55,41 @@ TEST(Planner, RrtStarRewiringLowersPathCosts) {
   EXPECT_LT(star, 0.9 * rrt) << "RRT " << rrt << " RRT* " << star;
 }
 
+// The forward camera sees +-36.9 deg: no edge of any tree is steeper than
+// max_slope (plus 0.1 m of height), and a steep segment through known free
+// space is refused while a shallow one passes.
+class PlannerSlope : public ::testing::TestWithParam<TreeKind> {};
+
+TEST_P(PlannerSlope, NoEdgeIsSteeperThanTheCameraSees) {
+  const VoxelMap map = open_space();
+  PlannerConfig c;
+  c.tree = GetParam();
+  c.max_nodes = 300;
+  c.gain.ray_spacing_rad = 0.5;
+  c.gain.max_range_m = 1.0;
+  Planner planner(c, 11);
+  planner.expand(map, {{0, 0, 1.5}, 0.0}, 600);
+  ASSERT_GT(planner.nodes().size(), 100u);
+  const double tan_slope = std::tan(c.max_slope_rad);
+  std::size_t climbing = 0;
+  for (std::size_t k = 1; k < planner.nodes().size(); ++k) {
+    const PlannerNode& n = planner.nodes()[k];
+    const Eigen::Vector3d d =
+        n.position - planner.nodes()[static_cast<std::size_t>(n.parent)].position;
+    EXPECT_LE(std::abs(d.z()), tan_slope * d.head<2>().norm() + 0.1 + 1e-9) << "node " << k;
+    climbing += std::abs(d.z()) > 0.3 * d.head<2>().norm();
+  }
+  EXPECT_GT(climbing, 10u);  // the tree still changes height
+  const Eigen::Vector3d a(0, 0, 1.5);
+  EXPECT_TRUE(planner.segment_clear(map, a, {1.0, 0, 2.0}));   // 27 deg
+  EXPECT_FALSE(planner.segment_clear(map, a, {0.5, 0, 2.5}));  // 63 deg
+  EXPECT_FALSE(planner.segment_clear(map, a, {0, 0, 0.8}));    // straight down, 0.7 m
+  EXPECT_TRUE(planner.segment_clear(map, a, {0, 0, 1.58}));    // a 0.08 m height step
+}
+
+INSTANTIATE_TEST_SUITE_P(Trees, PlannerSlope,
+                         ::testing::Values(TreeKind::kRrtRebuild, TreeKind::kRrtStar));
+
 TEST(Planner, TimeCostIsTheExecutorsFlightAndTurnTime) {
   // v_max 1 m/s, yaw rate 1.57 rad/s, cone 0.52 rad, moves over 0.5 m turn first.
   PlannerConfig c;
@@ -186,6 +221,11 @@ TEST(PlannerPreset, BuiltInPresetsLoadAndUnknownKeysAreRejected) {
   }
   std::ofstream(bad) << "name: sneaky\ncost: drift\n";  // an oracle that does not say so
   EXPECT_THROW(read_planner_preset(bad.string()), geometry::InputError);
+  std::ofstream(bad) << "name: x\nmax_slope_deg: 20\n";
+  EXPECT_NEAR(read_planner_preset(bad.string()).max_slope_rad, 20.0 * std::numbers::pi / 180.0,
+              1e-12);
+  std::ofstream(bad) << "name: x\nmax_slope_deg: 0\n";  // nothing could climb or descend
+  EXPECT_THROW(read_planner_preset(bad.string()), geometry::InputError);
   std::filesystem::remove(bad);
 }
 
@@ -227,11 +267,13 @@ TEST(Explore, SameSeedSameRunAndTheAgentExplores) {
 
 // The executor keeps the camera on the way ahead: whenever the MAV moves,
 // its true heading of motion lies within the look-ahead cone of its yaw,
-// whether it yaws while flying or flies facing the move.
+// whether it yaws while flying or flies facing the move; below the landmark
+// count of a well-tracked flight, short moves too.
 struct LookAheadCase {
   bool yaw_while_flying;
-  std::size_t min_tracked;  // ExploreConfig::yaw_while_flying_min_tracked [-]
+  std::size_t min_tracked;  // ExploreConfig::well_tracked_min_landmarks [-]
   bool expect_off_axis;     // the camera turns off the motion axis during flights
+  bool faces_short_moves;   // moves over turn_min_distance_few_landmarks_m are faced
 };
 
 class ExploreLookAhead : public ::testing::TestWithParam<LookAheadCase> {};
@@ -245,13 +287,16 @@ TEST_P(ExploreLookAhead, TheMoveStaysInsideTheCameraCone) {
   c.planner = load_planner_preset("rcp");
   c.simulation.follow = FollowMode::kEstimate;  // as fpx explore flies
   c.yaw_while_flying = GetParam().yaw_while_flying;
-  c.yaw_while_flying_min_tracked = GetParam().min_tracked;
+  c.well_tracked_min_landmarks = GetParam().min_tracked;
   c.duration_s = 90.0;
   const ExploreResult r = explore(world, c, 5);
   const auto& poses = r.simulation.ground_truth.poses;
   // Runs of motion above 0.2 m/s (the MAV stops between moves); moves no longer than
-  // turn_min_distance_m are flown without turning first and are skipped.
-  std::size_t moving = 0, off_axis = 0;
+  // turn_min_distance_m (well tracked) are flown without turning first and are skipped.
+  const double faced_from_m = GetParam().faces_short_moves
+                                  ? c.turn_min_distance_few_landmarks_m + 0.1
+                                  : c.turn_min_distance_m + 0.1;
+  std::size_t moving = 0, long_moving = 0, off_axis = 0, short_moving = 0;
   std::size_t i = 1;
   while (i < poses.size()) {
     auto step = [&](std::size_t k) { return poses[k].translation - poses[k - 1].translation; };
@@ -263,33 +308,41 @@ TEST_P(ExploreLookAhead, TheMoveStaysInsideTheCameraCone) {
     double length = 0.0;
     while (end < poses.size() && step(end).head<2>().norm() >= 0.02)
       length += step(end++).head<2>().norm();
-    if (length > c.turn_min_distance_m + 0.1)
+    if (length > faced_from_m)
       for (std::size_t k = i; k < end; ++k) {
         ++moving;
+        short_moving += length <= c.turn_min_distance_m;
+        long_moving += length > c.turn_min_distance_m + 0.1;
         const Eigen::Vector3d d = step(k);
         const double off = std::abs(std::remainder(
             std::atan2(d.y(), d.x()) - yaw_of(poses[k].rotation_matrix()), 2.0 * std::numbers::pi));
         EXPECT_LE(off, c.look_ahead_half_angle_rad + 0.05) << "t = " << 0.1 * double(k) << " s";
-        off_axis += off > 0.3;
+        // (A short move already inside the cone is flown without a turn.)
+        if (length > c.turn_min_distance_m + 0.1) off_axis += off > 0.3;
       }
     i = end;
   }
   EXPECT_GT(moving, 100u);
+  if (GetParam().faces_short_moves) {
+    EXPECT_GT(short_moving, 0u);  // short moves were checked
+  }
   // Yawing while flying turns the camera off the motion axis on the way;
-  // flying facing the move keeps it on the axis.
+  // flying facing the move keeps it on the axis (but for moves that began
+  // inside the cone, which turn to the axis on the way).
   if (GetParam().expect_off_axis) {
-    EXPECT_GT(off_axis, moving / 5);
+    EXPECT_GT(off_axis, long_moving / 5);
   } else {
-    EXPECT_LT(off_axis, moving / 20);
+    EXPECT_LT(off_axis, long_moving / 10);
   }
 }
 
 // The textured test walls give far more than 12 landmarks in view; a gate no
-// count reaches makes the MAV face every move, as with yaw_while_flying off.
+// count reaches makes the MAV face every move, short ones too, and fly
+// straight, as with yaw_while_flying off.
 INSTANTIATE_TEST_SUITE_P(
     YawWhileFlying, ExploreLookAhead,
-    ::testing::Values(LookAheadCase{false, 12, false}, LookAheadCase{true, 12, true},
-                      LookAheadCase{true, std::numeric_limits<std::size_t>::max(), false}));
+    ::testing::Values(LookAheadCase{false, 12, false, false}, LookAheadCase{true, 12, true, false},
+                      LookAheadCase{true, std::numeric_limits<std::size_t>::max(), false, true}));
 
 TEST(ObservedArea, ADepthImageOfOneWallMarksItsCells) {
   floorplan::EnvironmentPlan env;

@@ -33,14 +33,21 @@ struct ExploreConfig {
   /// way ahead; the turn costs no extra time when the flight is longer).
   /// false: face the move exactly, fly straight ahead.
   bool yaw_while_flying = true;
-  /// ... but only while the VIO tracks at least this many landmarks (the
-  /// estimator knows its own feature count): where texture is sparse, a
-  /// yawing flight drifts more and loses features, so the MAV faces the move
-  /// and flies straight instead. 12 (2.4x the divergence limit) measured
-  /// best: warehouse 0 contacts and 3 of 10 rcp/aep runs diverged (8 of 10
-  /// ungated); maze rcp/aep 92.2/92.9 % (20: 89.5/90.4 %) [-].
-  std::size_t yaw_while_flying_min_tracked = 12;
-  double turn_min_distance_m = 0.5;  ///< [m]
+  /// A well-tracked flight: the VIO tracks at least this many landmarks (the
+  /// estimator knows its own feature count). Below it the MAV does not yaw
+  /// while flying (where texture is sparse a yawing flight drifts more and
+  /// loses features) and faces every move longer than
+  /// turn_min_distance_few_landmarks_m. 12 (2.4x the divergence limit)
+  /// measured best for the yaw: warehouse 0 contacts and 3 of 10 rcp/aep runs
+  /// diverged (8 of 10 ungated); maze rcp/aep 92.2/92.9 % (20: 89.5/90.4 %) [-].
+  std::size_t well_tracked_min_landmarks = 12;
+  double turn_min_distance_m = 0.5;  ///< shorter moves are flown without facing them [m]
+  /// turn_min_distance_m while the VIO tracks few landmarks. The drift of a
+  /// blind spell (noise x21 with 0-1 landmarks) moves the remembered walls
+  /// by decimetres within seconds; only a depth image along the move places
+  /// the wall ahead right, so short moves are faced too (a 0.2 m unfaced
+  /// move 50 deg off the camera axis hit a wall: warehouse, frontier seed 4) [m].
+  double turn_min_distance_few_landmarks_m = 0.05;
   /// No turn when the move already lies within this of the camera axis [rad].
   double look_ahead_half_angle_rad = 0.52;
 };

@@ -61,10 +61,16 @@ struct PlannerConfig {
   int rewire_neighbours = 20;      ///< RRT* neighbours considered [-]
   double sampling_radius_m = 5.0;  ///< semilocal sampling around the agent [m]
   double clearance_m = 0.4;        ///< segments keep this from unknown/occupied voxels [m]
-  double min_height_m = 0.5;       ///< node height limits [m]
-  double max_height_m = 2.5;       ///< [m]
-  int expansions_per_s = 20;       ///< planning budget: tree expansions per simulated second [1/s]
-  int max_nodes = 400;             ///< tree size cap (oldest far nodes are not kept beyond it) [-]
+  /// Segments climb or descend at most this steeply (plus 0.1 m of height):
+  /// the forward camera (73.7 deg vertical field of view, +-36.9 deg) must see
+  /// where the MAV goes. A 56 deg descent of 1.3 m below the view ended 0.19 m
+  /// from a shelf the remembered, drifted points put elsewhere (warehouse,
+  /// dap-tsp seed 1) [rad].
+  double max_slope_rad = 0.52;
+  double min_height_m = 0.5;  ///< node height limits [m]
+  double max_height_m = 2.5;  ///< [m]
+  int expansions_per_s = 20;  ///< planning budget: tree expansions per simulated second [1/s]
+  int max_nodes = 400;        ///< tree size cap (oldest far nodes are not kept beyond it) [-]
   /// Back tracker: when nothing near is worth a move, fly a path through the
   /// own map to the nearest view that still sees unknown space (AEP's global
   /// step) before reversing along the flown path. RH-NBVP has no such step.
