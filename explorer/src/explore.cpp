@@ -120,11 +120,13 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
         case Phase::kPlan: {
           if (floorplan_reference)
             floorplan_reference->set_pose(sim.odometry().odometry_pose(), sim.estimate());
-          goal = planner.next(sim.map(), agent);
-          const Eigen::Vector2d move = (goal.position - agent.position).head<2>();
-          // A well-tracked move may be short and unfaced, and may yaw on the way.
+          // A well-tracked move may be long, short and unfaced, and may yaw on the way.
           const bool well_tracked =
               sim.odometry().tracked_landmarks() >= config.well_tracked_min_landmarks;
+          goal = planner.next(
+              sim.map(), agent,
+              well_tracked ? std::nullopt : std::optional(config.max_segment_few_landmarks_m));
+          const Eigen::Vector2d move = (goal.position - agent.position).head<2>();
           const double unfaced_max_m =
               well_tracked ? config.turn_min_distance_m : config.turn_min_distance_few_landmarks_m;
           if (!config.face_the_move || move.norm() <= unfaced_max_m) {

@@ -73,9 +73,7 @@ double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
 
 bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
                            const Eigen::Vector3d& b) const {
-  // No steeper than the camera sees (0.1 m of height change always allowed).
   const Eigen::Vector3d d = b - a;
-  if (std::abs(d.z()) > std::tan(config_.max_slope_rad) * d.head<2>().norm() + 0.1) return false;
   // The segment and two copies offset by the clearance to either side must
   // run through known free space, and the end must keep the clearance ahead.
   if (!map.segment_free(a, b)) return false;
@@ -92,6 +90,17 @@ bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
   }
   if (length > 1e-9 && !map.segment_free(b, b + config_.clearance_m / length * d)) return false;
   return !obstacles_ || obstacles_->clear(a, b, config_.clearance_m);
+}
+
+bool Planner::edge_free(const VoxelMap& map, const Eigen::Vector3d& a,
+                        const Eigen::Vector3d& b) const {
+  // No steeper than the camera sees (0.1 m of height change always allowed).
+  // Only the tree's edges and shortcuts: the checks of a chosen move keep
+  // free_segment, so that an estimate that moved the root a little in height
+  // does not drop the tree.
+  const Eigen::Vector3d d = b - a;
+  return std::abs(d.z()) <= std::tan(config_.max_slope_rad) * d.head<2>().norm() + 0.1 &&
+         free_segment(map, a, b);
 }
 
 bool Planner::escape_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
@@ -191,10 +200,10 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
     if (length > config_.extension_range_m)
       to = from + config_.extension_range_m / length * (to - from);
     // Crop to what is free, halving down to 0.3 m.
-    bool ok = free_segment(map, from, to);
+    bool ok = edge_free(map, from, to);
     while (!ok && (to - from).norm() > 0.6) {
       to = from + 0.5 * (to - from);
-      ok = free_segment(map, from, to);
+      ok = edge_free(map, from, to);
     }
     if (!ok) continue;
 
@@ -225,7 +234,7 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
         near.push_back(k);
         if (k == nearest) continue;
         const double c = nodes_[static_cast<std::size_t>(k)].path_cost + edge(k, id);
-        if (c < best_cost && free_segment(map, nodes_[static_cast<std::size_t>(k)].position, to)) {
+        if (c < best_cost && edge_free(map, nodes_[static_cast<std::size_t>(k)].position, to)) {
           best_cost = c;
           parent = k;
         }
@@ -243,7 +252,7 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
       PlannerNode& q = nodes_[static_cast<std::size_t>(k)];
       const double via = nodes_[static_cast<std::size_t>(id)].path_cost + edge(id, k);
       if (via + 1e-12 >= q.path_cost) continue;
-      if (!free_segment(map, to, q.position)) continue;
+      if (!edge_free(map, to, q.position)) continue;
       // No cycles: the new node must not descend from q.
       bool descendant = false;
       for (int a = id; a >= 0; a = nodes_[static_cast<std::size_t>(a)].parent)
@@ -359,7 +368,8 @@ Waypoint Planner::route_leg(const Waypoint& leg) {
   return leg;
 }
 
-Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
+Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent,
+                       std::optional<double> max_segment_m) {
   escape_target_.reset();
   executed_.push_back(agent);
   // On a global route: its next leg, while the map and the obstacle memory
@@ -416,13 +426,14 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent) {
   // that is within max_segment_m and reachable in a straight free line, and
   // keep its subtree; the rest-to-rest profile makes one long segment much
   // faster than several short ones.
-  const int step = shortcut(map, agent, child);
+  const int step = shortcut(map, agent, child, max_segment_m.value_or(config_.max_segment_m));
   const PlannerNode target = nodes_[static_cast<std::size_t>(step)];
   reroot(step);
   return {target.position, target.yaw};
 }
 
-int Planner::shortcut(const VoxelMap& map, const Waypoint& agent, int child) const {
+int Planner::shortcut(const VoxelMap& map, const Waypoint& agent, int child,
+                      double max_segment_m) const {
   // The branch from `child` to the best node: global normalized values are
   // subtree maxima, so follow the children that carry the same value; other
   // value computers: the best node anywhere, if it descends from `child`.
@@ -451,8 +462,7 @@ int Planner::shortcut(const VoxelMap& map, const Waypoint& agent, int child) con
   for (auto it = branch.rbegin(); it != branch.rend(); ++it) {
     const Eigen::Vector3d& p = nodes_[static_cast<std::size_t>(*it)].position;
     if (*it == child) return child;
-    if ((p - agent.position).norm() <= config_.max_segment_m &&
-        free_segment(map, agent.position, p))
+    if ((p - agent.position).norm() <= max_segment_m && edge_free(map, agent.position, p))
       return *it;
   }
   return child;

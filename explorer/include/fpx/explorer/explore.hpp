@@ -48,6 +48,11 @@ struct ExploreConfig {
   /// the wall ahead right, so short moves are faced too (a 0.2 m unfaced
   /// move 50 deg off the camera axis hit a wall: warehouse, frontier seed 4) [m].
   double turn_min_distance_few_landmarks_m = 0.05;
+  /// The longest RRT* shortcut while the VIO tracks few landmarks (the
+  /// config's max_segment_m otherwise): a blind metre drifts ~0.2 m (a 2.7 m
+  /// shortcut with 2 landmarks drifted 0.7 m and then grazed a shelf's
+  /// corner: warehouse, dafp seed 1) [m].
+  double max_segment_few_landmarks_m = 1.5;
   /// No turn when the move already lies within this of the camera axis [rad].
   double look_ahead_half_angle_rad = 0.52;
 };

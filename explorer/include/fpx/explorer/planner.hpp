@@ -61,7 +61,7 @@ struct PlannerConfig {
   int rewire_neighbours = 20;      ///< RRT* neighbours considered [-]
   double sampling_radius_m = 5.0;  ///< semilocal sampling around the agent [m]
   double clearance_m = 0.4;        ///< segments keep this from unknown/occupied voxels [m]
-  /// Segments climb or descend at most this steeply (plus 0.1 m of height):
+  /// Tree edges and shortcuts climb or descend at most this steeply (+0.1 m):
   /// the forward camera (73.7 deg vertical field of view, +-36.9 deg) must see
   /// where the MAV goes. A 56 deg descent of 1.3 m below the view ended 0.19 m
   /// from a shelf the remembered, drifted points put elsewhere (warehouse,
@@ -145,8 +145,10 @@ class Planner {
   /// Grows the tree by `expansions` samples around `agent` in `map`.
   void expand(const VoxelMap& map, const Waypoint& agent, int expansions);
   /// Recomputes gains near the agent and all values; then picks the next
-  /// waypoint to fly to (agent frame), or a back-tracking move.
-  Waypoint next(const VoxelMap& map, const Waypoint& agent);
+  /// waypoint to fly to (agent frame), or a back-tracking move. An RRT*
+  /// shortcut reaches at most `max_segment_m` (default: the config's) [m].
+  Waypoint next(const VoxelMap& map, const Waypoint& agent,
+                std::optional<double> max_segment_m = std::nullopt);
 
   /// The SLAM estimate jumped by C (a loop closure: T_W_B_est' = C T_W_B_est):
   /// the tree, the flown path and the global route move with it.
@@ -181,12 +183,14 @@ class Planner {
   // A popped leg of the global route, to fly; the last one roots a fresh tree at its end.
   Waypoint route_leg(const Waypoint& leg);
   bool free_segment(const VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  // free_segment, and no steeper than max_slope (tree edges, shortcuts).
+  bool edge_free(const VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   bool escape_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   void evaluate_gain(const VoxelMap& map, int node);
   void update_path_sums(int node);
   void reroot(int new_root);
   Waypoint back_track(const VoxelMap& map, const Waypoint& agent);
-  int shortcut(const VoxelMap& map, const Waypoint& agent, int child) const;
+  int shortcut(const VoxelMap& map, const Waypoint& agent, int child, double max_segment_m) const;
 
   PlannerConfig config_;
   std::mt19937_64 rng_;
