@@ -175,6 +175,29 @@ TEST(Planner, ARebuiltTreeIsRootedAtTheMovesTargetAndGrowsDuringTheFlight) {
   EXPECT_EQ(planner.stats().backtracks, 0u);
 }
 
+TEST(Planner, AShortcutReachesNoFartherThanTheGivenLimit) {
+  // Same seed, same map, same tree: uncapped, the RRT* shortcut skips along
+  // the branch towards the unknown beyond 4 m; capped (few landmarks), it
+  // stops at a node within the cap.
+  VoxelMapConfig mc;
+  mc.resolution_m = 0.2;
+  VoxelMap map(mc);
+  map.mark_free({-4, -4, 0.2}, {4, 4, 2.8});
+  PlannerConfig c = load_planner_preset("rcp");
+  c.gain.kind = GainKind::kNaive;  // no surfaces here for the frontier gain
+  c.gain.ray_spacing_rad = 0.2;
+  const Waypoint start{{0, 0, 1.5}, 0.0};
+  Planner free_planner(c, 3), capped_planner(c, 3);
+  free_planner.expand(map, start, 300);
+  capped_planner.expand(map, start, 300);
+  const Waypoint far = free_planner.next(map, start);
+  const Waypoint near = capped_planner.next(map, start, 1.5);
+  ASSERT_EQ(free_planner.stats().segments, 1u);
+  ASSERT_EQ(capped_planner.stats().segments, 1u);
+  ASSERT_GT((far.position - start.position).norm(), 1.5);  // the cap matters here
+  EXPECT_LE((near.position - start.position).norm(), 1.5 + 1e-9);
+}
+
 struct FixedPose final : ReferencePose {
   Waypoint now() const override { return {{0.5, 0, 1}, 0.0}; }
   bool is_oracle() const override { return true; }
