@@ -36,8 +36,9 @@ struct ExploreConfig {
   /// A well-tracked flight: the VIO tracks at least this many landmarks (the
   /// estimator knows its own feature count). Below it the MAV does not yaw
   /// while flying (where texture is sparse a yawing flight drifts more and
-  /// loses features) and faces every move longer than
-  /// turn_min_distance_few_landmarks_m. 12 (2.4x the divergence limit)
+  /// loses features), faces every move longer than
+  /// turn_min_distance_few_landmarks_m, and takes RRT* shortcuts of at most
+  /// max_segment_few_landmarks_m. 12 (2.4x the divergence limit)
   /// measured best for the yaw: warehouse 0 contacts and 3 of 10 rcp/aep runs
   /// diverged (8 of 10 ungated); maze rcp/aep 92.2/92.9 % (20: 89.5/90.4 %) [-].
   std::size_t well_tracked_min_landmarks = 12;
