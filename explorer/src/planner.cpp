@@ -73,10 +73,10 @@ double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
 
 bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
                            const Eigen::Vector3d& b) const {
-  const Eigen::Vector3d d = b - a;
   // The segment and two copies offset by the clearance to either side must
   // run through known free space, and the end must keep the clearance ahead.
   if (!map.segment_free(a, b)) return false;
+  const Eigen::Vector3d d = b - a;
   const double length = d.norm();
   // The side copies start one clearance along the segment: an agent that is
   // already near a wall in its map may still move away from it.
