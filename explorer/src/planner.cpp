@@ -26,7 +26,8 @@ Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
       reference_(std::move(reference)),
       obstacles_(obstacles),
       tour_(std::move(tour)),
-      rotations_left_(config.back_track_turns) {
+      rotations_left_(config.back_track_turns),
+      tan_max_slope_(std::tan(config.max_slope_rad)) {
   if ((config.cost == CostKind::kDrift || config.cost == CostKind::kTourDistance) && !reference_)
     throw std::invalid_argument("planner " + config.name + ": a drift cost needs a reference pose");
   if (config.cost == CostKind::kTourDistance && !tour_)
@@ -34,9 +35,10 @@ Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
                                 ": a tour cost needs the floor-plan tour");
   if (!(config.extension_range_m > 0.0) || !(config.sampling_radius_m > 0.0) ||
       config.expansions_per_s < 0 || config.max_nodes < 2 || !(config.v_max > 0.0) ||
-      !(config.yaw_rate_max > 0.0))
+      !(config.yaw_rate_max > 0.0) || !(config.max_slope_rad > 0.0) ||
+      config.max_slope_rad > std::numbers::pi / 2.0)
     throw std::invalid_argument("planner " + config.name +
-                                ": ranges, budget and speeds must be > 0");
+                                ": ranges, budget, speeds and the slope must be > 0");
 }
 
 double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
@@ -99,8 +101,7 @@ bool Planner::edge_free(const VoxelMap& map, const Eigen::Vector3d& a,
   // free_segment, so that an estimate that moved the root a little in height
   // does not drop the tree.
   const Eigen::Vector3d d = b - a;
-  return std::abs(d.z()) <= std::tan(config_.max_slope_rad) * d.head<2>().norm() + 0.1 &&
-         free_segment(map, a, b);
+  return std::abs(d.z()) <= max_rise_m(d) + 0.1 && free_segment(map, a, b);
 }
 
 bool Planner::escape_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
@@ -193,7 +194,7 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
     const Eigen::Vector3d from = nodes_[static_cast<std::size_t>(nearest)].position;
     Eigen::Vector3d to = sample;
     // No steeper than max_slope: |dz| <= tan(max_slope) |dxy|.
-    const double dz_max = std::tan(config_.max_slope_rad) * (to - from).head<2>().norm();
+    const double dz_max = max_rise_m(to - from);
     to.z() = from.z() + std::clamp(to.z() - from.z(), -dz_max, dz_max);
     const double length = (to - from).norm();
     if (length < 0.2) continue;

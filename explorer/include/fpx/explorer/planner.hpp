@@ -183,6 +183,8 @@ class Planner {
   // A popped leg of the global route, to fly; the last one roots a fresh tree at its end.
   Waypoint route_leg(const Waypoint& leg);
   bool free_segment(const VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
+  // The most a step d may climb or descend: tan(max_slope) |d_xy| [m].
+  double max_rise_m(const Eigen::Vector3d& d) const { return tan_max_slope_ * d.head<2>().norm(); }
   // free_segment, and no steeper than max_slope (tree edges, shortcuts).
   bool edge_free(const VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   bool escape_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
@@ -204,6 +206,7 @@ class Planner {
   std::optional<coverage::TourFollower> tour_;    // dap-tsp: the floor-plan tour
   std::optional<Eigen::Vector3d> escape_target_;  // the escape step last returned
   int rotations_left_ = 0;  // set from config_.back_track_turns in the constructor
+  double tan_max_slope_;    // tan(config_.max_slope_rad), once
   PlannerStats stats_;
 };
 
