@@ -1,5 +1,5 @@
-// View gain against an independent brute-force ray march, and the yaw choice
-// in a half-explored room.
+// View gain against a hand count on a hand-built map, against an independent
+// brute-force ray march, and the yaw choice in a half-explored room.
 
 #include "fpx/explorer/view_gain.hpp"
 
@@ -62,6 +62,75 @@ std::size_t brute_force_section(const VoxelMap& map, const Eigen::Vector3d& orig
   }
   return seen.size();
 }
+
+// A hand-built map at 1 m: each scan is one ray along an axis, so the
+// voxels it clears and the one it hits are known by hand (voxel (i, j, k)
+// spans [i, i + 1) x [j, j + 1) x [k, k + 1)). All on the row z = 0:
+//   from (3.5, 1.5): free (3, 1), (2, 1); occupied (1, 1)     a wall beside x = 0
+//   from (0.5, 7.5): free (0, 7), (0, 6); occupied (0, 5)     a wall across x = 0
+//   from (-3.5, -1.5): free (-4..-2, -2); occupied (-1, -2)   a wall beside x = 0
+// The view at (0.4, 0.3, 0.6) casts one ray along +y and one along -y.
+// +y: (0,1) unknown, beside (1,1): frontier; (0,2) and (0,3) unknown, no
+//     occupied face neighbour; (0,4) unknown, beside (0,5): frontier;
+//     (0,5) occupied: the ray ends. Naive 4, frontier 2.
+// -y (5.5 m, to y = -5.2): (0,-1) .. (0,-6) unknown: naive 6; only (0,-2),
+//     beside (-1,-2), is frontier: 1.
+VoxelMap hand_built_map() {
+  VoxelMapConfig c;
+  c.resolution_m = 1.0;
+  c.max_range_m = 20.0;
+  c.discretize = false;
+  VoxelMap map(c);
+  const auto scan = [&](Eigen::Vector3d from, Eigen::Vector3f to) {
+    const std::vector<Eigen::Vector3f> points{to};
+    map.insert(from, points);
+  };
+  scan({3.5, 1.5, 0.5}, {1.5f, 1.5f, 0.5f});
+  scan({0.5, 7.5, 0.5}, {0.5f, 5.5f, 0.5f});
+  scan({-3.5, -1.5, 0.5}, {-0.5f, -1.5f, 0.5f});
+  return map;
+}
+
+struct HandCount {
+  GainKind kind;
+  int sections_per_view;
+  std::size_t voxels;  // hand count of the best window
+  double yaw_rad;      // its centre
+};
+
+class ViewGainHandCount : public ::testing::TestWithParam<HandCount> {};
+
+TEST_P(ViewGainHandCount, EqualsTheCountByHand) {
+  const VoxelMap map = hand_built_map();
+  // The hand count's premises: the states the three scans leave.
+  EXPECT_EQ(map.state({1.5, 1.5, 0.5}), VoxelState::kOccupied);
+  EXPECT_EQ(map.state({0.5, 5.5, 0.5}), VoxelState::kOccupied);
+  EXPECT_EQ(map.state({-0.5, -1.5, 0.5}), VoxelState::kOccupied);
+  EXPECT_EQ(map.state({0.5, 6.5, 0.5}), VoxelState::kFree);
+  EXPECT_EQ(map.state({0.5, 2.5, 0.5}), VoxelState::kUnknown);
+  ViewGainConfig c;
+  c.kind = GetParam().kind;
+  c.yaw_sections = 2;  // sections centred on +y and -y
+  c.sections_per_view = GetParam().sections_per_view;
+  c.ray_spacing_rad = std::numbers::pi;  // one ray per section
+  c.vertical_fov_rad = 0.1;              // one row, at elevation 0
+  c.max_range_m = 5.5;
+  const ViewGain g = ViewGainEvaluator(map, c).evaluate({0.4, 0.3, 0.6});
+  EXPECT_EQ(g.voxels, GetParam().voxels);
+  EXPECT_DOUBLE_EQ(g.gain_m3, double(GetParam().voxels));  // 1 m^3 voxels
+  EXPECT_NEAR(std::remainder(g.yaw_rad - GetParam().yaw_rad, 2.0 * std::numbers::pi), 0.0, 1e-12);
+  // Both rays are walked to their end or their wall: 5 voxels along +y
+  // ((0,1) .. (0,5)), 6 along -y.
+  EXPECT_EQ(g.visited, 11u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    KnownView, ViewGainHandCount,
+    ::testing::Values(HandCount{GainKind::kNaive, 1, 6, -0.5 * std::numbers::pi},
+                      HandCount{GainKind::kFrontier, 1, 2, 0.5 * std::numbers::pi},
+                      // both sections in one view: the sums, centred at pi
+                      HandCount{GainKind::kNaive, 2, 10, std::numbers::pi},
+                      HandCount{GainKind::kFrontier, 2, 3, std::numbers::pi}));
 
 TEST(ViewGain, MatchesABruteForceRayMarch) {
   const VoxelMap map = corridor_map();
