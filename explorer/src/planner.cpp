@@ -411,7 +411,7 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent,
   const bool worth = child >= 0 && nodes_[static_cast<std::size_t>(child)].value > 0.0 && [&] {
     double best_gain = 0.0;
     for (const auto& q : nodes_) best_gain = std::max(best_gain, q.gain);
-    return best_gain >= config_.min_gain_m3;
+    return best_gain >= config_.tree_min_gain_m3;
   }();
   if (!worth ||
       !free_segment(map, agent.position, nodes_[static_cast<std::size_t>(child)].position))

@@ -113,6 +113,7 @@ PlannerConfig read_planner_preset(const std::string& path) {
   number("discount_lambda", c.discount_lambda);
   number("cost_weight", c.cost_weight);
   number("min_gain_m3", c.min_gain_m3);
+  number("tree_min_gain_m3", c.tree_min_gain_m3);
   fields["global_frontier"] = [&](const YAML::Node& n) { c.global_frontier = n.as<bool>(); };
   number("global_search_radius_m", c.global_search_radius_m);
   integer("back_track_turns", c.back_track_turns);

@@ -198,6 +198,43 @@ TEST(Planner, AShortcutReachesNoFartherThanTheGivenLimit) {
   EXPECT_LE((near.position - start.position).norm(), 1.5 + 1e-9);
 }
 
+// AEP's g_zero: the tree is followed while its best gain reaches
+// tree_min_gain_m3 (0.05 m^3); a tree of crumbs hands over to the back
+// tracker, whose first step is a quarter turn in place.
+struct TreeGainCase {
+  double gain_m3;  // of the only child
+  bool followed;
+};
+class PlannerTreeMinGain : public ::testing::TestWithParam<TreeGainCase> {};
+
+TEST_P(PlannerTreeMinGain, ATreeOfCrumbsHandsOverToTheBackTracker) {
+  VoxelMapConfig mc;
+  mc.resolution_m = 0.2;
+  VoxelMap map(mc);
+  map.mark_free({-3, -3, 0.2}, {3, 3, 2.8});
+  PlannerConfig c = load_planner_preset("rcp");
+  ASSERT_DOUBLE_EQ(c.tree_min_gain_m3, 0.05);
+  c.update_radius_m = 0.0;  // keep the given gains
+  std::vector<PlannerNode> n(2);
+  n[0].position = {0, 0, 1.5}, n[0].children = {1};
+  n[1].position = {1, 0, 1.5}, n[1].parent = 0, n[1].edge_cost = 1.0;
+  n[1].gain = GetParam().gain_m3, n[1].gain_valid = true;
+  Planner planner(c, 1);
+  planner.set_tree(n);
+  const Waypoint to = planner.next(map, {{0, 0, 1.5}, 0.0});
+  if (GetParam().followed) {
+    EXPECT_EQ(planner.stats().segments, 1u);
+    EXPECT_EQ(to.position, n[1].position);
+  } else {
+    EXPECT_EQ(planner.stats().backtracks, 1u);
+    EXPECT_EQ(to.position, n[0].position);
+    EXPECT_NEAR(to.yaw, 0.5 * std::numbers::pi, 1e-12);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AroundTheThreshold, PlannerTreeMinGain,
+                         ::testing::Values(TreeGainCase{0.04, false}, TreeGainCase{0.06, true}));
+
 struct FixedPose final : ReferencePose {
   Waypoint now() const override { return {{0.5, 0, 1}, 0.0}; }
   bool is_oracle() const override { return true; }
@@ -241,6 +278,8 @@ TEST(PlannerPreset, BuiltInPresetsLoadAndUnknownKeysAreRejected) {
   std::ofstream(bad) << "name: x\nmax_slope_deg: 20\n";
   EXPECT_NEAR(read_planner_preset(bad.string()).max_slope_rad, 20.0 * std::numbers::pi / 180.0,
               1e-12);
+  std::ofstream(bad) << "name: x\ntree_min_gain_m3: 0.2\n";
+  EXPECT_DOUBLE_EQ(read_planner_preset(bad.string()).tree_min_gain_m3, 0.2);
   std::ofstream(bad) << "name: x\nmax_slope_deg: 0\n";  // nothing could climb or descend
   EXPECT_THROW(read_planner_preset(bad.string()), geometry::InputError);
   std::filesystem::remove(bad);

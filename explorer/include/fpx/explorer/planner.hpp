@@ -82,8 +82,17 @@ struct PlannerConfig {
   double update_radius_m = 5.0;  ///< the updater recomputes gains within this of the agent [m]
   double discount_lambda = 0.5;  ///< kExponentialDiscount: lambda [1/s]
   double cost_weight = 0.1;      ///< kLinear: weight of the cost [m^3/s]
-  double min_gain_m3 =
-      0.005;  ///< a node is worth visiting above this gain [m^3] (frontier gains are a few voxels)
+  /// A view is worth visiting above this gain: the global step's goal, the
+  /// nearest-frontier value's frontier nodes [m^3] (frontier gains are a few voxels).
+  double min_gain_m3 = 0.005;
+  /// The tree is followed while its best gain reaches this; below it the back
+  /// tracker takes over (AEP's g_zero). A drifting map keeps some gain
+  /// everywhere (a wall seen twice a few centimetres apart leaves unknown
+  /// voxels beside occupied ones), so with min_gain_m3 here the tree kept
+  /// circling explored corridors for such crumbs: rcp, maze, seed 4 left a
+  /// 291 m^2 wing unseen (79.6 %). 0.05 (15 voxels of 0.15 m): rcp maze
+  /// seeds 1-10 from 89.2 to 92.0 % [m^3].
+  double tree_min_gain_m3 = 0.05;
   double drift_lambda = 0.5;   ///< kDrift: weight of the pose-error cost [-]
   double drift_beta = 1.0;     ///< kDrift: weight of theta^2 in c_pose_err [m/rad^2]
   double v_max = 1.0;          ///< for the time cost [m/s]
