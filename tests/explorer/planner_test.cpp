@@ -21,13 +21,17 @@
 namespace fpx::explorer {
 namespace {
 
-VoxelMap open_space() {
+// A 0.2 m map, known free in |x|, |y| <= half_m and 0.2 <= z <= 2.8 m,
+// unknown beyond.
+VoxelMap free_box(double half_m) {
   VoxelMapConfig c;
   c.resolution_m = 0.2;
   VoxelMap map(c);
-  map.mark_free({-8, -8, 0.2}, {8, 8, 2.8});
+  map.mark_free({-half_m, -half_m, 0.2}, {half_m, half_m, 2.8});
   return map;
 }
+
+VoxelMap open_space() { return free_box(8.0); }
 
 double mean_path_cost(TreeKind kind) {
   const VoxelMap map = open_space();
@@ -154,10 +158,7 @@ TEST(Planner, ARebuiltTreeIsRootedAtTheMovesTargetAndGrowsDuringTheFlight) {
   // agent still at its start when the first second's budget comes) must grow
   // the next tree at the target, where next() is called on arrival; rooted
   // at the start it was dropped there, and the agent turned in place instead.
-  VoxelMapConfig mc;
-  mc.resolution_m = 0.2;
-  VoxelMap map(mc);
-  map.mark_free({-2, -2, 0.2}, {2, 2, 2.8});  // unknown beyond: gain near the sides
+  const VoxelMap map = free_box(2.0);  // unknown beyond: gain near the sides
   PlannerConfig c = load_planner_preset("rh-nbvp");
   c.gain.ray_spacing_rad = 0.2;
   Planner planner(c, 2);
@@ -179,10 +180,7 @@ TEST(Planner, AShortcutReachesNoFartherThanTheGivenLimit) {
   // Same seed, same map, same tree: uncapped, the RRT* shortcut skips along
   // the branch towards the unknown beyond 4 m; capped (few landmarks), it
   // stops at a node within the cap.
-  VoxelMapConfig mc;
-  mc.resolution_m = 0.2;
-  VoxelMap map(mc);
-  map.mark_free({-4, -4, 0.2}, {4, 4, 2.8});
+  const VoxelMap map = free_box(4.0);
   PlannerConfig c = load_planner_preset("rcp");
   c.gain.kind = GainKind::kNaive;  // no surfaces here for the frontier gain
   c.gain.ray_spacing_rad = 0.2;
@@ -208,10 +206,7 @@ struct TreeGainCase {
 class PlannerTreeMinGain : public ::testing::TestWithParam<TreeGainCase> {};
 
 TEST_P(PlannerTreeMinGain, ATreeOfCrumbsHandsOverToTheBackTracker) {
-  VoxelMapConfig mc;
-  mc.resolution_m = 0.2;
-  VoxelMap map(mc);
-  map.mark_free({-3, -3, 0.2}, {3, 3, 2.8});
+  const VoxelMap map = free_box(3.0);
   PlannerConfig c = load_planner_preset("rcp");
   ASSERT_DOUBLE_EQ(c.tree_min_gain_m3, 0.05);
   c.update_radius_m = 0.0;  // keep the given gains

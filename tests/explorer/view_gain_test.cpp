@@ -14,12 +14,17 @@ namespace {
 
 // A map at 0.5 m: a scan from (0.25, 0.25, 1.25) towards +x makes a free
 // corridor with an occupied voxel at its end; everything else is unknown.
-VoxelMap corridor_map() {
+// An empty map that integrates every ray exactly (no discretized insertion).
+VoxelMap exact_map(double resolution_m) {
   VoxelMapConfig c;
-  c.resolution_m = 0.5;
+  c.resolution_m = resolution_m;
   c.max_range_m = 20.0;
   c.discretize = false;
-  VoxelMap map(c);
+  return VoxelMap(c);
+}
+
+VoxelMap corridor_map() {
+  VoxelMap map = exact_map(0.5);
   std::vector<Eigen::Vector3f> points;
   for (float dy = -0.2f; dy <= 0.2f; dy += 0.1f) points.emplace_back(3.1f, 0.25f + dy, 1.25f);
   map.insert({0.25, 0.25, 1.25}, points);
@@ -76,11 +81,7 @@ std::size_t brute_force_section(const VoxelMap& map, const Eigen::Vector3d& orig
 // -y (5.5 m, to y = -5.2): (0,-1) .. (0,-6) unknown: naive 6; only (0,-2),
 //     beside (-1,-2), is frontier: 1.
 VoxelMap hand_built_map() {
-  VoxelMapConfig c;
-  c.resolution_m = 1.0;
-  c.max_range_m = 20.0;
-  c.discretize = false;
-  VoxelMap map(c);
+  VoxelMap map = exact_map(1.0);
   const auto scan = [&](Eigen::Vector3d from, Eigen::Vector3f to) {
     const std::vector<Eigen::Vector3f> points{to};
     map.insert(from, points);
