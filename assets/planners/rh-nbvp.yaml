@@ -9,3 +9,5 @@ discount_lambda: 0.5
 expansions_per_s: 20
 # The original has no global step: in a dead end it only turns and reverses.
 global_frontier: false
+# Nor AEP's g_zero: the tree is followed down to the smallest gain worth a move.
+tree_min_gain_m3: 0.005
