@@ -12,8 +12,6 @@
 namespace fpx::explorer {
 namespace {
 
-// A map at 0.5 m: a scan from (0.25, 0.25, 1.25) towards +x makes a free
-// corridor with an occupied voxel at its end; everything else is unknown.
 // An empty map that integrates every ray exactly (no discretized insertion).
 VoxelMap exact_map(double resolution_m) {
   VoxelMapConfig c;
@@ -23,6 +21,8 @@ VoxelMap exact_map(double resolution_m) {
   return VoxelMap(c);
 }
 
+// A map at 0.5 m: a scan from (0.25, 0.25, 1.25) towards +x makes a free
+// corridor with an occupied voxel at its end; everything else is unknown.
 VoxelMap corridor_map() {
   VoxelMap map = exact_map(0.5);
   std::vector<Eigen::Vector3f> points;
