@@ -6,14 +6,19 @@
 #include <sys/resource.h>
 
 #include "fpx/explorer/explore.hpp"
+#include "fpx/explorer/fidelity.hpp"
 
 namespace {
 
 using namespace fpx;
 
-void BM_ExploreMaze30Min(benchmark::State& state, const char* preset) {
-  static const explorer::World world(floorplan::import_environment("maze"), {}, 0);
+// The 30-minute maze run of one preset under one fidelity profile (ideal and
+// realistic side by side: the cost of the honest world and sensors).
+void BM_ExploreMaze30Min(benchmark::State& state, const char* preset, const char* fidelity) {
   explorer::ExploreConfig config;
+  explorer::WorldConfig world_config;
+  explorer::apply_fidelity(explorer::read_fidelity(fidelity), world_config, config.simulation);
+  const explorer::World world(floorplan::import_environment("maze"), world_config, 0);
   config.planner = explorer::load_planner_preset(preset);
   config.simulation.follow = explorer::FollowMode::kEstimate;
   config.duration_s = 1800.0;
@@ -32,7 +37,14 @@ void BM_ExploreMaze30Min(benchmark::State& state, const char* preset) {
   getrusage(RUSAGE_SELF, &usage);
   state.counters["peak_rss_mb"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
-BENCHMARK_CAPTURE(BM_ExploreMaze30Min, rcp, "rcp")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExploreMaze30Min, rcp_ideal, "rcp", "ideal")
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExploreMaze30Min, rcp_realistic, "rcp", "realistic")
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -67,6 +67,16 @@ void run_reloc(RelocOptions o) {
   const auto map = evaluation::read_keyframes_json((run / "keyframes.json").string());
   const evaluation::QuerySet set = evaluation::read_queries_json(queries_file.string());
   const std::string name = check_same_world(run, set, queries_file.string());
+  // The run's fidelity decides the matcher: words when its measurements carry them.
+  o.config.match = evaluation::detect_match(map);
+  std::vector<evaluation::KeyframeRecord> query_keyframes;
+  for (const auto& q : set.queries)
+    query_keyframes.insert(query_keyframes.end(), q.keyframes.begin(), q.keyframes.end());
+  if (evaluation::detect_match(query_keyframes) != o.config.match)
+    throw geometry::InputError(queries_file.string(),
+                               "the query set and the run were simulated with different "
+                               "fidelities (appearance words in one only): regenerate the queries "
+                               "with the run's --fidelity");
   const evaluation::RelocalizationResult r =
       evaluation::evaluate_relocalization(map, set, o.config);
   const std::filesystem::path out(o.output);
@@ -92,7 +102,8 @@ void add_eval_reloc_command(CLI::App& eval) {
   CLI::App* c = eval.add_subcommand(
       "reloc",
       "Re-localization metric: localize every query keyframe in the run's map (landmarks placed "
-      "from the optimized keyframes; a match needs a similar viewpoint; RANSAC 3D-3D fit), drop "
+      "from the optimized keyframes; by appearance words when the run has them, else by landmark "
+      "id from a similar viewpoint; RANSAC 3D-3D fit), drop "
       "edges longer than --d-thresh, count a query localized with --min-edges edges, align its "
       "odometry onto the matched map positions and score the mean distance of its keyframes to "
       "ground truth. Writes OUT/reloc.json (number localized, histogram in 1 m bins to 7 m) and "

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "fidelity_option.hpp"
 #include "fpx/evaluation/ate.hpp"
 #include "fpx/evaluation/planar_error.hpp"
 #include "fpx/evaluation/sweep_grid.hpp"
@@ -39,6 +40,7 @@ struct ExploreOptions {
   std::uint64_t world_seed = 0;
   bool progress = false;
   bool floorplan_aided_slam = false;
+  std::string fidelity = explorer::to_string(explorer::default_profile());
 };
 
 void run_explore(const ExploreOptions& o) {
@@ -54,9 +56,12 @@ void run_explore(const ExploreOptions& o) {
           o.planner, "--floorplan-aided-slam needs a floor-plan planner (dafp, dafp-tsp)");
     config.simulation.odometry.floorplan_fix.enabled = true;
   }
+  explorer::WorldConfig world_config;
+  const explorer::FidelityConfig fidelity =
+      apply_fidelity_option(o.fidelity, world_config, config.simulation);
   floorplan::EnvironmentPlan env = o.env.import_environment();
   const std::string env_name = env.environment.name;
-  const explorer::World world(std::move(env), explorer::WorldConfig{}, o.world_seed);
+  const explorer::World world(std::move(env), world_config, o.world_seed);
 
   explorer::ExploreProgress progress;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -124,7 +129,9 @@ void run_explore(const ExploreOptions& o) {
       result.observed_wall_fraction.empty() ? 0.0 : result.observed_wall_fraction.back();
   j["keyframes"] = sim.keyframes.size();
   j["loop_closures"] = closures;
+  j.update(loop_closure_json(sim.loop_closures));
   j["diverged"] = sim.diverged;
+  j["divergence_detected"] = sim.divergence_detected;
   j["collisions"] = sim.collisions.size();
   j["ate_online"] = {{"rmse_m", ate.translation.rmse}, {"max_m", ate.translation.max}};
   if (!result.floorplan_truth.empty()) {
@@ -138,6 +145,7 @@ void run_explore(const ExploreOptions& o) {
         {"floorplan", planar_error_json(fp)},       {"odometry", planar_error_json(od)}};
     evaluation::write_tum((dir / "floorplan.tum").string(), result.floorplan_estimate);
   }
+  j["fidelity"] = explorer::fidelity_json(fidelity);
   j["wall_time_s"] = wall_s;
   j["real_time_factor"] = wall_s > 0.0 ? sim.stats.duration_s / wall_s : 0.0;
   geometry::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
@@ -170,6 +178,7 @@ void add_explore_command(CLI::App& app) {
   c->add_option("--seed", o->seed, "Run seed")->capture_default_str();
   c->add_option("--world-seed", o->world_seed, "Seed of the world's landmarks")
       ->capture_default_str();
+  add_fidelity_option(*c, o->fidelity);
   c->add_flag("--progress", o->progress,
               "Show the progress bar even when stderr is not a terminal");
   c->add_flag("--floorplan-aided-slam", o->floorplan_aided_slam,

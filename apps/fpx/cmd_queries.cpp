@@ -11,6 +11,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "fidelity_option.hpp"
 #include "fpx/explorer/queries.hpp"
 #include "fpx/explorer/run_log.hpp"
 #include "fpx/floorplan/plan_svg.hpp"
@@ -30,14 +31,19 @@ struct QueriesOptions {
   std::uint64_t world_seed = 0;
   std::string output;
   bool progress = false;
+  std::string fidelity = explorer::to_string(explorer::default_profile());
 };
 
 void run_queries(const QueriesOptions& o) {
   if (o.config.count == 0)
     throw geometry::InputError("-n", "the query set needs at least one query");
+  explorer::WorldConfig world_config;
+  explorer::QueryConfig config = o.config;
+  const explorer::FidelityConfig fidelity =
+      apply_fidelity_option(o.fidelity, world_config, config.simulation);
   floorplan::EnvironmentPlan env = o.env.import_environment();
   const std::string env_name = env.environment.name;
-  const explorer::World world(std::move(env), explorer::WorldConfig{}, o.world_seed);
+  const explorer::World world(std::move(env), world_config, o.world_seed);
   explorer::QueryProgress progress;
   if (o.progress || ::isatty(STDERR_FILENO)) {
     auto bar = std::make_shared<ProgressBar>("queries");
@@ -45,7 +51,7 @@ void run_queries(const QueriesOptions& o) {
   }
   std::vector<explorer::QueryTrajectory> queries;
   try {
-    queries = explorer::generate_queries(world, o.config, o.seed, progress);
+    queries = explorer::generate_queries(world, config, o.seed, progress);
   } catch (const std::runtime_error& e) {
     throw geometry::InputError(o.env.input, e.what());
   }
@@ -83,6 +89,7 @@ void run_queries(const QueriesOptions& o) {
   j["keyframes"] = keyframes;
   j["keyframes_per_query"] = double(keyframes) / double(queries.size());
   j["measurements_per_keyframe"] = keyframes ? double(measurements) / double(keyframes) : 0.0;
+  j["fidelity"] = explorer::fidelity_json(fidelity);
   geometry::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
   std::cout << "wrote " << queries.size() << " queries (" << keyframes << " keyframes) to "
             << (dir / "queries.json").string() << '\n';
@@ -109,6 +116,7 @@ void add_queries_command(CLI::App& app) {
   c->add_option("--query-duration", o->config.duration_s, "Flight time of each query [s]")
       ->capture_default_str();
   c->add_option("-o,--output", o->output, "Output directory (created if missing)")->required();
+  add_fidelity_option(*c, o->fidelity);
   c->add_flag("--progress", o->progress,
               "Show the progress bar even when stderr is not a terminal");
   c->callback([o] { run_queries(*o); });

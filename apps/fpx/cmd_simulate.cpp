@@ -13,6 +13,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "fidelity_option.hpp"
 #include "fpx/evaluation/ate.hpp"
 #include "fpx/explorer/flight_plan.hpp"
 #include "fpx/explorer/run_log.hpp"
@@ -40,6 +41,7 @@ struct SimulateOptions {
   double v_max = 1.0;
   bool no_loop_closure = false;
   bool progress = false;
+  std::string fidelity = explorer::to_string(explorer::default_profile());
 };
 
 double peak_rss_mb() {
@@ -62,15 +64,17 @@ void run_simulate(const SimulateOptions& o) {
       !(o.v_max > 0.0))
     bad("--map-resolution, --map-rate, --max-duration and --v-max must be > 0");
 
+  explorer::SimulationConfig config;
+  explorer::WorldConfig world_config;
+  const explorer::FidelityConfig fidelity = apply_fidelity_option(o.fidelity, world_config, config);
   floorplan::EnvironmentPlan env = o.env.import_environment();
   const std::string env_name = env.environment.name;
-  const explorer::World world(std::move(env), explorer::WorldConfig{}, o.world_seed);
+  const explorer::World world(std::move(env), world_config, o.world_seed);
   explorer::FlightPlanConfig plan_config;
   plan_config.height_m = o.height_m > 0.0 ? o.height_m : world.start().position.z();
   const std::vector<explorer::Waypoint> waypoints =
       explorer::read_flight_plan(o.trajectory, plan_config);
 
-  explorer::SimulationConfig config;
   config.follow =
       o.follow == "truth" ? explorer::FollowMode::kTruth : explorer::FollowMode::kEstimate;
   config.mapping.voxels.resolution_m = o.map_resolution_m;
@@ -98,8 +102,8 @@ void run_simulate(const SimulateOptions& o) {
 
   // The online estimate shares the world frame with ground truth (it starts
   // at the true pose): ATE without alignment, and with SE(3) for reference.
-  const auto ate = evaluation::compute_ate(result.ground_truth, result.estimate,
-                                           {evaluation::Alignment::none});
+  const auto ate =
+      evaluation::compute_ate(result.ground_truth, result.estimate, {evaluation::Alignment::none});
   std::size_t closures = 0;
   double diverged_at = -1.0;
   for (const auto& e : result.odometry_events) {
@@ -125,7 +129,9 @@ void run_simulate(const SimulateOptions& o) {
   j["timed_out"] = s.timed_out;
   j["keyframes"] = result.keyframes.size();
   j["loop_closures"] = closures;
+  j.update(loop_closure_json(result.loop_closures));
   j["diverged"] = result.diverged;
+  j["divergence_detected"] = result.divergence_detected;
   if (result.diverged) j["diverged_at_s"] = diverged_at;
   j["collisions"] = result.collisions.size();
   j["collision_s"] = static_cast<double>(s.collision_ticks) * config.dt;
@@ -141,6 +147,7 @@ void run_simulate(const SimulateOptions& o) {
               {"occupied_voxels", voxels.occupied},
               {"free_voxels", voxels.free},
               {"memory_mb", static_cast<double>(result.map->memory_bytes()) / 1e6}};
+  j["fidelity"] = explorer::fidelity_json(fidelity);
   j["wall_time_s"] = wall_s;
   j["real_time_factor"] = wall_s > 0.0 ? s.duration_s / wall_s : 0.0;
   j["peak_rss_mb"] = peak_rss_mb();
@@ -197,6 +204,7 @@ void add_simulate_command(CLI::App& app) {
   c->add_option("--max-duration", o->max_duration_s, "Stop after this much simulated time [s]")
       ->capture_default_str();
   c->add_flag("--no-loop-closure", o->no_loop_closure, "Pure VIO: no loop closures, no pose graph");
+  add_fidelity_option(*c, o->fidelity);
   c->add_flag("--progress", o->progress,
               "Show a progress bar on stderr even when it is not a terminal");
   c->callback([o] { run_simulate(*o); });

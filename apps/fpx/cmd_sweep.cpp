@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "fidelity_option.hpp"
 #include "fpx/evaluation/sweep_grid.hpp"
 #include "fpx/evaluation/sweep_runner.hpp"
 #include "fpx/evaluation/sweep_slurm.hpp"
@@ -42,6 +43,7 @@ struct SweepOptions {
   bool slurm = false;
   bool jobs_given = false;
   std::string output;
+  std::string fidelity = explorer::to_string(explorer::default_profile());
 };
 
 struct TaskOptions {
@@ -84,6 +86,9 @@ evaluation::SweepGrid make_grid(const SweepOptions& o) {
   g.queries_seed = o.queries_seed;
   g.d_thresh_m = o.d_thresh_m;
   g.reloc = !o.no_reloc;
+  explorer::read_fidelity(o.fidelity);  // a bad name or file fails now
+  // A file is named by its absolute path: the runs start in other directories.
+  g.fidelity = fs::is_regular_file(o.fidelity) ? fs::absolute(o.fidelity).string() : o.fidelity;
   return g;
 }
 
@@ -217,6 +222,7 @@ void add_sweep_command(CLI::App& app) {
                 "Re-localization: pose edges with a residual above this are dropped [m]")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  add_fidelity_option(*c, o->fidelity);
   c->add_flag("--no-reloc", o->no_reloc,
               "No query sets and no re-localization step: a run is explore + ATE");
   c->add_flag("--slurm", o->slurm,

@@ -57,6 +57,7 @@ std::vector<KeyframeRecord> keyframes(const Json& list, const std::string& path,
         mr.p_B =
             Eigen::Vector3d(m.at(1).get<double>(), m.at(2).get<double>(), m.at(3).get<double>());
         mr.sigma = m.at(4).get<double>();
+        if (m.size() > 5) mr.word = m.at(5).get<std::uint32_t>();
         if (!mr.p_B.allFinite()) throw std::invalid_argument("non-finite measurement");
         r.measurements.push_back(mr);
       }

@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 
 #include "fpx/evaluation/statistics.hpp"
+#include "fpx/evaluation/word_matching.hpp"
 #include "fpx/geometry/umeyama.hpp"
 
 namespace fpx::evaluation {
@@ -108,6 +110,9 @@ struct Edge {
   std::size_t inliers = 0;
 };
 
+QueryLocalization finish_query(QueryLocalization out, const std::vector<Edge>& edges,
+                               const QueryRecord& query, const RelocalizationConfig& config);
+
 QueryLocalization localize_query(const LandmarkMap& map,
                                  const std::vector<KeyframeRecord>& map_keyframes,
                                  const QueryRecord& query, const RelocalizationConfig& config) {
@@ -140,7 +145,8 @@ QueryLocalization localize_query(const LandmarkMap& map,
     const geometry::RigidFit fit = geometry::ransac_rigid(p_M, p_B, config.ransac, rng);
     if (!fit.ok) continue;
     ++out.fits;
-    // The edge goes to the map keyframe that saw most of the inliers.
+    // The edge goes to the map keyframe that saw most of the inliers (by id
+    // every inlier is the right landmark: no wrong place).
     touched.clear();
     for (std::size_t i = 0; i < ids.size(); ++i) {
       if (!fit.inlier_mask[i]) continue;
@@ -160,6 +166,13 @@ QueryLocalization localize_query(const LandmarkMap& map,
     edges.push_back({k, p, fit.inliers});
     out.inliers += fit.inliers;
   }
+  return finish_query(std::move(out), edges, query, config);
+}
+
+// With min_edges edges the query is localized: its odometry aligned onto the
+// edges' map positions, its error the mean distance of its keyframes to the truth.
+QueryLocalization finish_query(QueryLocalization out, const std::vector<Edge>& edges,
+                               const QueryRecord& query, const RelocalizationConfig& config) {
   out.edges = edges.size();
   if (edges.size() < config.min_edges) return out;
   Eigen::Matrix3Xd source(3, Eigen::Index(edges.size())), target(3, Eigen::Index(edges.size()));
@@ -181,7 +194,93 @@ QueryLocalization localize_query(const LandmarkMap& map,
   return out;
 }
 
+std::vector<std::uint32_t> words_of(const KeyframeRecord& k) {
+  std::vector<std::uint32_t> w;
+  w.reserve(k.measurements.size());
+  for (const MeasurementRecord& m : k.measurements) w.push_back(m.word);
+  return w;
+}
+
+// The map as the appearance matcher sees it: an inverted word index over its
+// keyframes.
+struct WordMap {
+  const LandmarkMap& landmarks;
+  const std::vector<KeyframeRecord>& keyframes;
+  WordIndex index;
+  WordMap(const LandmarkMap& l, const std::vector<KeyframeRecord>& k) : landmarks(l), keyframes(k) {
+    for (std::size_t i = 0; i < k.size(); ++i) index.add(std::uint32_t(i), words_of(k[i]));
+  }
+};
+
+struct WordFit {
+  geometry::RigidFit fit;
+  std::uint32_t keyframe = 0;
+  bool wrong_place = false;
+};
+
+// The best fit of query keyframe `kf` against the map keyframes sharing the
+// most words with it. Map points are the map's landmarks where it has them
+// (its own tracks), else the candidate keyframe's measurement.
+std::optional<WordFit> fit_by_words(const WordMap& map, const KeyframeRecord& kf,
+                                    const RelocalizationConfig& config, std::mt19937_64& rng) {
+  const std::vector<std::uint32_t> words = words_of(kf);
+  const auto ranked =
+      map.index.ranked(words, config.min_matches, [](std::uint32_t) { return true; });
+  std::optional<WordFit> best;
+  for (std::size_t c = 0; c < std::min(ranked.size(), config.word_candidates); ++c) {
+    const KeyframeRecord& m = map.keyframes[ranked[c].first];
+    const auto pairs = match_unique_words(words_of(m), words);
+    if (pairs.size() < config.min_matches) continue;
+    Eigen::Matrix3Xd p_M(3, Eigen::Index(pairs.size())), p_B(3, Eigen::Index(pairs.size()));
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const MeasurementRecord& mm = m.measurements[pairs[i].first];
+      p_M.col(Eigen::Index(i)) = map.landmarks.has(mm.landmark_id)
+                                     ? map.landmarks.position(mm.landmark_id)
+                                     : Eigen::Vector3d(m.T_W_B * mm.p_B);
+      p_B.col(Eigen::Index(i)) = kf.measurements[pairs[i].second].p_B;
+    }
+    const geometry::RigidFit fit = geometry::ransac_rigid(p_M, p_B, config.ransac, rng);
+    if (!fit.ok || (best && fit.inliers <= best->fit.inliers)) continue;
+    // Evaluation only: how many inliers pair the same true landmark.
+    std::size_t right = 0;
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      right += fit.inlier_mask[i] && m.measurements[pairs[i].first].landmark_id ==
+                                         kf.measurements[pairs[i].second].landmark_id;
+    best = WordFit{fit, ranked[c].first,
+                   double(right) < config.wrong_place_inlier_share * double(fit.inliers)};
+  }
+  return best;
+}
+
+QueryLocalization localize_by_words(const WordMap& map, const QueryRecord& query,
+                                    const RelocalizationConfig& config) {
+  QueryLocalization out;
+  out.id = query.id;
+  out.keyframes = query.keyframes.size();
+  std::vector<Edge> edges;
+  for (std::size_t k = 0; k < query.keyframes.size(); ++k) {
+    std::mt19937_64 rng(config.seed * 0x9E3779B97F4A7C15ULL + (std::uint64_t(query.id) << 20) + k);
+    const auto fit = fit_by_words(map, query.keyframes[k], config, rng);
+    if (!fit) continue;
+    ++out.fits;
+    out.wrong_place_fits += fit->wrong_place;
+    const Eigen::Vector3d& p = fit->fit.T_a_b.translation;
+    if ((p - map.keyframes[fit->keyframe].T_W_B.translation).norm() > config.d_thresh_m) continue;
+    out.wrong_place_edges += fit->wrong_place;
+    edges.push_back({k, p, fit->fit.inliers});
+    out.inliers += fit->fit.inliers;
+  }
+  return finish_query(std::move(out), edges, query, config);
+}
+
 }  // namespace
+
+RelocMatch detect_match(const std::vector<KeyframeRecord>& keyframes) {
+  for (const KeyframeRecord& k : keyframes)
+    for (const MeasurementRecord& m : k.measurements)
+      if (m.word != 0) return RelocMatch::kWord;
+  return RelocMatch::kLandmarkId;
+}
 
 RelocalizationResult evaluate_relocalization(const std::vector<KeyframeRecord>& map_keyframes,
                                              const QuerySet& queries,
@@ -191,9 +290,16 @@ RelocalizationResult evaluate_relocalization(const std::vector<KeyframeRecord>& 
   result.map_keyframes = map_keyframes.size();
   result.map_landmarks = map.landmarks();
   std::vector<double> errors;
+  const std::optional<WordMap> words =
+      config.match == RelocMatch::kWord ? std::optional<WordMap>(std::in_place, map, map_keyframes)
+                                        : std::nullopt;
   for (const QueryRecord& q : queries.queries) {
-    QueryLocalization r = localize_query(map, map_keyframes, q, config);
+    QueryLocalization r = words ? localize_by_words(*words, q, config)
+                                : localize_query(map, map_keyframes, q, config);
     result.edges += r.edges;
+    result.fits += r.fits;
+    result.wrong_place_fits += r.wrong_place_fits;
+    result.wrong_place_rejected += r.wrong_place_fits - r.wrong_place_edges;
     if (r.localized) {
       ++result.localized;
       errors.push_back(r.error_m);
@@ -223,6 +329,13 @@ std::string format_relocalization_json(const RelocalizationResult& result,
   std::size_t keyframes_localized = 0;
   for (const auto& q : result.queries) keyframes_localized += q.edges;
   j["keyframes_localized"] = keyframes_localized;
+  j["match"] = config.match == RelocMatch::kWord ? "words" : "landmark_id";
+  // Fits against the truth (evaluation only): wrong places the thresholds
+  // rejected and those that became edges.
+  j["fits"] = result.fits;
+  j["wrong_place_fits"] = result.wrong_place_fits;
+  j["wrong_place_rejected"] = result.wrong_place_rejected;
+  j["wrong_place_edges"] = result.wrong_place_fits - result.wrong_place_rejected;
   j["map"] = {{"keyframes", result.map_keyframes}, {"landmarks", result.map_landmarks}};
   j["config"] = {{"min_observations", config.min_observations},
                  {"max_view_angle_deg", config.max_view_angle_rad * 180.0 / std::numbers::pi},

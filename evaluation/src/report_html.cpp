@@ -432,6 +432,14 @@ std::string report_html(const SweepResults& sweep, const SweepAggregate& aggrega
   if (complete < sweep.runs.size())
     out << ", <a class=\"missing\" href=\"#runs\">" << sweep.runs.size() - complete
         << " missing or incomplete</a>";
+  std::size_t accepted = 0, false_accepted = 0;
+  for (const RunResult& r : sweep.runs) {
+    accepted += r.summary.loop_closures_accepted;
+    false_accepted += r.summary.false_loop_closures_accepted;
+  }
+  out << ". Simulation fidelity <code>" << xml_escape(sweep.fidelity) << "</code>; "
+      << false_accepted << " of " << accepted
+      << " accepted loop closures were false (checked against the truth)";
   out << ". Statistics over seeds: mean, sample standard deviation (n &#8722; 1) and 95 % "
          "confidence intervals of the mean with Student's t quantile. Figure numbers refer to "
          "chapter 6 of the seed thesis.</p>\n<nav><ul>\n";

@@ -62,6 +62,7 @@ std::string manifest_json(const SweepManifest& m) {
   j["queries"] = {{"n", m.grid.queries_n}, {"seed", m.grid.queries_seed}};
   j["d_thresh_m"] = m.grid.d_thresh_m;
   j["reloc"] = m.grid.reloc;
+  j["fidelity"] = m.grid.fidelity;
   j["runs"] = ordered_json::array();
   for (const SweepRun& r : m.runs)
     j["runs"].push_back({{"env", r.env}, {"planner", r.planner}, {"seed", r.seed}, {"dir", r.dir}});
@@ -84,6 +85,8 @@ SweepManifest parse_manifest(const std::string& text, const std::string& file) {
     g.queries_seed = j.at("queries").at("seed").get<std::uint64_t>();
     g.d_thresh_m = j.at("d_thresh_m").get<double>();
     g.reloc = j.at("reloc").get<bool>();
+    // Manifests from before fidelity profiles were simulated as `ideal` is now.
+    g.fidelity = j.value("fidelity", std::string("ideal"));
     for (const auto& r : j.at("runs"))
       m.runs.push_back({r.at("env").get<std::string>(), r.at("planner").get<std::string>(),
                         r.at("seed").get<std::uint64_t>(), r.at("dir").get<std::string>()});
@@ -116,7 +119,7 @@ std::string manifest_difference(const SweepManifest& wanted, const SweepManifest
   for (std::string d :
        {differ("environments", a.envs, b.envs), differ("planners", a.planners, b.planners),
         differ("seeds", a.seeds, b.seeds), differ("durations", a.durations_s, b.durations_s),
-        differ_value("reloc", a.reloc, b.reloc),
+        differ_value("reloc", a.reloc, b.reloc), differ_value("--fidelity", a.fidelity, b.fidelity),
         differ_value("--queries-n", a.queries_n, b.queries_n),
         differ_value("--queries-seed", a.queries_seed, b.queries_seed),
         differ_value("--d-thresh", a.d_thresh_m, b.d_thresh_m)})

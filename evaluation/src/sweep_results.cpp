@@ -164,6 +164,10 @@ RunSummary parse_run_summary(const std::string& content, const std::string& file
   s.diverged = diverged.get<bool>();
   s.simulated_s = number(j, "simulated_s", file);
   s.free_area_fraction = number(j, "free_area_fraction", file);
+  if (j.contains("loop_closures_accepted"))
+    s.loop_closures_accepted = count(j, "loop_closures_accepted", file);
+  if (j.contains("false_loop_closures_accepted"))
+    s.false_loop_closures_accepted = count(j, "false_loop_closures_accepted", file);
   if (j.contains("localization")) {
     const json& l = j.at("localization");
     FloorPlanLocalization loc;
@@ -335,6 +339,10 @@ SweepResults read_sweep(const fs::path& dir) {
   for (const json& seed : j.at("seeds")) {
     if (!seed.is_number_integer()) throw InputError(manifest, "seeds must be integers");
     s.seeds.push_back(seed.get<std::int64_t>());
+  }
+  if (j.contains("fidelity")) {
+    if (!j.at("fidelity").is_string()) throw InputError(manifest, "'fidelity' must be a string");
+    s.fidelity = j.at("fidelity").get<std::string>();
   }
   for (const json& entry : j.at("runs")) {
     if (!entry.is_object()) throw InputError(manifest, "runs must be objects");

@@ -123,7 +123,8 @@ std::vector<StepCommand> run_steps(const fs::path& sweep_dir, const SweepManifes
   steps.push_back(
       {"explore",
        {"explore", "--env", run.env, "--planner", run.planner, "--seed", std::to_string(run.seed),
-        "--duration", shortest(manifest.grid.durations_s.at(run.env)), "-o", dir},
+        "--duration", shortest(manifest.grid.durations_s.at(run.env)), "--fidelity",
+        manifest.grid.fidelity, "-o", dir},
        {},
        p.log});
   if (manifest.grid.reloc)
@@ -201,7 +202,8 @@ StepCommand queries_step(const fs::path& sweep_dir, const SweepManifest& manifes
   const QueriesPaths p = queries_paths(sweep_dir, env);
   return {"queries",
           {"queries", "--env", env, "-n", std::to_string(manifest.grid.queries_n), "--seed",
-           std::to_string(manifest.grid.queries_seed), "-o", p.partial_dir.string()},
+           std::to_string(manifest.grid.queries_seed), "--fidelity", manifest.grid.fidelity, "-o",
+           p.partial_dir.string()},
           {},
           p.log};
 }

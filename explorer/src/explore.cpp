@@ -114,7 +114,7 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
     // A diverged estimator (the agent knows: its tracking is lost) makes the
     // agent hold its position for the rest of the run, as a real MAV would
     // rather than fly on a pose it cannot trust.
-    if (sim.idle() && !sim.odometry().diverged()) {
+    if (sim.idle() && !sim.odometry().divergence_detected()) {
       const Waypoint agent = as_waypoint(sim.estimate());
       switch (phase) {
         case Phase::kPlan: {

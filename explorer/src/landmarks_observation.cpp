@@ -76,7 +76,12 @@ void LandmarkObserver::observe(const geometry::SE3& T_W_B, std::mt19937_64& rng,
         (1.0 - config_.detection_distance_falloff * dist / std::min(cam.max_range, lm.max_range)) *
         (1.0 - config_.detection_angle_falloff * alpha / config_.max_grazing_angle);
     if (!(geometry::uniform01(rng) < p)) continue;
-    candidates_.push_back({lm.id, T_B_W * lm.position, dist});
+    std::uint32_t word = lm.word;
+    if (config_.view_bin_rad > 0.0 && word != 0) {
+      const double angle = viewing_angle(lm, c_W) + 0.5 * std::numbers::pi;
+      word = observed_word(word, static_cast<int>(std::floor(angle / config_.view_bin_rad)));
+    }
+    candidates_.push_back({lm.id, T_B_W * lm.position, dist, word});
   }
   // Cells are visited in a fixed order; sort by id so the order does not
   // depend on the grid layout either.

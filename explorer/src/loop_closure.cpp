@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fpx/evaluation/word_matching.hpp"
+
 namespace fpx::explorer {
 
-void shared_measurements(const Keyframe& a, const Keyframe& b, Eigen::Matrix3Xd& p_a,
-                         Eigen::Matrix3Xd& p_b) {
+namespace {
+
+// Index pairs of measurements with the same landmark id (both lists sorted by id).
+std::vector<std::pair<std::size_t, std::size_t>> same_ids(const Keyframe& a, const Keyframe& b) {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   std::size_t i = 0, j = 0;
   while (i < a.measurements.size() && j < b.measurements.size()) {
@@ -19,6 +23,23 @@ void shared_measurements(const Keyframe& a, const Keyframe& b, Eigen::Matrix3Xd&
       pairs.emplace_back(i++, j++);
     }
   }
+  return pairs;
+}
+
+std::vector<std::uint32_t> words_of(const Keyframe& k) {
+  std::vector<std::uint32_t> w;
+  w.reserve(k.measurements.size());
+  for (const LandmarkMeasurement& m : k.measurements) w.push_back(m.word);
+  return w;
+}
+
+}  // namespace
+
+void shared_measurements(const Keyframe& a, const Keyframe& b, Eigen::Matrix3Xd& p_a,
+                         Eigen::Matrix3Xd& p_b, LoopMatch match) {
+  const auto pairs = match == LoopMatch::kLandmarkId
+                         ? same_ids(a, b)
+                         : evaluation::match_unique_words(words_of(a), words_of(b));
   p_a.resize(3, Eigen::Index(pairs.size()));
   p_b.resize(3, Eigen::Index(pairs.size()));
   for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -27,12 +48,33 @@ void shared_measurements(const Keyframe& a, const Keyframe& b, Eigen::Matrix3Xd&
   }
 }
 
+bool passes_prior_gate(const geometry::SE3& predicted, const geometry::SE3& fitted,
+                       double chain_var_xy, const LoopClosureConfig& config) {
+  if (!(config.gate_sigmas > 0.0)) return true;
+  const double limit =
+      config.gate_sigmas * std::sqrt(std::max(0.0, chain_var_xy)) + config.gate_min_m;
+  return (predicted.translation - fitted.translation).norm() <= limit;
+}
+
 void LoopCandidateIndex::add(const Keyframe& keyframe) {
   for (const LandmarkMeasurement& m : keyframe.measurements) {
+    if (match_ == LoopMatch::kWord) {
+      auto& list = keyframes_of_word_[m.word];
+      if (list.empty() || list.back() != keyframe.id) list.push_back(keyframe.id);
+      continue;
+    }
     if (m.landmark_id >= keyframes_of_landmark_.size())
       keyframes_of_landmark_.resize(std::size_t(m.landmark_id) + 1);
     keyframes_of_landmark_[m.landmark_id].push_back(keyframe.id);
   }
+}
+
+const std::vector<std::uint32_t>* LoopCandidateIndex::keyframes_of(std::uint32_t key) const {
+  if (match_ == LoopMatch::kWord) {
+    const auto it = keyframes_of_word_.find(key);
+    return it == keyframes_of_word_.end() ? nullptr : &it->second;
+  }
+  return key < keyframes_of_landmark_.size() ? &keyframes_of_landmark_[key] : nullptr;
 }
 
 std::optional<std::uint32_t> LoopCandidateIndex::best_candidate(
@@ -42,9 +84,17 @@ std::optional<std::uint32_t> LoopCandidateIndex::best_candidate(
   const std::uint32_t newest_allowed = query.id - config.min_keyframe_gap;
   if (counts_.size() < keyframes.size()) counts_.resize(keyframes.size(), 0);
   touched_.clear();
-  for (const LandmarkMeasurement& m : query.measurements) {
-    if (m.landmark_id >= keyframes_of_landmark_.size()) continue;
-    for (const std::uint32_t k : keyframes_of_landmark_[m.landmark_id]) {
+  // Each distinct key of the query once (ids are distinct already).
+  keys_.clear();
+  for (const LandmarkMeasurement& m : query.measurements) keys_.push_back(match_key(m, match_));
+  if (match_ == LoopMatch::kWord) {
+    std::sort(keys_.begin(), keys_.end());
+    keys_.erase(std::unique(keys_.begin(), keys_.end()), keys_.end());
+  }
+  for (const std::uint32_t key : keys_) {
+    const std::vector<std::uint32_t>* list = keyframes_of(key);
+    if (!list) continue;
+    for (const std::uint32_t k : *list) {
       if (k > newest_allowed) break;  // lists are in keyframe order
       if (query.time - keyframes[k].time < config.min_time_gap) continue;
       if (counts_[k]++ == 0) touched_.push_back(k);

@@ -65,6 +65,7 @@ void ObservedArea::add_scan(const geometry::SE3& T_W_C, const render::DepthImage
     for (int u = 0; u < image.width; u += stride_) {
       const Eigen::Vector3d d_C = camera.pixel_direction(u, v).cast<double>();
       const float z = image.at(u, v);
+      if (z < 0.0f) continue;  // a dropout: the pixel says nothing
       // World point of the hit (z-depth along the optical axis), or the ray
       // cut at the range.
       const Eigen::Vector3d d_W = R * d_C;

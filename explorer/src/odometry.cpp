@@ -23,6 +23,8 @@ OdometryRngs OdometryRngs::from_seed(std::uint64_t seed) {
   r.drift.seed(geometry::splitmix64(s));
   r.measurement.seed(geometry::splitmix64(s));
   r.loop_closure.seed(geometry::splitmix64(s));
+  r.bias.seed(geometry::splitmix64(s));
+  r.divergence.seed(geometry::splitmix64(s));
   return r;
 }
 
@@ -33,9 +35,63 @@ OdometrySimulator::OdometrySimulator(const OdometryConfig& config, const Landmar
       observer_(config.observation, grid, los),
       rngs_(std::move(rngs)),
       T_O_B_(T_W_B_start),
-      last_true_(T_W_B_start) {
+      last_true_(T_W_B_start),
+      candidates_(config.loop_closure.match) {
+  const DriftConfig& dr = config_.drift;
+  // Their own stream: the white-noise draws stay the same with or without them.
+  bias_ = dr.gyro_bias_sigma_rad_per_s * geometry::normal01(rngs_.bias);
+  scale_ = 1.0 + dr.scale_error_sigma * geometry::normal01(rngs_.bias);
   observer_.observe(T_W_B_start, rngs_.observation, observed_);
+  tracked_believed_ = observed_.size();
   add_keyframe(start_tick, T_W_B_start);
+}
+
+namespace {
+
+// Poisson(mean) by Knuth's product of uniforms (small means only).
+std::size_t poisson(double mean, std::mt19937_64& rng) {
+  if (!(mean > 0.0)) return 0;
+  const double limit = std::exp(-mean);
+  std::size_t k = 0;
+  for (double p = geometry::uniform01(rng); p > limit; p *= geometry::uniform01(rng)) ++k;
+  return k;
+}
+
+}  // namespace
+
+void OdometrySimulator::update_divergence(std::int64_t tick, std::size_t n) {
+  const DivergenceConfig& dc = config_.divergence;
+  low_landmark_time_ = n < dc.min_tracked ? low_landmark_time_ + config_.dt : 0.0;
+  if (!diverged_ && low_landmark_time_ > dc.min_duration) {
+    diverged_ = true;
+    OdometryEvent e;
+    e.kind = OdometryEvent::Kind::kDivergence;
+    e.tick = tick;
+    e.time = static_cast<double>(tick) * config_.dt;
+    e.keyframe = keyframes_.back().id;
+    events_.push_back(e);
+  }
+  if (dc.detector == DivergenceDetector::kTruth) {
+    tracked_believed_ = n;
+    detected_ = diverged_;
+    return;
+  }
+  // What the VIO counts of itself: its true tracks plus spurious ones.
+  tracked_believed_ = n + poisson(dc.spurious_tracks_mean, rngs_.divergence);
+  low_observed_time_ =
+      tracked_believed_ < dc.observed_min_tracked ? low_observed_time_ + config_.dt : 0.0;
+  if (low_observed_time_ > dc.observed_min_duration_s) detect(tick);
+}
+
+void OdometrySimulator::detect(std::int64_t tick) {
+  if (detected_) return;
+  detected_ = true;
+  OdometryEvent e;
+  e.kind = OdometryEvent::Kind::kDivergenceDetected;
+  e.tick = tick;
+  e.time = static_cast<double>(tick) * config_.dt;
+  e.keyframe = keyframes_.back().id;
+  events_.push_back(e);
 }
 
 OdometryStep OdometrySimulator::step(std::int64_t tick, const geometry::SE3& T_W_B_true) {
@@ -51,16 +107,7 @@ OdometryStep OdometrySimulator::step(std::int64_t tick, const geometry::SE3& T_W
   out.n_tracked = n;
 
   const DivergenceConfig& dc = config_.divergence;
-  low_landmark_time_ = n < dc.min_tracked ? low_landmark_time_ + config_.dt : 0.0;
-  if (!diverged_ && low_landmark_time_ > dc.min_duration) {
-    diverged_ = true;
-    OdometryEvent e;
-    e.kind = OdometryEvent::Kind::kDivergence;
-    e.tick = tick;
-    e.time = static_cast<double>(tick) * config_.dt;
-    e.keyframe = keyframes_.back().id;
-    events_.push_back(e);
-  }
+  update_divergence(tick, n);
 
   // Noise variances of this increment (DriftConfig / DivergenceConfig).
   const DriftConfig& dr = config_.drift;
@@ -84,9 +131,15 @@ OdometryStep OdometrySimulator::step(std::int64_t tick, const geometry::SE3& T_W
   // Propagate the VIO chain with the exact increment, then perturb it on the
   // left by a yaw rotation about the body position and a translation in the
   // yaw-aligned frame, so roll and pitch stay exact.
-  T_O_B_ = T_O_B_ * delta;
+  geometry::SE3 delta_vio = delta;
+  delta_vio.translation *= scale_;
+  T_O_B_ = T_O_B_ * delta_vio;
   const double sxy = std::sqrt(var_xy), sz = std::sqrt(var_z), syaw = std::sqrt(var_yaw);
-  const double n_yaw = syaw * geometry::normal01(rngs_.drift);
+  double n_yaw = syaw * geometry::normal01(rngs_.drift);
+  if (dr.gyro_bias_walk_rad_per_s_sqrt_s > 0.0)
+    bias_ +=
+        dr.gyro_bias_walk_rad_per_s_sqrt_s * std::sqrt(config_.dt) * geometry::normal01(rngs_.bias);
+  n_yaw += bias_ * config_.dt;
   const Eigen::Vector3d n_p(sxy * geometry::normal01(rngs_.drift),
                             sxy * geometry::normal01(rngs_.drift),
                             sz * geometry::normal01(rngs_.drift));
@@ -111,15 +164,18 @@ void OdometrySimulator::add_keyframe(std::int64_t tick, const geometry::SE3& T_W
   kf.time = static_cast<double>(tick) * config_.dt;
   kf.T_O_B = T_O_B_;
   kf.T_W_B = estimate();
-  kf.measurements = measure_landmarks(observed_, config_.keyframes, rngs_.measurement);
+  kf.measurements = measure_landmarks(observed_, config_.keyframes,
+                                      config_.observation.camera.T_B_C, rngs_.measurement);
   kf.truth.T_W_B = T_W_B_true;
   if (!keyframes_.empty()) {
     PoseGraphEdge e =
         relative_edge(kf.id - 1, kf.id, to_pose4(keyframes_.back().T_O_B), to_pose4(kf.T_O_B));
-    const double sxy = std::max(config_.min_edge_sigma_translation, std::sqrt(var_xy_));
-    const double sz = std::max(config_.min_edge_sigma_translation, std::sqrt(var_z_));
+    // What the estimator believes of its noise (DriftConfig::believed_noise_share).
+    const double share = config_.drift.believed_noise_share;
+    const double sxy = std::max(config_.min_edge_sigma_translation, share * std::sqrt(var_xy_));
+    const double sz = std::max(config_.min_edge_sigma_translation, share * std::sqrt(var_z_));
     e.sigma_translation = Eigen::Vector3d(sxy, sxy, sz);
-    e.sigma_yaw = std::max(config_.min_edge_sigma_yaw, std::sqrt(var_yaw_));
+    e.sigma_yaw = std::max(config_.min_edge_sigma_yaw, share * std::sqrt(var_yaw_));
     odometry_edges_.push_back(e);
   }
   var_xy_ = var_z_ = var_yaw_ = 0.0;
@@ -135,12 +191,21 @@ bool OdometrySimulator::try_loop_closure(std::int64_t tick) {
     return false;
   const auto match = candidates_.best_candidate(query, keyframes_, lc);
   if (!match) return false;
+  ++loop_stats_.candidates;
   const Keyframe& old = keyframes_[*match];
   Eigen::Matrix3Xd p_old, p_new;
-  shared_measurements(old, query, p_old, p_new);
+  shared_measurements(old, query, p_old, p_new, lc.match);
   const geometry::RigidFit rel =
       geometry::ransac_rigid(p_old, p_new, lc.ransac, rngs_.loop_closure);
-  if (!rel.ok) return false;
+  if (!rel.ok) {
+    ++loop_stats_.rejected;
+    return false;
+  }
+  if (!passes_gate(old, query, rel.T_a_b)) {
+    ++loop_stats_.rejected;
+    ++loop_stats_.rejected_gate;
+    return false;
+  }
 
   // 4-DoF edge old -> new. With R = R_W_old (roll/pitch exact in the raw
   // odometry, its yaw cancels): t = Rz(yaw(R))^T R t_old_new,
@@ -163,10 +228,14 @@ bool OdometrySimulator::try_loop_closure(std::int64_t tick) {
   const geometry::SE3 before = estimate();
   if (!optimize_and_apply(old.id + 1)) {
     loop_edges_.pop_back();
+    ++loop_stats_.rejected;
     return false;
   }
   const geometry::SE3 after = estimate();
   last_closure_keyframe_ = query.id;
+  ++loop_stats_.accepted;
+  const bool false_match = is_false_match(old, query, rel.T_a_b);
+  if (false_match) ++loop_stats_.false_accepted;
 
   OdometryEvent e;
   e.kind = OdometryEvent::Kind::kLoopClosure;
@@ -178,8 +247,42 @@ bool OdometrySimulator::try_loop_closure(std::int64_t tick) {
   e.inliers = static_cast<std::uint32_t>(rel.inliers);
   e.correction_translation = (after.translation - before.translation).norm();
   e.correction_yaw = geometry::rotation_angle(before.rotation.inverse() * after.rotation);
+  e.false_match = false_match;
   events_.push_back(e);
+  // An innovation too large to be drift tells the observing agent that its
+  // estimate had been lost (right or wrong: a false closure raises it too).
+  if (config_.divergence.detector == DivergenceDetector::kObserved &&
+      e.correction_translation > config_.divergence.innovation_alarm_m)
+    detect(tick);
   return true;
+}
+
+bool OdometrySimulator::passes_gate(const Keyframe& old, const Keyframe& query,
+                                    const geometry::SE3& T_old_new) const {
+  if (!(config_.loop_closure.gate_sigmas > 0.0)) return true;
+  // The estimates' own relative pose, in the old keyframe's frame, and the
+  // variance the estimator believes it has: per odometry edge k its
+  // horizontal variance plus its yaw variance times the lever arm to the new
+  // keyframe, var = sum_k sigma_xy,k^2 + sigma_yaw,k^2 |p_new - p_k|^2.
+  const geometry::SE3 predicted = old.T_W_B.inverse() * query.T_W_B;
+  double var = 0.0;
+  for (std::uint32_t k = old.id + 1; k <= query.id; ++k) {
+    const PoseGraphEdge& e = odometry_edges_[k - 1];
+    const double arm2 =
+        (query.T_W_B.translation - keyframes_[k - 1].T_W_B.translation).head<2>().squaredNorm();
+    var += e.sigma_translation.x() * e.sigma_translation.x() + e.sigma_yaw * e.sigma_yaw * arm2;
+  }
+  return passes_prior_gate(predicted, T_old_new, var, config_.loop_closure);
+}
+
+bool OdometrySimulator::is_false_match(const Keyframe& old, const Keyframe& query,
+                                       const geometry::SE3& T_old_new) const {
+  // Evaluation only: the fit against the true relative pose.
+  const geometry::SE3 truth = old.truth.T_W_B.inverse() * query.truth.T_W_B;
+  const LoopClosureConfig& lc = config_.loop_closure;
+  return (truth.translation - T_old_new.translation).norm() > lc.false_translation_m ||
+         geometry::rotation_angle(truth.rotation.inverse() * T_old_new.rotation) >
+             lc.false_rotation_rad;
 }
 
 bool OdometrySimulator::optimize_and_apply(std::uint32_t first_free) {
@@ -204,7 +307,7 @@ bool OdometrySimulator::optimize_and_apply(std::uint32_t first_free) {
 
 bool OdometrySimulator::add_floorplan_fix(const Pose4& fix) {
   const FloorPlanFixConfig& c = config_.floorplan_fix;
-  if (!c.enabled || diverged_ || keyframes_.size() < 2) return false;
+  if (!c.enabled || detected_ || keyframes_.size() < 2) return false;
   const Keyframe& newest = keyframes_.back();
   if (last_fix_keyframe_ >= 0 &&
       newest.id < std::uint32_t(last_fix_keyframe_) + c.min_keyframes_between)

@@ -53,7 +53,7 @@ std::vector<QueryTrajectory> generate_queries(const World& world, const QueryCon
   const double z_hi = std::min(config.max_height_m, bounds.max().z());
   if (!(z_hi >= z_lo)) throw std::runtime_error("queries: no flight height in the bounds");
 
-  SimulationConfig sim;
+  SimulationConfig sim = config.simulation;
   sim.follow = FollowMode::kTruth;  // the query is a recorded flight: the truth flies the path
   sim.kinematics.v_max = config.length_m / config.duration_s;
   sim.odometry.keyframes.min_translation = config.keyframe_spacing_m;

@@ -28,6 +28,8 @@ const char* kind_name(OdometryEvent::Kind kind) {
       return "loop_closure";
     case OdometryEvent::Kind::kDivergence:
       return "divergence";
+    case OdometryEvent::Kind::kDivergenceDetected:
+      return "divergence_detected";
   }
   return "unknown";
 }
@@ -37,7 +39,7 @@ Json keyframes_json(const std::vector<Keyframe>& keyframes) {
   for (const Keyframe& k : keyframes) {
     Json measurements = Json::array();
     for (const LandmarkMeasurement& m : k.measurements)
-      measurements.push_back({m.landmark_id, m.p_B.x(), m.p_B.y(), m.p_B.z(), m.sigma});
+      measurements.push_back({m.landmark_id, m.p_B.x(), m.p_B.y(), m.p_B.z(), m.sigma, m.word});
     list.push_back(Json{{"id", k.id},
                         {"tick", k.tick},
                         {"time", k.time},
@@ -49,7 +51,7 @@ Json keyframes_json(const std::vector<Keyframe>& keyframes) {
   return list;
 }
 
-const Json kMeasurementFields = {"landmark_id", "x_B", "y_B", "z_B", "sigma"};
+const Json kMeasurementFields = {"landmark_id", "x_B", "y_B", "z_B", "sigma", "word"};
 
 }  // namespace
 
@@ -105,6 +107,7 @@ std::string format_events_jsonl(const std::vector<OdometryEvent>& odometry,
       j["inliers"] = e.inliers;
       j["correction_m"] = e.correction_translation;
       j["correction_yaw_rad"] = e.correction_yaw;
+      j["false_match"] = e.false_match;  // against the truth: evaluation only
     }
     events.emplace_back(e.tick, std::move(j));
   }

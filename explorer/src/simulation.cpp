@@ -59,7 +59,7 @@ std::size_t image_points(const render::DepthCamera& camera, const render::DepthI
       Eigen::Vector3f p_C;
       if (z > 0.0f) {
         p_C = z * d;
-      } else if (config.clear_no_return) {
+      } else if (z == 0.0f && config.clear_no_return) {  // not a dropout
         p_C = beyond * d.normalized();
       } else {
         continue;
@@ -341,6 +341,8 @@ SimulationResult FlightSimulator::finish() {
   result.keyframes = m.odometry.keyframes();
   result.odometry_events = m.odometry.events();
   result.diverged = m.odometry.diverged();
+  result.divergence_detected = m.odometry.divergence_detected();
+  result.loop_closures = m.odometry.loop_closure_stats();
   result.floorplan_fixes = m.odometry.floorplan_fixes();
   return result;
 }

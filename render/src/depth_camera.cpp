@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fpx/geometry/portable_random.hpp"
 #include "scene_impl.hpp"
 
 namespace fpx::render {
@@ -44,8 +45,50 @@ DepthCamera::DepthCamera(const DepthCameraConfig& config) : config_(config) {
   cy_ = 0.5 * config.height;
   if (!(config.min_range_m >= 0.0 && config.min_range_m < config.max_range_m))
     throw std::invalid_argument("DepthCamera: need 0 <= min_range < max_range");
-  if (!(config.noise_stddev_m >= 0.0 && config.noise_stddev_per_m2 >= 0.0))
+  if (!(config.noise_stddev_m >= 0.0 && config.noise_stddev_per_m2 >= 0.0 &&
+        config.noise_angle_m >= 0.0 && config.noise_z0_m >= 0.0))
     throw std::invalid_argument("DepthCamera: noise standard deviations must be >= 0");
+  if (!(config.dropout_angle_start_rad >= 0.0 &&
+        config.dropout_angle_full_rad >= config.dropout_angle_start_rad &&
+        config.dropout_angle_full_rad <= 0.5 * M_PI + 1e-12 && config.dropout_range_start_m > 0.0))
+    throw std::invalid_argument(
+        "DepthCamera: need 0 <= dropout_angle_start <= dropout_angle_full <= pi/2 and "
+        "dropout_range_start > 0");
+}
+
+bool DepthCamera::noisy() const {
+  const DepthCameraConfig& c = config_;
+  return c.noise_stddev_m > 0.0 || c.noise_stddev_per_m2 > 0.0 || c.noise_angle_m > 0.0 ||
+         c.dropout_angle_start_rad < 0.5 * M_PI || c.dropout_range_start_m < c.max_range_m;
+}
+
+double DepthCamera::noise_sigma(double z, double theta) const {
+  const DepthCameraConfig& c = config_;
+  const double dz = z - c.noise_z0_m;
+  double sigma = c.noise_stddev_m + c.noise_stddev_per_m2 * dz * dz;
+  if (c.noise_angle_m > 0.0 && z > 0.0) {
+    // Nguyen's incidence term, capped at 89 deg where it would diverge.
+    const double t = std::min(theta, 89.0 * M_PI / 180.0);
+    const double r = t / (0.5 * M_PI - t);
+    sigma += c.noise_angle_m / std::sqrt(z) * r * r;
+  }
+  return sigma;
+}
+
+double DepthCamera::dropout_probability(double z, double theta) const {
+  const DepthCameraConfig& c = config_;
+  double p_angle = 0.0;
+  if (theta >= c.dropout_angle_full_rad)
+    p_angle = 1.0;
+  else if (theta > c.dropout_angle_start_rad)
+    p_angle = (theta - c.dropout_angle_start_rad) /
+              (c.dropout_angle_full_rad - c.dropout_angle_start_rad);
+  double p_range = 0.0;
+  if (z > c.dropout_range_start_m && c.max_range_m > c.dropout_range_start_m)
+    p_range =
+        std::min(1.0, (z - c.dropout_range_start_m) / (c.max_range_m - c.dropout_range_start_m));
+  // Independent causes: p = 1 - (1 - p_angle)(1 - p_range).
+  return 1.0 - (1.0 - p_angle) * (1.0 - p_range);
 }
 
 Eigen::Vector3f DepthCamera::pixel_direction(int u, int v) const {
@@ -53,8 +96,14 @@ Eigen::Vector3f DepthCamera::pixel_direction(int u, int v) const {
 }
 
 DepthImage DepthCamera::render(const Scene& scene, const geometry::SE3& T_W_C) const {
+  return render_impl(scene, T_W_C, nullptr);
+}
+
+DepthImage DepthCamera::render_impl(const Scene& scene, const geometry::SE3& T_W_C,
+                                    std::vector<float>* cos_incidence) const {
   const int w = config_.width, h = config_.height;
   DepthImage image{w, h, std::vector<float>(std::size_t(w) * std::size_t(h), 0.0f)};
+  if (cos_incidence) cos_incidence->assign(image.depth.size(), 1.0f);
   const Scene::Impl& impl = scene.impl();
 
   const Eigen::Matrix3f R = T_W_C.rotation_matrix().cast<float>();
@@ -113,7 +162,15 @@ DepthImage DepthCamera::render(const Scene& scene, const geometry::SE3& T_W_C) c
         const int u = u0 + (j & 3), v = v0 + (j >> 2);
         if (u >= w || v >= h || packet.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID) continue;
         const float z = packet.ray.tfar[j];
-        if (z >= z_min) image.depth[std::size_t(v) * std::size_t(w) + std::size_t(u)] = z;
+        const std::size_t pixel = std::size_t(v) * std::size_t(w) + std::size_t(u);
+        if (z >= z_min) image.depth[pixel] = z;
+        if (cos_incidence) {
+          // |cos theta| = |n . d| / (|n| |d|), n the geometric normal of the hit.
+          const float nx = packet.hit.Ng_x[j], ny = packet.hit.Ng_y[j], nz = packet.hit.Ng_z[j];
+          const float dx = packet.ray.dir_x[j], dy = packet.ray.dir_y[j], dz = packet.ray.dir_z[j];
+          const float nn = std::sqrt((nx * nx + ny * ny + nz * nz) * (dx * dx + dy * dy + dz * dz));
+          (*cos_incidence)[pixel] = nn > 0.0f ? std::abs(nx * dx + ny * dy + nz * dz) / nn : 1.0f;
+        }
       }
     }
   return image;
@@ -121,14 +178,21 @@ DepthImage DepthCamera::render(const Scene& scene, const geometry::SE3& T_W_C) c
 
 DepthImage DepthCamera::render(const Scene& scene, const geometry::SE3& T_W_C,
                                std::mt19937_64& rng) const {
-  DepthImage image = render(scene, T_W_C);
-  if (config_.noise_stddev_m == 0.0 && config_.noise_stddev_per_m2 == 0.0) return image;
-  std::normal_distribution<double> normal(0.0, 1.0);
-  for (float& z : image.depth) {
+  if (!noisy()) return render(scene, T_W_C);
+  std::vector<float> cos_incidence;
+  DepthImage image = render_impl(scene, T_W_C, &cos_incidence);
+  const bool dropouts = config_.dropout_angle_start_rad < 0.5 * M_PI ||
+                        config_.dropout_range_start_m < config_.max_range_m;
+  for (std::size_t k = 0; k < image.depth.size(); ++k) {
+    float& z = image.depth[k];
     if (z <= 0.0f) continue;
-    const double sigma = config_.noise_stddev_m + config_.noise_stddev_per_m2 * double(z) * z;
-    const double noisy = z + sigma * normal(rng);
-    z = (noisy >= config_.min_range_m && noisy <= config_.max_range_m) ? float(noisy) : 0.0f;
+    const double theta = std::acos(std::min(1.0f, cos_incidence[k]));
+    if (dropouts && geometry::uniform01(rng) < dropout_probability(z, theta)) {
+      z = kDropout;
+      continue;
+    }
+    const double noisy = z + noise_sigma(z, theta) * geometry::normal01(rng);
+    z = (noisy >= config_.min_range_m && noisy <= config_.max_range_m) ? float(noisy) : kDropout;
   }
   return image;
 }

@@ -14,7 +14,8 @@ namespace {
 
 TEST(ExploreCli, ShortRunWritesCoverageCurveAndSummary) {
   TempDir dir("explore");
-  const CommandResult r = run_fpx("explore --env maze --planner rcp --duration 20s -o out", dir.path());
+  const CommandResult r =
+      run_fpx("explore --env maze --planner rcp --duration 20s -o out", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   std::istringstream csv(read_text(dir.path() / "out" / "coverage.csv"));
   std::string line;
@@ -34,6 +35,13 @@ TEST(ExploreCli, ShortRunWritesCoverageCurveAndSummary) {
   EXPECT_EQ(summary["planner"], "rcp");
   EXPECT_EQ(summary["oracle"], false);
   EXPECT_NEAR(summary["simulated_s"].get<double>(), 20.0, 1e-9);
+  // The default fidelity, with every parameter, and the loop-closure counts.
+  EXPECT_EQ(summary["fidelity"]["profile"], "realistic");
+  EXPECT_EQ(summary["fidelity"]["matching"]["match"], "words");
+  for (const char* k :
+       {"loop_closure_candidates", "loop_closures_accepted", "loop_closures_rejected",
+        "false_loop_closures_accepted", "divergence_detected"})
+    EXPECT_TRUE(summary.contains(k)) << k;
   for (const char* f : {"gt.tum", "est.tum", "map.bt", "planner.json", "keyframes.json"})
     EXPECT_TRUE(std::filesystem::exists(dir.path() / "out" / f)) << f;
 }
@@ -41,11 +49,14 @@ TEST(ExploreCli, ShortRunWritesCoverageCurveAndSummary) {
 TEST(ExploreCli, BadPresetsAndDurationsExitTwo) {
   TempDir dir("explore_bad");
   dir.write("typo.yaml", "name: typo\nextension_rang_m: 1.5\n");
+  dir.write("fid.yaml", "profile: realistic\ndrift: {bias: 1}\n");
   for (const auto& [args, what] : std::vector<std::pair<std::string, std::string>>{
            {"--planner nosuch", "no such preset"},
            {"--planner typo.yaml", "unknown key 'extension_rang_m'"},
            {"--planner rcp --duration 30x", "--duration"},
            {"--planner rcp --duration -5", "--duration"},
+           {"--planner rcp --fidelity kind", "kind: not a fidelity profile"},
+           {"--planner rcp --fidelity fid.yaml", "drift: unknown key 'bias' (valid: "},
        }) {
     const CommandResult r = run_fpx("explore --env maze " + args + " -o out", dir.path());
     expect_one_line_error(r, what, args);

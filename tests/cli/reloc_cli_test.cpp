@@ -31,6 +31,8 @@ TEST(RelocCli, QueriesAndTheirRelocalizationInAShortRunsMap) {
   EXPECT_EQ(j["format"], "fpx-reloc");
   EXPECT_EQ(j["queries"], 6);
   EXPECT_EQ(j["d_thresh_m"], 5.0);
+  EXPECT_EQ(j["match"], "words");  // the realistic default matches by appearance
+  EXPECT_LE(j["wrong_place_edges"].get<std::size_t>(), j["wrong_place_fits"].get<std::size_t>());
   std::size_t in_bins = 0;
   for (const auto& c : j["histogram"]["counts"]) in_bins += c.get<std::size_t>();
   EXPECT_EQ(in_bins, j["localized"].get<std::size_t>());
@@ -64,6 +66,12 @@ TEST(RelocCli, QueriesAndTheirRelocalizationInAShortRunsMap) {
                         "the queries are of environment 'warehouse'", "other world");
   expect_one_line_error(run_fpx("queries --env maze -n 0 -o x", dir.path()), "at least one",
                         "empty set");
+  // A map of another fidelity than the queries': appearance words in one only.
+  r = run_fpx("explore --env maze --planner rcp --duration 5s --fidelity ideal -o ideal",
+              dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_one_line_error(run_fpx("eval reloc ideal --queries q -o x", dir.path()),
+                        "different fidelities", "ideal map, realistic queries");
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "x"));
 }
 

@@ -322,9 +322,9 @@ TEST(SweepRunProtocol, StepsPerTheSpec) {
   const auto steps = run_steps(sweep, m, m.runs[4]);  // warehouse/rcp/seed-1
   ASSERT_EQ(steps.size(), 3u);
   const std::string partial = "/s/runs/warehouse/rcp/seed-1.partial";
-  EXPECT_EQ(steps[0].args,
-            (std::vector<std::string>{"explore", "--env", "warehouse", "--planner", "rcp", "--seed",
-                                      "1", "--duration", "30", "-o", partial}));
+  EXPECT_EQ(steps[0].args, (std::vector<std::string>{"explore", "--env", "warehouse", "--planner",
+                                                     "rcp", "--seed", "1", "--duration", "30",
+                                                     "--fidelity", "realistic", "-o", partial}));
   EXPECT_EQ(steps[1].args,
             (std::vector<std::string>{"eval", "reloc", partial, "--queries", "/s/queries/warehouse",
                                       "--d-thresh", "5", "-o", partial + "/reloc"}));
@@ -334,8 +334,9 @@ TEST(SweepRunProtocol, StepsPerTheSpec) {
   EXPECT_EQ(steps[2].stdout_path, fs::path(partial) / "ate.json");
   for (const auto& s : steps) EXPECT_EQ(s.log_path, fs::path(partial) / "run.log");
   const auto q = queries_step(sweep, m, "maze");
-  EXPECT_EQ(q.args, (std::vector<std::string>{"queries", "--env", "maze", "-n", "258", "--seed",
-                                              "1", "-o", "/s/queries/maze.partial"}));
+  EXPECT_EQ(q.args,
+            (std::vector<std::string>{"queries", "--env", "maze", "-n", "258", "--seed", "1",
+                                      "--fidelity", "realistic", "-o", "/s/queries/maze.partial"}));
   g.reloc = false;
   EXPECT_EQ(run_steps(sweep, make_manifest(g), m.runs[4]).size(), 2u);
 }

@@ -18,6 +18,7 @@ struct MeasurementRecord {
   std::uint32_t landmark_id = 0;                  ///< [-]
   Eigen::Vector3d p_B = Eigen::Vector3d::Zero();  ///< measured position in the body frame [m]
   double sigma = 0.0;                             ///< nominal per-axis std [m]
+  std::uint32_t word = 0;                         ///< appearance word (0: none, older logs) [-]
 };
 
 struct KeyframeRecord {

@@ -26,7 +26,22 @@
 
 namespace fpx::evaluation {
 
+/// How query measurements are paired with the map.
+enum class RelocMatch : std::uint8_t {
+  /// By true landmark id, where the true viewpoints are similar (the `ideal` fidelity).
+  kLandmarkId,
+  /// By appearance word: the map keyframes sharing the most words with the
+  /// query keyframe are candidates, and their words unique in both pair
+  /// measurements (word_matching.hpp), as the SLAM's loop closure does.
+  kWord,
+};
+
 struct RelocalizationConfig {
+  RelocMatch match = RelocMatch::kLandmarkId;
+  std::size_t word_candidates = 3;  ///< kWord: map keyframes tried per query keyframe [-]
+  /// Evaluation only: a fit is at a wrong place when fewer than half of its
+  /// inliers pair the same true landmark.
+  double wrong_place_inlier_share = 0.5;
   /// A landmark is part of the map when this many keyframes measured it
   /// (a triangulated landmark) [-].
   std::size_t min_observations = 2;
@@ -46,25 +61,33 @@ struct RelocalizationConfig {
 
 struct QueryLocalization {
   std::uint32_t id = 0;
-  std::size_t keyframes = 0;  ///< [-]
-  std::size_t fits = 0;       ///< keyframes with an accepted 3D-3D fit [-]
-  std::size_t edges = 0;      ///< fits kept after the d_thresh filter [-]
-  std::size_t inliers = 0;    ///< inliers summed over the kept edges [-]
+  std::size_t keyframes = 0;          ///< [-]
+  std::size_t fits = 0;               ///< keyframes with an accepted 3D-3D fit [-]
+  std::size_t edges = 0;              ///< fits kept after the d_thresh filter [-]
+  std::size_t inliers = 0;            ///< inliers summed over the kept edges [-]
+  std::size_t wrong_place_fits = 0;   ///< accepted fits at a wrong place (truth) [-]
+  std::size_t wrong_place_edges = 0;  ///< ... of them kept after the d_thresh filter [-]
   bool localized = false;
   double error_m = 0.0;  ///< mean aligned-keyframe distance to the truth (when localized) [m]
 };
 
 struct RelocalizationResult {
   std::vector<QueryLocalization> queries;
-  std::size_t localized = 0;      ///< [-]
-  std::size_t map_keyframes = 0;  ///< [-]
-  std::size_t map_landmarks = 0;  ///< landmarks with min_observations [-]
-  std::size_t edges = 0;          ///< kept edges over all queries [-]
+  std::size_t localized = 0;             ///< [-]
+  std::size_t map_keyframes = 0;         ///< [-]
+  std::size_t map_landmarks = 0;         ///< landmarks with min_observations [-]
+  std::size_t edges = 0;                 ///< kept edges over all queries [-]
+  std::size_t fits = 0;                  ///< accepted 3D-3D fits over all queries [-]
+  std::size_t wrong_place_fits = 0;      ///< of them at a wrong place (truth) [-]
+  std::size_t wrong_place_rejected = 0;  ///< wrong-place fits the d_thresh filter dropped [-]
   std::array<std::size_t, 8>
       histogram{};              ///< localized queries by error: [0,1), ..., [6,7), >= 7 m
   double mean_error_m = 0.0;    ///< over localized queries (0 when none) [m]
   double median_error_m = 0.0;  ///< [m]
 };
+
+/// kWord when any measurement of `keyframes` carries a word, else kLandmarkId.
+RelocMatch detect_match(const std::vector<KeyframeRecord>& keyframes);
 
 /// Evaluates every query against the map of `map_keyframes`. Deterministic.
 RelocalizationResult evaluate_relocalization(const std::vector<KeyframeRecord>& map_keyframes,

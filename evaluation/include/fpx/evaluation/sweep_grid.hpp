@@ -21,6 +21,9 @@ struct SweepGrid {
   std::uint64_t queries_seed = 1;             ///< seed of the query set
   double d_thresh_m = 5.0;                    ///< [m] re-localization edge residual threshold
   bool reloc = true;                          ///< false: no queries, no re-localization step
+  /// The fidelity every run and query set is simulated with: a profile name
+  /// or the absolute path of a fidelity YAML (fpx explore --fidelity).
+  std::string fidelity = "realistic";
 };
 
 /// One run of the grid; `dir` is relative to the sweep directory.

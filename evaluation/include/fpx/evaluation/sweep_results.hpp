@@ -43,6 +43,8 @@ struct RunSummary {
   double simulated_s = 0.0;         ///< [s]
   double free_area_fraction = 0.0;  ///< at the end of the run, 0..1
   std::optional<FloorPlanLocalization> localization;
+  std::size_t loop_closures_accepted = 0;        ///< [-] (0 in older summaries)
+  std::size_t false_loop_closures_accepted = 0;  ///< [-] (0 in older summaries)
 };
 
 /// ate.json (fpx eval ate --align se3 --json).
@@ -92,7 +94,8 @@ struct SweepResults {
   std::vector<std::string> envs;      ///< manifest order
   std::vector<std::string> planners;  ///< manifest order
   std::vector<std::int64_t> seeds;
-  std::vector<RunResult> runs;  ///< manifest order
+  std::vector<RunResult> runs;     ///< manifest order
+  std::string fidelity = "ideal";  ///< the manifest's (older sweeps: ideal)
 };
 
 /// Reads the sweep. Throws geometry::InputError(file, what) when DIR has no

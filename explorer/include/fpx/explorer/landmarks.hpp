@@ -26,12 +26,31 @@ struct LandmarkConfig {
   double fine_max_range_m = 1.5;  ///< [m]
 };
 
+/// Appearance: every landmark carries a word of a finite vocabulary per
+/// texture class, the stand-in for a quantized descriptor (bag of words).
+/// Words repeat in two ways: a random word collides with another place's by
+/// chance, and textured surfaces carry a wallpaper, features on a lattice of
+/// pitch pattern_cell_m whose presence and words repeat every
+/// pattern_period_m along the surface, so two places offset by the period
+/// look alike feature for feature (perceptual aliasing).
+struct AppearanceConfig {
+  bool enabled = false;                      ///< false: no words (identity matching)
+  std::uint32_t vocabulary_textured = 4000;  ///< random words of textured surfaces [-]
+  std::uint32_t vocabulary_sparse = 1000;    ///< ... of sparse and untextured ones [-]
+  double wallpaper_density_per_m2 = 1.0;     ///< wallpaper features on textured surfaces [1/m^2]
+  double pattern_period_m = 6.0;             ///< the wallpaper's period along a surface [m]
+  double pattern_cell_m = 0.3;               ///< its lattice pitch [m]
+  void validate() const;                     ///< std::invalid_argument naming the field
+};
+
 struct Landmark {
   std::uint32_t id = 0;                                ///< index in the landmark vector [-]
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m], world frame
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   ///< unit surface normal, towards free space
   /// Detectable up to this camera distance (fine texture); infinity: up to the camera range [m].
   double max_range = std::numeric_limits<double>::infinity();
+  geometry::TextureClass texture = geometry::TextureClass::kTextured;  ///< of its triangle
+  std::uint32_t word = 0;  ///< appearance word (AppearanceConfig), 0: none [-]
 };
 
 /// Area-weighted sampling: triangle t of area A_t and density rho_t gets
@@ -41,6 +60,30 @@ struct Landmark {
 /// 0..n-1 in triangle order. Degenerate triangles are skipped.
 std::vector<Landmark> sample_landmarks(const geometry::TriangleMesh& mesh,
                                        const LandmarkConfig& config, std::mt19937_64& rng);
+
+/// Gives every landmark a random word of its class's vocabulary
+/// (AppearanceConfig; words of different classes never collide). Draws from
+/// `rng`, a stream of its own: the positions stay those of a world without.
+void assign_words(std::vector<Landmark>& landmarks, const AppearanceConfig& config,
+                  std::mt19937_64& rng);
+
+/// Appends the wallpaper of every textured triangle of `mesh` to `landmarks`
+/// (ids continue): a feature at each lattice cell centre (tangent coordinates
+/// along the wall and up, x and y on floors) whose cell, taken modulo the
+/// period, is a feature cell (a hash below wallpaper_density pattern_cell^2),
+/// with the word of that cell. No randomness: the pattern is the same everywhere.
+void add_wallpaper(const geometry::TriangleMesh& mesh, const AppearanceConfig& config,
+                   std::vector<Landmark>& landmarks);
+
+/// The word a camera sees of a landmark with `word` from viewing-angle bin
+/// `view_bin` (descriptors change with the viewpoint: a different bin gives
+/// an unrelated word); a negative bin or word 0 gives `word` itself.
+std::uint32_t observed_word(std::uint32_t word, int view_bin);
+
+/// The viewing angle of a camera at `camera` on a landmark, in its tangent
+/// plane: the signed angle between its normal and the direction to the
+/// camera, about the surface's vertical (walls) or the y axis (floors) [rad].
+double viewing_angle(const Landmark& landmark, const Eigen::Vector3d& camera);
 
 /// Uniform grid of landmark indices (compressed rows: one offset per cell).
 /// Cells are visited in a fixed order, so queries are deterministic.

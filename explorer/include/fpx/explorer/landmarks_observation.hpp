@@ -51,6 +51,10 @@ struct ObservationConfig {
   std::size_t max_observations = 150;
   /// Occlusion targets are lifted this far along the landmark normal [m].
   double surface_offset = 0.01;
+  /// Descriptor invariance: views of a landmark whose viewing angles
+  /// (viewing_angle) fall in the same bin of this width see the same word,
+  /// others unrelated words; 0: the word does not depend on the view [rad].
+  double view_bin_rad = 0.0;
 };
 
 /// A landmark seen at one step (exact geometry; noise is added by keyframes).
@@ -58,6 +62,7 @@ struct ObservedLandmark {
   std::uint32_t id = 0;                           ///< landmark id [-]
   Eigen::Vector3d p_B = Eigen::Vector3d::Zero();  ///< true position in the body frame [m]
   double distance = 0.0;                          ///< camera-to-landmark distance [m]
+  std::uint32_t word = 0;  ///< the appearance word seen from here (observed_word) [-]
 };
 
 class LandmarkObserver {

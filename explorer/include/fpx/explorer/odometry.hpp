@@ -33,18 +33,49 @@ struct DriftConfig {
   double sigma_yaw_per_sqrt_rad = 0.002;       ///< s_yr [rad/sqrt(rad)]
   double vertical_ratio = 0.5;                 ///< sigma_z / sigma_xy [-]
   double few_landmarks_gain = 20.0;            ///< k [-]
+  /// Biased drift on top of the white noise above. The residual gyro bias
+  /// b (yaw rate) starts at N(0, b0^2) and walks, b <- b + s_bw sqrt(dt) n;
+  /// the yaw drifts by b dt every tick, hovering or not.
+  double gyro_bias_sigma_rad_per_s = 0.0;        ///< b0 [rad/s]
+  double gyro_bias_walk_rad_per_s_sqrt_s = 0.0;  ///< s_bw [rad/s/sqrt(s)]
+  /// One scale error per run: every translation increment is multiplied by
+  /// 1 + N(0, s^2) (monocular-inertial scale, a stereo pair's calibration) [-].
+  double scale_error_sigma = 0.0;
+  /// The pose graph is told this share of the true white-noise std (an
+  /// over-confident estimator < 1); the bias and the scale error are not
+  /// modelled at all [-].
+  double believed_noise_share = 1.0;
 };
 
 /// Divergence: fewer than min_tracked landmarks for longer than min_duration
 /// flags the estimator diverged (permanently). From then on the noise above is
 /// multiplied by noise_factor and a time random walk is added:
 ///   sigma_xy^2 += s_pt^2 dt,  sigma_yaw^2 += s_yt^2 dt.
+/// How the agent learns that its estimator diverged.
+enum class DivergenceDetector : std::uint8_t {
+  /// The simulator's own rule tells it at once (the `ideal` fidelity).
+  kTruth,
+  /// From what it observes (DivergenceConfig::observed_*): its feature count,
+  /// spurious tracks included, staying low, or a loop closure whose
+  /// correction (innovation) is too large to be drift. It learns late, may
+  /// miss a divergence and may raise a false alarm.
+  kObserved,
+};
+
 struct DivergenceConfig {
   std::size_t min_tracked = 5;             ///< N [-]
   double min_duration = 8.0;               ///< T [s]
   double noise_factor = 10.0;              ///< [-]
   double sigma_position_per_sqrt_s = 0.2;  ///< s_pt [m/sqrt(s)]
   double sigma_yaw_per_sqrt_s = 0.03;      ///< s_yt [rad/sqrt(s)]
+  DivergenceDetector detector = DivergenceDetector::kTruth;
+  /// kObserved: the VIO's own count n + Poisson(spurious) below
+  /// observed_min_tracked for longer than observed_min_duration_s, or a loop
+  /// correction beyond innovation_alarm_m, flags it (for the rest of the run).
+  double spurious_tracks_mean = 2.0;      ///< mean spurious tracks per frame [-]
+  std::size_t observed_min_tracked = 6;   ///< [-]
+  double observed_min_duration_s = 12.0;  ///< [s]
+  double innovation_alarm_m = 5.0;        ///< [m]
 };
 
 /// Floor-plan-aided SLAM (optional): accepted floor-plan localizations enter
@@ -80,12 +111,17 @@ struct OdometryRngs {
   std::mt19937_64 drift;         ///< VIO increment noise
   std::mt19937_64 measurement;   ///< keyframe landmark measurement noise
   std::mt19937_64 loop_closure;  ///< RANSAC samples
-  /// Four generators seeded from `seed` through splitmix64.
+  std::mt19937_64 bias;          ///< gyro bias and scale error
+  std::mt19937_64 divergence;    ///< spurious tracks of the observed divergence detector
+  /// Six generators seeded from `seed` through splitmix64 (in this order, so
+  /// the first four are the same as with four).
   static OdometryRngs from_seed(std::uint64_t seed);
 };
 
 struct OdometryEvent {
-  enum class Kind : std::uint8_t { kLoopClosure = 0, kDivergence = 1 };
+  /// kDivergence: the true divergence (evaluation); kDivergenceDetected:
+  /// when the agent learnt of one (DivergenceDetector).
+  enum class Kind : std::uint8_t { kLoopClosure = 0, kDivergence = 1, kDivergenceDetected = 2 };
   Kind kind = Kind::kLoopClosure;
   std::int64_t tick = 0;                ///< [-]
   double time = 0.0;                    ///< [s]
@@ -95,6 +131,8 @@ struct OdometryEvent {
   std::uint32_t inliers = 0;            ///< [-]
   double correction_translation = 0.0;  ///< |change of the current position estimate| [m]
   double correction_yaw = 0.0;          ///< |change of the current yaw estimate| [rad]
+  /// A loop closure whose relative pose is off the truth (evaluation only).
+  bool false_match = false;
 };
 
 struct OdometryStep {
@@ -131,16 +169,31 @@ class OdometrySimulator {
   const std::vector<Keyframe>& keyframes() const { return keyframes_; }
   const std::vector<OdometryEvent>& events() const { return events_; }
   const std::vector<PoseGraphEdge>& loop_edges() const { return loop_edges_; }
+  /// Odometry edges k-1 -> k with the stds the estimator believes.
+  const std::vector<PoseGraphEdge>& odometry_edges() const { return odometry_edges_; }
   /// Landmarks observed at the last step (exact, simulator side).
   const std::vector<ObservedLandmark>& last_observations() const { return observed_; }
   /// How many landmarks the VIO tracked at the last step: a count the
   /// estimator knows of itself (agent knowledge, unlike the observations).
-  std::size_t tracked_landmarks() const { return observed_.size(); }
+  std::size_t tracked_landmarks() const { return tracked_believed_; }
+  /// The true divergence (simulator and evaluation).
   bool diverged() const { return diverged_; }
+  /// What the agent believes (DivergenceDetector): agent knowledge.
+  bool divergence_detected() const { return detected_; }
+  const LoopClosureStats& loop_closure_stats() const { return loop_stats_; }
+  /// The per-run scale factor of the translation increments [-].
+  double scale_factor() const { return scale_; }
   const OdometryConfig& config() const { return config_; }
 
  private:
   void add_keyframe(std::int64_t tick, const geometry::SE3& T_W_B_true);
+  void update_divergence(std::int64_t tick, std::size_t n_true);
+  void detect(std::int64_t tick);
+  // The prior gate of a loop fit T_old_new (LoopClosureConfig::gate_sigmas).
+  bool passes_gate(const Keyframe& old, const Keyframe& query,
+                   const geometry::SE3& T_old_new) const;
+  bool is_false_match(const Keyframe& old, const Keyframe& query,
+                      const geometry::SE3& T_old_new) const;
   bool try_loop_closure(std::int64_t tick);
   // Optimizes the keyframes from `first_free` on with every edge; on success
   // moves them and the current estimate. False: Ceres found no usable solution.
@@ -155,6 +208,12 @@ class OdometrySimulator {
   std::vector<ObservedLandmark> observed_;
   double low_landmark_time_ = 0.0;  // [s]
   bool diverged_ = false;
+  double low_observed_time_ = 0.0;  // [s], the detector's own
+  bool detected_ = false;
+  std::size_t tracked_believed_ = 0;
+  double bias_ = 0.0;   // residual yaw-rate bias [rad/s]
+  double scale_ = 1.0;  // translation scale factor [-]
+  LoopClosureStats loop_stats_;
   // Accumulated variances since the last keyframe (odometry-edge sigmas).
   double var_xy_ = 0.0, var_z_ = 0.0, var_yaw_ = 0.0;
   std::vector<Keyframe> keyframes_;

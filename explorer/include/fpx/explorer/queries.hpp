@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fpx/explorer/keyframes.hpp"
+#include "fpx/explorer/simulation.hpp"
 #include "fpx/explorer/world.hpp"
 
 namespace fpx::explorer {
@@ -31,6 +32,9 @@ struct QueryConfig {
   double keyframe_spacing_m = 0.25;                       ///< keyframe every ... [m]
   double keyframe_rotation_rad = 10.0 * std::numbers::pi / 180.0;  ///< ... or this rotation [rad]
   std::size_t max_attempts = 10000;  ///< draws per query before giving up [-]
+  /// The sensors and drift the queries are flown with (apply_fidelity); the
+  /// fields above set its speed, keyframe spacing and duration.
+  SimulationConfig simulation;
 };
 
 /// A query: its keyframes with the query's own odometry pose T_Q_B (frame Q:

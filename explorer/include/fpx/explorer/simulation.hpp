@@ -101,9 +101,11 @@ struct SimulationResult {
   std::vector<Keyframe> keyframes;     ///< with their final (optimized) estimates
   std::vector<OdometryEvent> odometry_events;
   std::vector<CollisionEvent> collisions;
-  std::unique_ptr<VoxelMap> map;  ///< the agent's map
-  bool diverged = false;
-  std::size_t floorplan_fixes = 0;  ///< floor-plan fixes in the pose graph (aided SLAM) [-]
+  std::unique_ptr<VoxelMap> map;     ///< the agent's map
+  bool diverged = false;             ///< the true divergence (evaluation)
+  bool divergence_detected = false;  ///< what the agent learnt (DivergenceDetector)
+  LoopClosureStats loop_closures;    ///< candidates, accepted, rejected, false ones
+  std::size_t floorplan_fixes = 0;   ///< floor-plan fixes in the pose graph (aided SLAM) [-]
   SimulationStats stats;
 };
 

@@ -14,8 +14,16 @@
 
 namespace fpx::explorer {
 
+/// Where the true world comes from.
+enum class TrueWorld : std::uint8_t {
+  kPlan,         ///< the plan extruded: the world is the plan (the ideal fidelity)
+  kEnvironment,  ///< the environment's `world:` section when it has one, else the plan
+};
+
 struct WorldConfig {
+  TrueWorld truth = TrueWorld::kEnvironment;
   LandmarkConfig landmarks;           ///< densities per texture class
+  AppearanceConfig appearance;        ///< appearance words of the landmarks
   double landmark_grid_cell_m = 1.0;  ///< bucket size of the landmark grid [m]
   render::SceneConfig scene;          ///< BVH build options
 };
