@@ -36,15 +36,20 @@ std::vector<std::uint32_t> words_of(const Keyframe& k) {
 }  // namespace
 
 void shared_measurements(const Keyframe& a, const Keyframe& b, Eigen::Matrix3Xd& p_a,
-                         Eigen::Matrix3Xd& p_b, LoopMatch match) {
+                         Eigen::Matrix3Xd& p_b, LoopMatch match,
+                         std::vector<std::uint8_t>* same_landmark) {
   const auto pairs = match == LoopMatch::kLandmarkId
                          ? same_ids(a, b)
                          : evaluation::match_unique_words(words_of(a), words_of(b));
   p_a.resize(3, Eigen::Index(pairs.size()));
   p_b.resize(3, Eigen::Index(pairs.size()));
+  if (same_landmark) same_landmark->clear();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    p_a.col(Eigen::Index(k)) = a.measurements[pairs[k].first].p_B;
-    p_b.col(Eigen::Index(k)) = b.measurements[pairs[k].second].p_B;
+    const LandmarkMeasurement& ma = a.measurements[pairs[k].first];
+    const LandmarkMeasurement& mb = b.measurements[pairs[k].second];
+    p_a.col(Eigen::Index(k)) = ma.p_B;
+    p_b.col(Eigen::Index(k)) = mb.p_B;
+    if (same_landmark) same_landmark->push_back(ma.landmark_id == mb.landmark_id);
   }
 }
 

@@ -194,7 +194,8 @@ bool OdometrySimulator::try_loop_closure(std::int64_t tick) {
   ++loop_stats_.candidates;
   const Keyframe& old = keyframes_[*match];
   Eigen::Matrix3Xd p_old, p_new;
-  shared_measurements(old, query, p_old, p_new, lc.match);
+  std::vector<std::uint8_t> same_landmark;  // evaluation only
+  shared_measurements(old, query, p_old, p_new, lc.match, &same_landmark);
   const geometry::RigidFit rel =
       geometry::ransac_rigid(p_old, p_new, lc.ransac, rngs_.loop_closure);
   if (!rel.ok) {
@@ -234,7 +235,7 @@ bool OdometrySimulator::try_loop_closure(std::int64_t tick) {
   const geometry::SE3 after = estimate();
   last_closure_keyframe_ = query.id;
   ++loop_stats_.accepted;
-  const bool false_match = is_false_match(old, query, rel.T_a_b);
+  const bool false_match = is_false_match(rel, same_landmark);
   if (false_match) ++loop_stats_.false_accepted;
 
   OdometryEvent e;
@@ -275,14 +276,13 @@ bool OdometrySimulator::passes_gate(const Keyframe& old, const Keyframe& query,
   return passes_prior_gate(predicted, T_old_new, var, config_.loop_closure);
 }
 
-bool OdometrySimulator::is_false_match(const Keyframe& old, const Keyframe& query,
-                                       const geometry::SE3& T_old_new) const {
-  // Evaluation only: the fit against the true relative pose.
-  const geometry::SE3 truth = old.truth.T_W_B.inverse() * query.truth.T_W_B;
-  const LoopClosureConfig& lc = config_.loop_closure;
-  return (truth.translation - T_old_new.translation).norm() > lc.false_translation_m ||
-         geometry::rotation_angle(truth.rotation.inverse() * T_old_new.rotation) >
-             lc.false_rotation_rad;
+bool OdometrySimulator::is_false_match(const geometry::RigidFit& fit,
+                                       const std::vector<std::uint8_t>& same_landmark) const {
+  // Evaluation only: how many inliers are truly one landmark.
+  std::size_t right = 0;
+  for (std::size_t k = 0; k < same_landmark.size(); ++k)
+    right += fit.inlier_mask[k] && same_landmark[k];
+  return double(right) < config_.loop_closure.false_inlier_share * double(fit.inliers);
 }
 
 bool OdometrySimulator::optimize_and_apply(std::uint32_t first_free) {

@@ -43,10 +43,10 @@ struct LoopClosureConfig {
   /// lever arm); 0 sigmas: no gate [-].
   double gate_sigmas = 0.0;
   double gate_min_m = 1.0;  ///< [m]
-  /// Evaluation only: an accepted closure whose relative pose is off the true
-  /// one by more than these is counted false.
-  double false_translation_m = 0.5;                            ///< [m]
-  double false_rotation_rad = 5.0 * std::numbers::pi / 180.0;  ///< [rad]
+  /// Evaluation only: an accepted closure is false (a wrong data
+  /// association, another place) when fewer than this share of its RANSAC
+  /// inliers pair the same true landmark [-].
+  double false_inlier_share = 0.5;
 };
 
 /// The key a measurement is matched by.
@@ -66,8 +66,11 @@ struct LoopClosureStats {
 /// Shared measurements of two keyframes: columns are measurements with the
 /// same key (match_key) in a and in b; with words, keys that occur more than
 /// once in either keyframe are ambiguous and left out.
+/// `same_landmark` (optional, evaluation only): per column, whether the
+/// pair is truly one landmark.
 void shared_measurements(const Keyframe& a, const Keyframe& b, Eigen::Matrix3Xd& p_a,
-                         Eigen::Matrix3Xd& p_b, LoopMatch match = LoopMatch::kLandmarkId);
+                         Eigen::Matrix3Xd& p_b, LoopMatch match = LoopMatch::kLandmarkId,
+                         std::vector<std::uint8_t>* same_landmark = nullptr);
 
 /// The prior gate (LoopClosureConfig::gate_sigmas): the fitted relative pose
 /// T_old_new of a closure against the one the estimates predict,

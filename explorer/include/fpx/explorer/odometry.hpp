@@ -192,8 +192,8 @@ class OdometrySimulator {
   // The prior gate of a loop fit T_old_new (LoopClosureConfig::gate_sigmas).
   bool passes_gate(const Keyframe& old, const Keyframe& query,
                    const geometry::SE3& T_old_new) const;
-  bool is_false_match(const Keyframe& old, const Keyframe& query,
-                      const geometry::SE3& T_old_new) const;
+  bool is_false_match(const geometry::RigidFit& fit,
+                      const std::vector<std::uint8_t>& same_landmark) const;
   bool try_loop_closure(std::int64_t tick);
   // Optimizes the keyframes from `first_free` on with every edge; on success
   // moves them and the current estimate. False: Ceres found no usable solution.
