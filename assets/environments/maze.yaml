@@ -12,3 +12,17 @@ start:
 flight_bounds:
   min: [0.0, 0.0, 0.5]
   max: [40.0, 40.0, 2.5]
+# The maze as built: walls a few centimetres off the drawing, the building
+# slightly rotated and scaled against its plan, and some furniture-like boxes
+# along the walls that the plan does not show.
+world:
+  as_built:
+    wall_offset_sigma_m: 0.03
+    rotation_sigma_deg: 0.3
+    scale_sigma: 0.002
+    clutter_density_per_m2: 0.02
+    clutter_size_m: [0.4, 1.2]
+    clutter_height_m: [0.5, 1.8]
+    clutter_start_clearance_m: 1.5
+    clutter_passage_m: 1.0
+    missing_partition_probability: 0.0

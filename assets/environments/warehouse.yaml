@@ -28,3 +28,16 @@ start:
 flight_bounds:
   min: [0.0, 0.0, 0.5]
   max: [20.0, 35.0, 8.5]
+# The warehouse as built: walls and shelves slightly off the drawing, and
+# fewer boxes than in the maze (its aisles are open floor).
+world:
+  as_built:
+    wall_offset_sigma_m: 0.03
+    rotation_sigma_deg: 0.3
+    scale_sigma: 0.002
+    clutter_density_per_m2: 0.01
+    clutter_size_m: [0.4, 1.2]
+    clutter_height_m: [0.5, 1.8]
+    clutter_start_clearance_m: 1.5
+    clutter_passage_m: 1.0
+    missing_partition_probability: 0.0

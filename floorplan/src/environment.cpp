@@ -1,13 +1,15 @@
 #include "fpx/floorplan/environment.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <set>
-#include <yaml-cpp/yaml.h>
 
+#include "environment_fields.hpp"
 #include "fpx/floorplan/ros_map.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/validate.hpp"
@@ -17,56 +19,6 @@ namespace fpx::floorplan {
 using geometry::InputError;
 
 namespace {
-
-struct Fields {
-  const std::string& file;
-
-  void only(const YAML::Node& node, const std::set<std::string>& valid,
-            const std::string& where) const {
-    for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
-      if (!valid.count(key)) {
-        std::string list;
-        for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
-        throw InputError(file, where + "unknown key '" + key + "' (valid: " + list + ")");
-      }
-    }
-  }
-  double number(const YAML::Node& node, const std::string& key) const {
-    double v = 0;
-    try {
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      throw InputError(file, "'" + key + "' is not a number");
-    }
-    if (!std::isfinite(v)) throw InputError(file, "'" + key + "' is not finite");
-    return v;
-  }
-  Eigen::Vector2d xy(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || node.size() != 2)
-      throw InputError(file, "'" + key + "' must be [x, y]");
-    return {number(node[0], key), number(node[1], key)};
-  }
-  Eigen::Vector3d xyz(const YAML::Node& node, const std::string& key) const {
-    if (!node.IsSequence() || node.size() != 3)
-      throw InputError(file, "'" + key + "' must be [x, y, z]");
-    return {number(node[0], key), number(node[1], key), number(node[2], key)};
-  }
-  geometry::TextureClass texture(const YAML::Node& node, const std::string& key) const {
-    const std::string name = node.as<std::string>("");
-    if (name == "textured") return geometry::TextureClass::kTextured;
-    if (name == "sparse") return geometry::TextureClass::kSparse;
-    if (name == "untextured") return geometry::TextureClass::kUntextured;
-    throw InputError(file,
-                     "'" + key + "' must be textured, sparse or untextured, not '" + name + "'");
-  }
-  Eigen::AlignedBox2d box(const YAML::Node& node, const std::string& key) const {
-    const Eigen::Vector2d lo = xy(node["min"], key + ".min"), hi = xy(node["max"], key + ".max");
-    if ((hi.array() <= lo.array()).any())
-      throw InputError(file, "'" + key + "': max must exceed min");
-    return {lo, hi};
-  }
-};
 
 std::filesystem::path assets_dir() {
   if (const char* env = std::getenv("FPX_ASSETS_DIR"); env && *env) return env;
@@ -104,7 +56,7 @@ Environment read_environment(const std::string& yaml_path) {
   if (!doc.IsMap()) throw InputError(yaml_path, "an environment YAML must be a mapping");
   f.only(doc,
          {"name", "plan", "wall_height_m", "wall_texture", "floor_texture", "ceiling_texture",
-          "obstacle_texture", "texture_zones", "obstacles", "start", "flight_bounds"},
+          "obstacle_texture", "texture_zones", "obstacles", "start", "flight_bounds", "world"},
          "");
   Environment env;
   env.name = doc["name"] ? doc["name"].as<std::string>()
@@ -155,6 +107,8 @@ Environment read_environment(const std::string& yaml_path) {
       throw InputError(yaml_path, "flight_bounds: max must exceed min");
     env.flight_bounds = Eigen::AlignedBox3d(lo, hi);
   }
+  if (const YAML::Node w = doc["world"]) env.true_world = read_world_section(w, f);
+  env.yaml_path = yaml_path;
   return env;
 }
 
@@ -203,7 +157,8 @@ StartPose start_pose(const Environment& environment, const Plan& plan) {
         const geometry::Point2 p(x, y);
         if (!geometry::contains(plan.free, p)) continue;
         const double c = clearance(walls, p), d = (p - centre).norm();
-        if (c > best_clearance + 1e-9 || (std::abs(c - best_clearance) <= 1e-9 && d < best_distance)) {
+        if (c > best_clearance + 1e-9 ||
+            (std::abs(c - best_clearance) <= 1e-9 && d < best_distance)) {
           best_clearance = c;
           best_distance = d;
           best = p;
