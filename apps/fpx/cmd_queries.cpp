@@ -103,7 +103,8 @@ void add_queries_command(CLI::App& app) {
   c->add_option("-n,--count", o->config.count, "Number of queries")->capture_default_str();
   c->add_option("--seed", o->seed, "Seed of the query set")->capture_default_str();
   c->add_option("--world-seed", o->world_seed,
-                "Seed of the world's landmarks (must match the runs': fpx explore --world-seed)")
+                "Seed of the world: landmarks, as-built draws (must match the runs': fpx explore "
+                "--world-seed)")
       ->capture_default_str();
   c->add_option("--length", o->config.length_m, "Length of each query [m]")->capture_default_str();
   c->add_option("--query-duration", o->config.duration_s, "Flight time of each query [s]")

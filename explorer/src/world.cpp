@@ -1,21 +1,33 @@
 #include "fpx/explorer/world.hpp"
 
 #include <random>
+#include <stdexcept>
 
-#include "fpx/floorplan/extrude.hpp"
+#include "fpx/floorplan/true_world.hpp"
 
 namespace fpx::explorer {
 
 World::World(floorplan::EnvironmentPlan environment, const WorldConfig& config,
              std::uint64_t landmark_seed)
     : environment_(std::move(environment)), landmark_seed_(landmark_seed) {
-  mesh_ = floorplan::extrude(environment_.plan, environment_.environment.world);
+  floorplan::TrueWorldModel truth = floorplan::build_true_world(
+      environment_, landmark_seed, config.truth == TrueWorld::kEnvironment);
+  mesh_ = std::move(truth.mesh);
+  true_plan_ = std::move(truth.plan);
+  world_is_plan_ = truth.is_plan;
   scene_ = std::make_unique<render::Scene>(mesh_, config.scene);
   std::mt19937_64 rng(landmark_seed);
   landmarks_ = std::make_unique<LandmarkGrid>(sample_landmarks(mesh_, config.landmarks, rng),
                                               config.landmark_grid_cell_m);
+  // The start and the flight bounds are the plan's: they are what the
+  // mission is given.
   start_ = floorplan::start_pose(environment_.environment, environment_.plan);
   bounds_ = floorplan::flight_bounds(environment_.environment, environment_.plan);
+}
+
+const floorplan::Plan& World::true_plan() const {
+  if (!true_plan_) throw std::logic_error("World::true_plan: the true world is a mesh, not a plan");
+  return *true_plan_;
 }
 
 }  // namespace fpx::explorer

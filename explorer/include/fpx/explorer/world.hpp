@@ -1,11 +1,13 @@
 #pragma once
-// The ground-truth world of a simulation: the environment's plan extruded to a
-// mesh, its Embree scene, and the landmarks sampled on its surfaces. Only the
-// simulator and the evaluator read it; agents get their own estimate, map and
-// (where allowed) the 2D plan.
+// The ground-truth world of a simulation: the true world (the environment's
+// `world:` section, else its plan) as a mesh, its Embree scene, and the
+// landmarks sampled on its surfaces. Only the simulator and the evaluator
+// read it; agents get their own estimate, map and (where allowed) the 2D
+// plan, which is the plan as given, not the true world.
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "fpx/explorer/landmarks.hpp"
 #include "fpx/floorplan/import.hpp"
@@ -14,21 +16,37 @@
 
 namespace fpx::explorer {
 
+/// Where the ground truth comes from.
+enum class TrueWorld {
+  kPlan,         ///< the plan the agent is given, extruded (the world is the plan)
+  kEnvironment,  ///< the environment's `world:` section when present, else the plan
+};
+
 struct WorldConfig {
-  LandmarkConfig landmarks;           ///< densities per texture class
-  double landmark_grid_cell_m = 1.0;  ///< bucket size of the landmark grid [m]
-  render::SceneConfig scene;          ///< BVH build options
+  LandmarkConfig landmarks;                   ///< densities per texture class
+  double landmark_grid_cell_m = 1.0;          ///< bucket size of the landmark grid [m]
+  render::SceneConfig scene;                  ///< BVH build options
+  TrueWorld truth = TrueWorld::kEnvironment;  ///< the source of mesh, scene and landmarks
 };
 
 class World {
  public:
-  /// Extrudes the plan with the environment's wall height and textures,
-  /// builds the scene and samples the landmarks from `landmark_seed`.
+  /// Builds the true world (see TrueWorld; as-built draws seeded from
+  /// floorplan::as_built_seed(landmark_seed)), its scene, and samples the
+  /// landmarks from `landmark_seed`. Throws InputError when the true world
+  /// does not fit the plan (see floorplan::build_true_world).
   World(floorplan::EnvironmentPlan environment, const WorldConfig& config,
         std::uint64_t landmark_seed);
 
   const floorplan::Environment& environment() const { return environment_.environment; }
+  /// The plan the agent is given.
   const floorplan::Plan& plan() const { return environment_.plan; }
+  /// The 2D plan of the true world (the plan itself, the world plan with its
+  /// obstacles, or the as-built plan); throws std::logic_error for a mesh world.
+  const floorplan::Plan& true_plan() const;
+  bool has_true_plan() const { return true_plan_.has_value(); }
+  /// True when the true world is the given plan, unchanged.
+  bool world_is_plan() const { return world_is_plan_; }
   const geometry::TriangleMesh& mesh() const { return mesh_; }
   const render::Scene& scene() const { return *scene_; }
   const LandmarkGrid& landmarks() const { return *landmarks_; }
@@ -38,6 +56,8 @@ class World {
 
  private:
   floorplan::EnvironmentPlan environment_;
+  std::optional<floorplan::Plan> true_plan_;
+  bool world_is_plan_ = true;
   geometry::TriangleMesh mesh_;
   std::unique_ptr<render::Scene> scene_;
   std::unique_ptr<LandmarkGrid> landmarks_;
