@@ -1,3 +1,6 @@
+// Wavefront OBJ: `v x y z`, `f i j k ...` (i, i/t, i/t/n, i//n, negative =
+// relative), `g <surface>` and `usemtl <texture>` as fpx writes them.
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -104,14 +107,6 @@ TriangleMesh read_obj(const std::string& path, TextureClass default_texture) {
   }
   if (mesh.triangles.empty()) throw InputError(path, "the mesh has no faces");
   return mesh;
-}
-
-TriangleMesh read_mesh(const std::string& path, TextureClass default_texture) {
-  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".obj") return read_obj(path, default_texture);
-  if (ext == ".ply") return read_ply(path, default_texture);
-  throw InputError(path, "a world mesh must be .ply or .obj");
 }
 
 }  // namespace fpx::floorplan

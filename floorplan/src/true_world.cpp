@@ -1,5 +1,6 @@
 #include "fpx/floorplan/true_world.hpp"
 
+#include <cstdio>
 #include <random>
 
 #include "fpx/floorplan/mesh_reader.hpp"

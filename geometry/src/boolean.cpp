@@ -55,8 +55,8 @@ std::vector<PolygonWithHoles> intersection(const PolygonWithHoles& a, const Poly
 
 std::vector<Ring> split_holes(const PolygonWithHoles& polygon) {
   if (polygon.holes.empty()) return {polygon.outer};
-  // A vertical line through the first hole's first vertex column midpoint
-  // crosses that hole, so neither half keeps it as a hole; recursion ends
+  // A vertical line through the middle of the first hole's bounding box
+  // crosses that hole, so neither half keeps it as a hole; the recursion ends
   // because every piece has fewer holes than its parent.
   const Eigen::AlignedBox2d outer = bounding_box(polygon);
   Eigen::AlignedBox2d hole;
