@@ -109,10 +109,15 @@ std::optional<Candidate> draw(const std::vector<Segment2>& walls,
 }
 
 bool acceptable(const Candidate& c, const geometry::PolygonWithHoles& free,
+                const std::vector<ObstacleFootprint>& obstacles,
                 const std::vector<Segment2>& boundaries, const Point2& start,
                 const AsBuiltConfig& config) {
   for (const Point2& corner : c.box)
     if (!geometry::contains(free, corner)) return false;
+  // A box clear of every obstacle edge could still stand inside a large one.
+  const Point2 centre = 0.25 * (c.box[0] + c.box[1] + c.box[2] + c.box[3]);
+  for (const ObstacleFootprint& o : obstacles)
+    if (geometry::contains({o.footprint, {}}, centre)) return false;
   if (distance(c.box, start) < config.clutter_start_clearance_m) return false;
   for (const Segment2& s : boundaries) {
     const auto front = in_front(s, c.wall_origin, c.normal, 0.5 * kWallGap);
@@ -141,7 +146,7 @@ std::vector<ObstacleFootprint> place_clutter(const geometry::PolygonWithHoles& f
   for (std::size_t attempt = 0; attempt < kAttemptsPerBox * count && placed.size() < count;
        ++attempt) {
     const auto cand = draw(walls, cumulative, config, rng);
-    if (!cand || !acceptable(*cand, free, boundaries, start, config)) continue;
+    if (!cand || !acceptable(*cand, free, obstacles, boundaries, start, config)) continue;
     ObstacleFootprint box;
     box.footprint.points.assign(cand->box.begin(), cand->box.end());
     box.height_m = cand->height_m;
