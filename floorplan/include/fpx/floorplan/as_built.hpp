@@ -15,21 +15,23 @@
 namespace fpx::floorplan {
 
 struct AsBuiltConfig {
-  double wall_offset_sigma_m =
-      0.03;  ///< std dev of each boundary edge's shift along its normal [m]
-  double rotation_sigma_rad =
-      0.3 * std::numbers::pi / 180.0;  ///< std dev of the global rotation about the start [rad]
-  double scale_sigma = 0.002;  ///< std dev s of the global scale 1 + N(0, s) about the start [-]
+  /// Std dev of each boundary edge's shift along its normal [m].
+  double wall_offset_sigma_m = 0.03;
+  /// Std dev of the one rotation of the building about the start [rad] (YAML: degrees).
+  double rotation_sigma_rad = 0.3 * std::numbers::pi / 180.0;
+  /// Std dev s of the one scale factor 1 + N(0, s) about the start [-].
+  double scale_sigma = 0.002;
   double clutter_density_per_m2 = 0.02;    ///< expected clutter boxes per free area [1/m^2]
   double clutter_size_min_m = 0.4;         ///< smallest box side [m]
   double clutter_size_max_m = 1.2;         ///< largest box side [m]
   double clutter_height_min_m = 0.5;       ///< lowest box top [m]
   double clutter_height_max_m = 1.8;       ///< highest box top [m]
   double clutter_start_clearance_m = 1.5;  ///< no box point nearer the start [m]
-  double clutter_passage_m =
-      1.0;  ///< free gap kept between a box and any boundary but the wall it stands against [m]
-  double missing_partition_probability =
-      0.0;  ///< chance that a hole of the free region is absent [-]
+  /// Free gap kept between a box and every boundary (walls, obstacles, other
+  /// boxes) in front of the wall it stands against [m].
+  double clutter_passage_m = 1.0;
+  /// Chance that a hole of the free region (a pillar, an interior wall block) is absent [-].
+  double missing_partition_probability = 0.0;
 
   /// Throws InputError(file, ...) naming the first field out of range.
   void validate(const std::string& file) const;
