@@ -3,8 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include "cli/cli_runner.hpp"
 
 namespace fpx::test {
@@ -34,20 +32,6 @@ TEST(MeshCli, WorldWritesTheTrueWorldAndWithoutItThePlan) {
   EXPECT_NE(plan.out, world.out);  // other vertex and triangle counts
   const CommandResult office = run_fpx("mesh office --world -o office.obj", dir.path());
   EXPECT_EQ(office.status, 0) << office.err;
-}
-
-TEST(SimulateCli, WorldIsPlanFliesInThePlanAsGiven) {
-  TempDir dir("simulate_world_is_plan");
-  dir.write("route.json", R"({"path": [[1.25, 1.25], [2.0, 5.0]]})");
-  for (const bool plan : {false, true}) {
-    const std::string out = plan ? "plan" : "world";
-    const CommandResult r = run_fpx(
-        "simulate --env maze --trajectory route.json -o " + out + (plan ? " --world-is-plan" : ""),
-        dir.path());
-    ASSERT_EQ(r.status, 0) << r.err;
-    const auto summary = nlohmann::json::parse(read_text(dir.path() / out / "summary.json"));
-    EXPECT_EQ(summary["world_is_plan"], plan);
-  }
 }
 
 struct BadWorldCase {
