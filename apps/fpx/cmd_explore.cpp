@@ -37,7 +37,6 @@ struct ExploreOptions {
   std::string output;
   std::uint64_t seed = 1;
   std::uint64_t world_seed = 0;
-  bool world_is_plan = false;  // --world-is-plan: ignore the environment's world: section
   bool progress = false;
   bool floorplan_aided_slam = false;
 };
@@ -57,9 +56,7 @@ void run_explore(const ExploreOptions& o) {
   }
   floorplan::EnvironmentPlan env = o.env.import_environment();
   const std::string env_name = env.environment.name;
-  explorer::WorldConfig world_config;
-  if (o.world_is_plan) world_config.truth = explorer::TrueWorld::kPlan;
-  const explorer::World world(std::move(env), world_config, o.world_seed);
+  const explorer::World world(std::move(env), explorer::WorldConfig{}, o.world_seed);
 
   explorer::ExploreProgress progress;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -119,7 +116,6 @@ void run_explore(const ExploreOptions& o) {
       config.planner.reference == explorer::ReferenceKind::kTruePose;  // reads the true pose
   j["seed"] = o.seed;
   j["world_seed"] = o.world_seed;
-  j["world_is_plan"] = world.world_is_plan();
   j["simulated_s"] = sim.stats.duration_s;
   j["distance_m"] = sim.stats.distance_m;
   j["free_area_fraction"] = coverage;
@@ -172,11 +168,8 @@ void add_explore_command(CLI::App& app) {
       ->capture_default_str();
   c->add_option("-o,--output", o->output, "Output directory (created if missing)")->required();
   c->add_option("--seed", o->seed, "Run seed")->capture_default_str();
-  c->add_option("--world-seed", o->world_seed,
-                "Seed of the world: its landmarks and as-built draws")
+  c->add_option("--world-seed", o->world_seed, "Seed of the world: its landmarks and as-built draws")
       ->capture_default_str();
-  c->add_flag("--world-is-plan", o->world_is_plan,
-              "Fly in the plan as given, not the environment's world: section");
   c->add_flag("--progress", o->progress,
               "Show the progress bar even when stderr is not a terminal");
   c->add_flag("--floorplan-aided-slam", o->floorplan_aided_slam,

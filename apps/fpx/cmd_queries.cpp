@@ -28,7 +28,6 @@ struct QueriesOptions {
   explorer::QueryConfig config;
   std::uint64_t seed = 1;
   std::uint64_t world_seed = 0;
-  bool world_is_plan = false;  // --world-is-plan: ignore the environment's world: section
   std::string output;
   bool progress = false;
 };
@@ -38,9 +37,7 @@ void run_queries(const QueriesOptions& o) {
     throw geometry::InputError("-n", "the query set needs at least one query");
   floorplan::EnvironmentPlan env = o.env.import_environment();
   const std::string env_name = env.environment.name;
-  explorer::WorldConfig world_config;
-  if (o.world_is_plan) world_config.truth = explorer::TrueWorld::kPlan;
-  const explorer::World world(std::move(env), world_config, o.world_seed);
+  const explorer::World world(std::move(env), explorer::WorldConfig{}, o.world_seed);
   explorer::QueryProgress progress;
   if (o.progress || ::isatty(STDERR_FILENO)) {
     auto bar = std::make_shared<ProgressBar>("queries");
@@ -82,7 +79,6 @@ void run_queries(const QueriesOptions& o) {
   j["environment"] = env_name;
   j["seed"] = o.seed;
   j["world_seed"] = o.world_seed;
-  j["world_is_plan"] = world.world_is_plan();
   j["queries"] = queries.size();
   j["keyframes"] = keyframes;
   j["keyframes_per_query"] = double(keyframes) / double(queries.size());
@@ -110,8 +106,6 @@ void add_queries_command(CLI::App& app) {
                 "Seed of the world: landmarks, as-built draws (must match the runs': fpx explore "
                 "--world-seed)")
       ->capture_default_str();
-  c->add_flag("--world-is-plan", o->world_is_plan,
-              "Fly in the plan as given, not the environment's world: section");
   c->add_option("--length", o->config.length_m, "Length of each query [m]")->capture_default_str();
   c->add_option("--query-duration", o->config.duration_s, "Flight time of each query [s]")
       ->capture_default_str();

@@ -32,7 +32,6 @@ struct SimulateOptions {
   std::string output;
   std::uint64_t seed = 1;
   std::uint64_t world_seed = 0;
-  bool world_is_plan = false;  // --world-is-plan: ignore the environment's world: section
   std::string follow = "truth";
   double height_m = 0.0;
   double map_resolution_m = 0.15;
@@ -65,9 +64,7 @@ void run_simulate(const SimulateOptions& o) {
 
   floorplan::EnvironmentPlan env = o.env.import_environment();
   const std::string env_name = env.environment.name;
-  explorer::WorldConfig world_config;
-  if (o.world_is_plan) world_config.truth = explorer::TrueWorld::kPlan;
-  const explorer::World world(std::move(env), world_config, o.world_seed);
+  const explorer::World world(std::move(env), explorer::WorldConfig{}, o.world_seed);
   explorer::FlightPlanConfig plan_config;
   plan_config.height_m = o.height_m > 0.0 ? o.height_m : world.start().position.z();
   const std::vector<explorer::Waypoint> waypoints =
@@ -119,7 +116,6 @@ void run_simulate(const SimulateOptions& o) {
   j["trajectory"] = o.trajectory;
   j["seed"] = o.seed;
   j["world_seed"] = o.world_seed;
-  j["world_is_plan"] = world.world_is_plan();
   j["follow"] = o.follow;
   j["simulated_s"] = s.duration_s;
   j["ticks"] = s.ticks;
@@ -184,11 +180,8 @@ void add_simulate_command(CLI::App& app) {
   c->add_option("-o,--output", o->output, "Output directory (created if missing)")->required();
   c->add_option("--seed", o->seed, "Run seed (odometry noise, detections, RANSAC)")
       ->capture_default_str();
-  c->add_option("--world-seed", o->world_seed,
-                "Seed of the world: its landmarks and as-built draws")
+  c->add_option("--world-seed", o->world_seed, "Seed of the world: its landmarks and as-built draws")
       ->capture_default_str();
-  c->add_flag("--world-is-plan", o->world_is_plan,
-              "Fly in the plan as given, not the environment's world: section");
   c->add_option("--follow", o->follow,
                 "truth: the MAV flies the path exactly and SLAM estimates it (a replay); estimate: "
                 "the path is in the agent's frame and flown on the drifting estimate, so drift "
