@@ -16,17 +16,17 @@
 
 namespace fpx::explorer {
 
-/// Where the ground truth comes from.
-enum class TrueWorld {
-  kPlan,         ///< the plan the agent is given, extruded (the world is the plan)
-  kEnvironment,  ///< the environment's `world:` section when present, else the plan
+/// Where the true world comes from.
+enum class TrueWorld : std::uint8_t {
+  kPlan,         ///< the plan extruded: the world is the plan (the ideal fidelity)
+  kEnvironment,  ///< the environment's `world:` section when it has one, else the plan
 };
 
 struct WorldConfig {
-  LandmarkConfig landmarks;                   ///< densities per texture class
-  double landmark_grid_cell_m = 1.0;          ///< bucket size of the landmark grid [m]
-  render::SceneConfig scene;                  ///< BVH build options
-  TrueWorld truth = TrueWorld::kEnvironment;  ///< the source of mesh, scene and landmarks
+  TrueWorld truth = TrueWorld::kEnvironment;
+  LandmarkConfig landmarks;           ///< densities per texture class
+  double landmark_grid_cell_m = 1.0;  ///< bucket size of the landmark grid [m]
+  render::SceneConfig scene;          ///< BVH build options
 };
 
 class World {
