@@ -168,7 +168,8 @@ void add_explore_command(CLI::App& app) {
       ->capture_default_str();
   c->add_option("-o,--output", o->output, "Output directory (created if missing)")->required();
   c->add_option("--seed", o->seed, "Run seed")->capture_default_str();
-  c->add_option("--world-seed", o->world_seed, "Seed of the world: its landmarks and as-built draws")
+  c->add_option("--world-seed", o->world_seed,
+                "Seed of the world: its landmarks and as-built draws")
       ->capture_default_str();
   c->add_flag("--progress", o->progress,
               "Show the progress bar even when stderr is not a terminal");

@@ -180,7 +180,8 @@ void add_simulate_command(CLI::App& app) {
   c->add_option("-o,--output", o->output, "Output directory (created if missing)")->required();
   c->add_option("--seed", o->seed, "Run seed (odometry noise, detections, RANSAC)")
       ->capture_default_str();
-  c->add_option("--world-seed", o->world_seed, "Seed of the world: its landmarks and as-built draws")
+  c->add_option("--world-seed", o->world_seed,
+                "Seed of the world: its landmarks and as-built draws")
       ->capture_default_str();
   c->add_option("--follow", o->follow,
                 "truth: the MAV flies the path exactly and SLAM estimates it (a replay); estimate: "
