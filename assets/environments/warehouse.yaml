@@ -33,8 +33,10 @@ flight_bounds:
 world:
   as_built:
     wall_offset_sigma_m: 0.03
-    rotation_sigma_deg: 0.3
-    scale_sigma: 0.002
+    # 0.1 deg about the start is 7 cm at the maze's far corner: a CAD plan
+    # against its building; 0.3 deg (29 cm) is beyond any surveyed plan.
+    rotation_sigma_deg: 0.1
+    scale_sigma: 0.001
     clutter_density_per_m2: 0.01
     clutter_size_m: [0.4, 1.2]
     clutter_height_m: [0.5, 1.8]
