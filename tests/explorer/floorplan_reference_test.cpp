@@ -7,6 +7,7 @@
 
 #include "fpx/explorer/pose_graph.hpp"
 #include "fpx/explorer/world.hpp"
+#include "fpx/floorplan/import.hpp"
 #include "fpx/render/depth_camera.hpp"
 
 namespace fpx::explorer {
@@ -62,6 +63,56 @@ TEST(FloorPlanReference, ALostCorrectionIsRecoveredFromTheSlamEstimate) {
   FloorPlanReference stuck(world.plan(), {}, {}, 1e9);
   EXPECT_GT(fly(world, stuck, 40, 6), 0.5);
   EXPECT_EQ(stuck.stats().recoveries, 0u);
+}
+
+// The furnished office: the agent is given the empty plan and flies through
+// the furnished map. From the corridor through the first south room's door
+// into the room, turning about in it at 1.2 m: desks and cabinets hide part
+// of the plan's walls, and the localizer, started 0.5 m and 3 deg off,
+// still converges on the plan.
+TEST(FloorPlanReference, AFurnishedWorldOccludesThePlansWallsAndTheLocalizerConverges) {
+  WorldConfig furnished;  // kEnvironment: the office's furnished world
+  WorldConfig bare;
+  bare.truth = TrueWorld::kPlan;
+  const World world(floorplan::import_environment("office"), furnished, 0);
+  const World plan_only(floorplan::import_environment("office"), bare, 0);
+  ASSERT_FALSE(world.world_is_plan());
+  render::DepthCameraConfig cc;
+  cc.width = 96;
+  cc.height = 72;
+  const render::DepthCamera camera(cc);
+  const geometry::SE3 T_B_C = camera.config().T_B_C;
+  const geometry::SE3 T_O_W(Eigen::Quaterniond(Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ())),
+                            Eigen::Vector3d(0.4, 0.3, 0.0));
+  FloorPlanReference reference(world.plan());
+  std::vector<geometry::SE3> path;
+  for (double y = 10.0; y >= 5.0; y -= 0.25) path.push_back(pose(2.0, y, -M_PI / 2));
+  for (double a = -M_PI / 2; a < 1.5 * M_PI; a += 0.2) path.push_back(pose(2.0, 5.0, a));
+  for (double x = 2.0; x <= 6.0; x += 0.25) path.push_back(pose(x, 5.0, 0.3 * std::sin(x)));
+  std::size_t pixels = 0, occluded = 0;
+  geometry::SE3 truth;
+  for (geometry::SE3 T : path) {
+    truth = T;
+    truth.translation.z() = 1.2;
+    const render::DepthImage seen = camera.render(world.scene(), truth * T_B_C);
+    const render::DepthImage drawn = camera.render(plan_only.scene(), truth * T_B_C);
+    for (std::size_t i = 0; i < seen.depth.size(); ++i) {
+      pixels += drawn.depth[i] > 0.0f;
+      occluded += drawn.depth[i] > 0.0f && seen.depth[i] < drawn.depth[i] - 0.05f;
+    }
+    const geometry::SE3 T_O_B = T_O_W * truth;
+    reference.add_scan(T_O_B, T_O_B, T_B_C, seen, camera);
+    reference.set_pose(T_O_B, T_O_B);
+  }
+  // What the camera sees is not the plan: furniture in front of its walls.
+  EXPECT_GT(double(occluded) / double(pixels), 0.05);
+  // Most scans see one wall (degenerate) or furniture before it (poor fits);
+  // the accepted ones suffice.
+  EXPECT_GE(reference.stats().by_status[0], 2u);
+  const Waypoint now = reference.now();
+  EXPECT_LT((now.position - truth.translation).head<2>().norm(), 0.15);
+  // ... where the odometry alone stays off by its offset.
+  EXPECT_GT(((T_O_W * truth).translation - truth.translation).head<2>().norm(), 0.4);
 }
 
 }  // namespace
