@@ -2,8 +2,9 @@
 """Markdown tables of a sweep report (fpx report's summary.json) next to the
 seed thesis' chapter 6 figures, for docs/results.md.
 
-usage: scripts/results_md.py REPORT_DIR/summary.json
-Prints, per environment: queries localized (mean +- std over seeds) and runs
+usage: scripts/results_md.py REPORT_DIR/summary.json [OTHER_REPORT_DIR/summary.json]
+With two reports (e.g. the ideal and the realistic fidelity grid) every
+cell shows "first / second". Prints, per environment: queries localized (mean +- std over seeds) and runs
 diverged beside the seed's Tables 6.1 / 6.2; the re-localization error
 histogram (mean queries per 1 m bin); ATE RMSE medians; coverage at 5 minutes
 and at the end; and the floor-plan localization medians of the dafp runs."""
@@ -45,69 +46,116 @@ def coverage_at(p, t_s):
     return curve["free_mean"][k]
 
 
-def main(path):
-    with open(path) as f:
-        report = json.load(f)
-    for env in report["environments"]:
-        name = env["env"]
-        planners = sorted(env["planners"], key=lambda p: ORDER.index(p["planner"])
-                          if p["planner"] in ORDER else len(ORDER))
+def planners_of(env):
+    return sorted(env["planners"], key=lambda p: ORDER.index(p["planner"])
+                  if p["planner"] in ORDER else len(ORDER))
+
+
+def pair(cells):
+    """One cell per report: 'a' or 'a / b'."""
+    return " / ".join(cells)
+
+
+def localized_cell(p):
+    loc = get(p, "reloc", "localized")
+    if not loc:
+        return "-"
+    if loc.get("n", 0) > 1:
+        return f"{loc['mean']:.1f} ± {loc['std']:.1f}"
+    return fmt(loc["mean"])
+
+
+def bin0_of(p):
+    bins = get(p, "reloc", "histogram", "bins") or []
+    return bins[0]["mean"] if bins else None
+
+
+def coverage_cell(p):
+    cov = get(p, "coverage", "final_free_area_fraction")
+    if not cov or cov.get("mean") is None:
+        return "-"
+    return f"{100 * cov['mean']:.1f} ± {100 * (cov['std'] or 0):.1f} %"
+
+
+def main(paths):
+    reports = []
+    for path in paths:
+        with open(path) as f:
+            reports.append(json.load(f))
+    envs = {e["env"]: e for e in reports[0]["environments"]}
+    for env0 in reports[0]["environments"]:
+        name = env0["env"]
+        per = []  # per report: planner name -> planner entry
+        for r in reports:
+            e = next((x for x in r["environments"] if x["env"] == name), {"planners": []})
+            per.append({p["planner"]: p for p in e["planners"]})
+        planners = [p["planner"] for p in planners_of(envs[name])]
+        rows = lambda name_: [d.get(name_) for d in per]  # noqa: E731
         print(f"### {name}\n")
         print("| planner | runs | queries localized (mean ± std) | seed | runs diverged | seed "
               "| queries < 1 m (mean) | vs rcp |")
         print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
-        rcp_bin0 = None
-        for p in planners:
-            bins = get(p, "reloc", "histogram", "bins")
-            if p["planner"] == "rcp" and bins:
-                rcp_bin0 = bins[0]["mean"]
-        for p in planners:
-            loc = get(p, "reloc", "localized")
-            seed = SEED.get(name, {}).get(p["planner"])
-            bins = get(p, "reloc", "histogram", "bins") or []
-            bin0 = bins[0]["mean"] if bins else None
-            ratio = (f"{bin0 / rcp_bin0:.2f}x" if bin0 is not None and rcp_bin0 else "-")
-            ours = f"{loc['mean']:.1f} ± {loc['std']:.1f}" if loc and loc.get("n", 0) > 1 else (
-                fmt(loc["mean"]) if loc else "-")
+        rcp0 = [bin0_of(d["rcp"]) if "rcp" in d else None for d in per]
+        for pl in planners:
+            ps = rows(pl)
+            seed = SEED.get(name, {}).get(pl)
             seed_loc = f"{seed[0]} ± {seed[1]}" if seed else "-"
             seed_div = "-" if not seed or seed[2] is None else str(seed[2])
-            print(f"| {p['planner']} | {p['runs_complete']}/{p['runs_listed']} | {ours} | "
-                  f"{seed_loc} | {p['runs_diverged']} | {seed_div} | {fmt(bin0)} | {ratio} |")
+            runs = pair(f"{p['runs_complete']}/{p['runs_listed']}" if p else "-" for p in ps)
+            loc = pair(localized_cell(p) if p else "-" for p in ps)
+            div = pair(str(p["runs_diverged"]) if p else "-" for p in ps)
+            b0 = pair(fmt(bin0_of(p)) if p else "-" for p in ps)
+            ratio = pair(f"{bin0_of(p) / r0:.2f}x" if p and bin0_of(p) is not None and r0 else "-"
+                         for p, r0 in zip(ps, rcp0))
+            print(f"| {pl} | {runs} | {loc} | {seed_loc} | {div} | {seed_div} | {b0} | {ratio} |")
         print()
-        print("Re-localization error histogram (mean number of queries per bin over the seeds):\n")
-        print("| planner | 0-1 m | 1-2 | 2-3 | 3-4 | 4-5 | 5-6 | 6-7 | >= 7 m |")
-        print("| --- | " + " | ".join(["---:"] * 8) + " |")
-        for p in planners:
-            bins = get(p, "reloc", "histogram", "bins") or []
-            if bins:
-                print(f"| {p['planner']} | " + " | ".join(fmt(b["mean"]) for b in bins) + " |")
-        print()
+        for label, d in zip(LABELS[:len(per)], per):
+            print(f"Re-localization error histogram{label} (mean number of queries per bin over "
+                  "the seeds):\n")
+            print("| planner | 0-1 m | 1-2 | 2-3 | 3-4 | 4-5 | 5-6 | 6-7 | >= 7 m |")
+            print("| --- | " + " | ".join(["---:"] * 8) + " |")
+            for pl in planners:
+                bins = get(d.get(pl), "reloc", "histogram", "bins") or []
+                if bins:
+                    print(f"| {pl} | " + " | ".join(fmt(b["mean"]) for b in bins) + " |")
+            print()
         print("| planner | ATE translation RMSE, median [m] | ATE rotation RMSE, median [deg] "
               "| runs in the ATE (diverged excluded) | coverage at 5 min | coverage at the end "
               "(mean ± std) |")
         print("| --- | ---: | ---: | ---: | ---: | ---: |")
-        for p in planners:
-            cov = get(p, "coverage", "final_free_area_fraction")
-            c5 = coverage_at(p, 300.0)
-            cov_s = (f"{100 * cov['mean']:.1f} ± {100 * (cov['std'] or 0):.1f} %"
-                     if cov and cov.get("mean") is not None else "-")
-            print(f"| {p['planner']} | {fmt(get(p, 'ate', 'translation_rmse_m', 'median'), 2)} | "
-                  f"{fmt(get(p, 'ate', 'rotation_rmse_deg', 'median'), 1)} | "
-                  f"{get(p, 'ate', 'runs') or 0} | "
-                  f"{'-' if c5 is None else f'{100 * c5:.1f} %'} | {cov_s} |")
+        for pl in planners:
+            ps = rows(pl)
+            ate_t = pair(fmt(get(p, "ate", "translation_rmse_m", "median"), 2) for p in ps)
+            ate_r = pair(fmt(get(p, "ate", "rotation_rmse_deg", "median"), 1) for p in ps)
+            n = pair(str(get(p, "ate", "runs") or 0) for p in ps)
+            c5 = pair("-" if coverage_at(p, 300.0) is None else f"{100 * coverage_at(p, 300.0):.1f} %"
+                      for p in ps)
+            cov = pair(coverage_cell(p) if p else "-" for p in ps)
+            print(f"| {pl} | {ate_t} | {ate_r} | {n} | {c5} | {cov} |")
         print()
-        fp_rows = [p for p in planners if get(p, "floorplan_localization", "runs")]
-        if fp_rows:
+        fp = [pl for pl in planners if any(get(d.get(pl), "floorplan_localization", "runs")
+                                           for d in per)]
+        if fp:
             print("| planner | runs | floor-plan median error (mean over runs) [m] | "
                   "odometry median error [m] |")
             print("| --- | ---: | ---: | ---: |")
-            for p in fp_rows:
-                fl = p["floorplan_localization"]
-                print(f"| {p['planner']} | {fl['runs']} | "
-                      f"{fmt(get(fl, 'floorplan_translation_median_m', 'mean'), 3)} | "
-                      f"{fmt(get(fl, 'odometry_translation_median_m', 'mean'), 2)} |")
+            for pl in fp:
+                fls = [get(d.get(pl), "floorplan_localization") or {} for d in per]
+                print(f"| {pl} | {pair(str(fl.get('runs', '-')) for fl in fls)} | "
+                      + pair(fmt(get(fl, "floorplan_translation_median_m", "mean"), 3) for fl in fls)
+                      + " | "
+                      + pair(fmt(get(fl, "odometry_translation_median_m", "mean"), 2) for fl in fls)
+                      + " |")
             print()
 
 
+LABELS = ["", ""]
+
 if __name__ == "__main__":
-    main(sys.argv[1])
+    if len(sys.argv) not in (2, 3):
+        sys.exit(__doc__)
+    if len(sys.argv) == 3:  # label the per-report tables by their fidelity
+        for i, path in enumerate(sys.argv[1:]):
+            with open(path) as f:
+                LABELS[i] = f", {json.load(f).get('fidelity', 'ideal')}"
+    main(sys.argv[1:])

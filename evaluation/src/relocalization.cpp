@@ -221,8 +221,11 @@ struct WordFit {
 // The best fit of query keyframe `kf` against the map keyframes sharing the
 // most words with it. Map points are the map's landmarks where it has them
 // (its own tracks), else the candidate keyframe's measurement.
+// `wrong_place_candidates` counts the candidates tried whose word pairs are
+// mostly not one true landmark (evaluation only).
 std::optional<WordFit> fit_by_words(const WordMap& map, const KeyframeRecord& kf,
-                                    const RelocalizationConfig& config, std::mt19937_64& rng) {
+                                    const RelocalizationConfig& config, std::mt19937_64& rng,
+                                    std::size_t& wrong_place_candidates) {
   const std::vector<std::uint32_t> words = words_of(kf);
   const auto ranked =
       map.index.ranked(words, config.min_matches, [](std::uint32_t) { return true; });
@@ -239,15 +242,14 @@ std::optional<WordFit> fit_by_words(const WordMap& map, const KeyframeRecord& kf
                                      : Eigen::Vector3d(m.T_W_B * mm.p_B);
       p_B.col(Eigen::Index(i)) = kf.measurements[pairs[i].second].p_B;
     }
+    std::size_t same = 0;  // evaluation only
+    for (const auto& [i, j] : pairs)
+      same += m.measurements[i].landmark_id == kf.measurements[j].landmark_id;
+    const bool wrong_place = double(same) < config.wrong_place_pair_share * double(pairs.size());
+    wrong_place_candidates += wrong_place;
     const geometry::RigidFit fit = geometry::ransac_rigid(p_M, p_B, config.ransac, rng);
     if (!fit.ok || (best && fit.inliers <= best->fit.inliers)) continue;
-    // Evaluation only: how many inliers pair the same true landmark.
-    std::size_t right = 0;
-    for (std::size_t i = 0; i < pairs.size(); ++i)
-      right += fit.inlier_mask[i] && m.measurements[pairs[i].first].landmark_id ==
-                                         kf.measurements[pairs[i].second].landmark_id;
-    best = WordFit{fit, ranked[c].first,
-                   double(right) < config.wrong_place_inlier_share * double(fit.inliers)};
+    best = WordFit{fit, ranked[c].first, wrong_place};
   }
   return best;
 }
@@ -260,7 +262,7 @@ QueryLocalization localize_by_words(const WordMap& map, const QueryRecord& query
   std::vector<Edge> edges;
   for (std::size_t k = 0; k < query.keyframes.size(); ++k) {
     std::mt19937_64 rng(config.seed * 0x9E3779B97F4A7C15ULL + (std::uint64_t(query.id) << 20) + k);
-    const auto fit = fit_by_words(map, query.keyframes[k], config, rng);
+    const auto fit = fit_by_words(map, query.keyframes[k], config, rng, out.wrong_place_candidates);
     if (!fit) continue;
     ++out.fits;
     out.wrong_place_fits += fit->wrong_place;
@@ -298,8 +300,9 @@ RelocalizationResult evaluate_relocalization(const std::vector<KeyframeRecord>& 
                                 : localize_query(map, map_keyframes, q, config);
     result.edges += r.edges;
     result.fits += r.fits;
+    result.wrong_place_candidates += r.wrong_place_candidates;
     result.wrong_place_fits += r.wrong_place_fits;
-    result.wrong_place_rejected += r.wrong_place_fits - r.wrong_place_edges;
+    result.wrong_place_edges += r.wrong_place_edges;
     if (r.localized) {
       ++result.localized;
       errors.push_back(r.error_m);
@@ -330,12 +333,15 @@ std::string format_relocalization_json(const RelocalizationResult& result,
   for (const auto& q : result.queries) keyframes_localized += q.edges;
   j["keyframes_localized"] = keyframes_localized;
   j["match"] = config.match == RelocMatch::kWord ? "words" : "landmark_id";
-  // Fits against the truth (evaluation only): wrong places the thresholds
-  // rejected and those that became edges.
+  // Against the truth (evaluation only): map keyframes retrieved for a query
+  // keyframe whose word pairs are mostly other landmarks (a wrong place),
+  // how many of them the thresholds rejected (RANSAC's inlier count and
+  // ratio, a better fit elsewhere, d_thresh) and how many became edges.
   j["fits"] = result.fits;
+  j["wrong_place_candidates"] = result.wrong_place_candidates;
   j["wrong_place_fits"] = result.wrong_place_fits;
-  j["wrong_place_rejected"] = result.wrong_place_rejected;
-  j["wrong_place_edges"] = result.wrong_place_fits - result.wrong_place_rejected;
+  j["wrong_place_rejected"] = result.wrong_place_candidates - result.wrong_place_edges;
+  j["wrong_place_edges"] = result.wrong_place_edges;
   j["map"] = {{"keyframes", result.map_keyframes}, {"landmarks", result.map_landmarks}};
   j["config"] = {{"min_observations", config.min_observations},
                  {"max_view_angle_deg", config.max_view_angle_rad * 180.0 / std::numbers::pi},

@@ -59,6 +59,13 @@ std::string summary_json(const SweepResults& sweep, const SweepAggregate& aggreg
   j["format"] = "fpx-report";
   j["version"] = 1;
   j["sweep"] = sweep.dir.string();
+  j["fidelity"] = sweep.fidelity;
+  std::size_t accepted = 0, false_accepted = 0;
+  for (const RunResult& r : sweep.runs) {
+    accepted += r.summary.loop_closures_accepted;
+    false_accepted += r.summary.false_loop_closures_accepted;
+  }
+  j["loop_closures"] = {{"accepted", accepted}, {"false_accepted", false_accepted}};
   j["statistics"] =
       "over seeds: mean, sample std (ddof 1), 95 % CI of the mean with Student's t quantile; "
       "box plots: numpy linear quartiles, whiskers 1.5 IQR; ATE boxes exclude diverged runs";

@@ -159,5 +159,56 @@ TEST(Relocalization, CsvAndJsonHoldEveryQuery) {
   EXPECT_NE(json.find("\"counts\": [\n      1,"), std::string::npos) << json;
 }
 
+// A corridor whose second half [10, 20) m repeats its first: landmark
+// i + 1500 is landmark i moved 10 m along x, with the same appearance word.
+struct RepeatedCorridor : World {
+  RepeatedCorridor() {
+    landmarks.resize(1500);
+    for (auto& l : landmarks) l.x() *= 0.5;  // the first half, x in [0, 10)
+    for (std::size_t i = 0; i < 1500; ++i)
+      landmarks.push_back(landmarks[i] + Eigen::Vector3d(10.0, 0.0, 0.0));
+  }
+  KeyframeRecord worded(std::uint32_t id, const geometry::SE3& T) const {
+    KeyframeRecord kf = keyframe(id, T);
+    for (MeasurementRecord& m : kf.measurements) m.word = 1 + m.landmark_id % 1500;
+    return kf;
+  }
+};
+
+QueryRecord worded_query(const RepeatedCorridor& w, std::uint32_t id, double x0) {
+  QueryRecord q = query(w, id, x0, 0.3, 0.05);
+  for (KeyframeRecord& kf : q.keyframes)
+    for (MeasurementRecord& m : kf.measurements) m.word = 1 + m.landmark_id % 1500;
+  return q;
+}
+
+TEST(Relocalization, WordsRetrieveLookAlikesThatTheFitsMustOutweigh) {
+  const RepeatedCorridor w;
+  std::vector<KeyframeRecord> map;
+  for (int k = 0; k < 30; ++k) map.push_back(w.worded(std::uint32_t(k), pose(0.5 * k, 0.0, 0.0)));
+  EXPECT_EQ(detect_match(map), RelocMatch::kWord);
+  RelocalizationConfig config;
+  config.match = RelocMatch::kWord;
+  QuerySet first, second;
+  first.queries.push_back(worded_query(w, 0, 2.0));
+  second.queries.push_back(worded_query(w, 0, 12.0));
+  // In the first half the right place is retrieved first; its look-alike 10 m
+  // on fits as well and is rejected (a better fit is kept).
+  const auto a = evaluate_relocalization(map, first, config);
+  ASSERT_EQ(a.localized, 1u);
+  EXPECT_NEAR(a.queries[0].error_m, 0.0, 1e-6);
+  EXPECT_GT(a.wrong_place_candidates, 0u);
+  EXPECT_EQ(a.wrong_place_edges, 0u);
+  // In the second half the look-alike comes first: perceptual aliasing puts
+  // the query 10 m off, and the counts say so.
+  const auto b = evaluate_relocalization(map, second, config);
+  ASSERT_EQ(b.localized, 1u);
+  EXPECT_GT(b.wrong_place_edges, 0u);
+  EXPECT_NEAR(b.queries[0].error_m, 10.0, 0.5);
+  // By true id there is no look-alike.
+  config.match = RelocMatch::kLandmarkId;
+  EXPECT_NEAR(evaluate_relocalization(map, second, config).queries[0].error_m, 0.0, 1e-6);
+}
+
 }  // namespace
 }  // namespace fpx::evaluation

@@ -39,9 +39,9 @@ enum class RelocMatch : std::uint8_t {
 struct RelocalizationConfig {
   RelocMatch match = RelocMatch::kLandmarkId;
   std::size_t word_candidates = 3;  ///< kWord: map keyframes tried per query keyframe [-]
-  /// Evaluation only: a fit is at a wrong place when fewer than half of its
-  /// inliers pair the same true landmark.
-  double wrong_place_inlier_share = 0.5;
+  /// Evaluation only: a retrieved map keyframe is at a wrong place when fewer
+  /// than this share of its word pairs are the same true landmark [-].
+  double wrong_place_pair_share = 0.5;
   /// A landmark is part of the map when this many keyframes measured it
   /// (a triangulated landmark) [-].
   std::size_t min_observations = 2;
@@ -61,25 +61,27 @@ struct RelocalizationConfig {
 
 struct QueryLocalization {
   std::uint32_t id = 0;
-  std::size_t keyframes = 0;          ///< [-]
-  std::size_t fits = 0;               ///< keyframes with an accepted 3D-3D fit [-]
-  std::size_t edges = 0;              ///< fits kept after the d_thresh filter [-]
-  std::size_t inliers = 0;            ///< inliers summed over the kept edges [-]
-  std::size_t wrong_place_fits = 0;   ///< accepted fits at a wrong place (truth) [-]
-  std::size_t wrong_place_edges = 0;  ///< ... of them kept after the d_thresh filter [-]
+  std::size_t keyframes = 0;               ///< [-]
+  std::size_t fits = 0;                    ///< keyframes with an accepted 3D-3D fit [-]
+  std::size_t edges = 0;                   ///< fits kept after the d_thresh filter [-]
+  std::size_t inliers = 0;                 ///< inliers summed over the kept edges [-]
+  std::size_t wrong_place_candidates = 0;  ///< retrieved map keyframes at a wrong place (truth) [-]
+  std::size_t wrong_place_fits = 0;        ///< accepted fits at a wrong place (truth) [-]
+  std::size_t wrong_place_edges = 0;       ///< ... of them kept after the d_thresh filter [-]
   bool localized = false;
   double error_m = 0.0;  ///< mean aligned-keyframe distance to the truth (when localized) [m]
 };
 
 struct RelocalizationResult {
   std::vector<QueryLocalization> queries;
-  std::size_t localized = 0;             ///< [-]
-  std::size_t map_keyframes = 0;         ///< [-]
-  std::size_t map_landmarks = 0;         ///< landmarks with min_observations [-]
-  std::size_t edges = 0;                 ///< kept edges over all queries [-]
-  std::size_t fits = 0;                  ///< accepted 3D-3D fits over all queries [-]
-  std::size_t wrong_place_fits = 0;      ///< of them at a wrong place (truth) [-]
-  std::size_t wrong_place_rejected = 0;  ///< wrong-place fits the d_thresh filter dropped [-]
+  std::size_t localized = 0;               ///< [-]
+  std::size_t map_keyframes = 0;           ///< [-]
+  std::size_t map_landmarks = 0;           ///< landmarks with min_observations [-]
+  std::size_t edges = 0;                   ///< kept edges over all queries [-]
+  std::size_t fits = 0;                    ///< accepted 3D-3D fits over all queries [-]
+  std::size_t wrong_place_candidates = 0;  ///< retrieved map keyframes at a wrong place [-]
+  std::size_t wrong_place_fits = 0;        ///< accepted fits at a wrong place (truth) [-]
+  std::size_t wrong_place_edges = 0;       ///< wrong-place fits kept as edges [-]
   std::array<std::size_t, 8>
       histogram{};              ///< localized queries by error: [0,1), ..., [6,7), >= 7 m
   double mean_error_m = 0.0;    ///< over localized queries (0 when none) [m]
