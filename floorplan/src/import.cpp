@@ -112,7 +112,8 @@ namespace {
 // A built-in environment name ("maze", "warehouse") works wherever a plan file does.
 std::string resolve_input_path(const std::string& path_or_name) {
   std::string path = path_or_name;
-  if (!std::filesystem::exists(path))
+  // A directory named like a built-in (a sweep's output `office/`) is not a plan.
+  if (!std::filesystem::is_regular_file(path))
     if (auto builtin = builtin_environment_path(path)) path = *builtin;
   if (!std::filesystem::exists(path))
     throw InputError(path, "no such file (nor a built-in environment name)");
