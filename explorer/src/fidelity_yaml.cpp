@@ -43,26 +43,18 @@ class Section {
       out = v * scale;
     };
   }
-  void count(const std::string& key, std::uint32_t& out) {
-    fields_[key] = [this, key, &out](const YAML::Node& n) {
+  /// A whole number in [0, max].
+  template <typename Count>
+  void count(const std::string& key, Count& out, long long max) {
+    fields_[key] = [this, key, &out, max](const YAML::Node& n) {
+      long long v = 0;
       try {
-        const long long v = n.as<long long>();
-        if (v < 0 || v > 100000000) fail("'" + key + "' is out of range");
-        out = static_cast<std::uint32_t>(v);
+        v = n.as<long long>();
       } catch (const YAML::Exception&) {
         fail("'" + key + "' is not a whole number");
       }
-    };
-  }
-  void count(const std::string& key, std::size_t& out) {
-    fields_[key] = [this, key, &out](const YAML::Node& n) {
-      try {
-        const long long v = n.as<long long>();
-        if (v < 0 || v > 100000) fail("'" + key + "' is out of range");
-        out = static_cast<std::size_t>(v);
-      } catch (const YAML::Exception&) {
-        fail("'" + key + "' is not a whole number");
-      }
+      if (v < 0 || v > max) fail("'" + key + "' must be in [0, " + std::to_string(max) + "]");
+      out = static_cast<Count>(v);
     };
   }
   template <typename Enum>
@@ -126,8 +118,8 @@ void read_sections(const std::string& path, const YAML::Node& doc, FidelityConfi
   matching.choice("match", f.matching.match,
                   {{"landmark_id", LoopMatch::kLandmarkId}, {"words", LoopMatch::kWord}});
   AppearanceConfig& a = f.matching.appearance;
-  matching.count("vocabulary_textured", a.vocabulary_textured);
-  matching.count("vocabulary_sparse", a.vocabulary_sparse);
+  matching.count("vocabulary_textured", a.vocabulary_textured, 100000000);
+  matching.count("vocabulary_sparse", a.vocabulary_sparse, 100000000);
   matching.number("wallpaper_density_per_m2", a.wallpaper_density_per_m2);
   matching.number("pattern_period_m", a.pattern_period_m);
   matching.number("pattern_cell_m", a.pattern_cell_m);
@@ -147,7 +139,7 @@ void read_sections(const std::string& path, const YAML::Node& doc, FidelityConfi
       "detector", f.divergence.detector,
       {{"truth", DivergenceDetector::kTruth}, {"observed", DivergenceDetector::kObserved}});
   divergence.number("spurious_tracks_mean", f.divergence.spurious_tracks_mean);
-  divergence.count("observed_min_tracked", f.divergence.observed_min_tracked);
+  divergence.count("observed_min_tracked", f.divergence.observed_min_tracked, 100000);
   divergence.number("observed_min_duration_s", f.divergence.observed_min_duration_s);
   divergence.number("innovation_alarm_m", f.divergence.innovation_alarm_m);
 

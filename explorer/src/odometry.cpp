@@ -64,12 +64,7 @@ void OdometrySimulator::update_divergence(std::int64_t tick, std::size_t n) {
   low_landmark_time_ = n < dc.min_tracked ? low_landmark_time_ + config_.dt : 0.0;
   if (!diverged_ && low_landmark_time_ > dc.min_duration) {
     diverged_ = true;
-    OdometryEvent e;
-    e.kind = OdometryEvent::Kind::kDivergence;
-    e.tick = tick;
-    e.time = static_cast<double>(tick) * config_.dt;
-    e.keyframe = keyframes_.back().id;
-    events_.push_back(e);
+    push_event(OdometryEvent::Kind::kDivergence, tick);
   }
   if (dc.detector == DivergenceDetector::kTruth) {
     tracked_believed_ = n;
@@ -86,8 +81,12 @@ void OdometrySimulator::update_divergence(std::int64_t tick, std::size_t n) {
 void OdometrySimulator::detect(std::int64_t tick) {
   if (detected_) return;
   detected_ = true;
+  push_event(OdometryEvent::Kind::kDivergenceDetected, tick);
+}
+
+void OdometrySimulator::push_event(OdometryEvent::Kind kind, std::int64_t tick) {
   OdometryEvent e;
-  e.kind = OdometryEvent::Kind::kDivergenceDetected;
+  e.kind = kind;
   e.tick = tick;
   e.time = static_cast<double>(tick) * config_.dt;
   e.keyframe = keyframes_.back().id;

@@ -26,15 +26,20 @@ World room() {
   return World(std::move(env), {}, 3);
 }
 
+// The simulator's mapping camera: 96 x 72 px over 90 deg.
+render::DepthCamera mapping_camera() {
+  render::DepthCameraConfig cc;
+  cc.width = 96;
+  cc.height = 72;
+  return render::DepthCamera(cc);
+}
+
 // Flies back and forth looking along +x; from scan `jump` on, the odometry
 // frame is rotated 30 deg (beyond the 20 deg plausibility gate), so matches
 // from the carried correction fail. Returns the planar error of the
 // reference at the end.
 double fly(const World& world, FloorPlanReference& reference, int scans, int jump) {
-  render::DepthCameraConfig cc;
-  cc.width = 96;
-  cc.height = 72;
-  const render::DepthCamera camera(cc);
+  const render::DepthCamera camera = mapping_camera();
   const geometry::SE3 T_B_C = camera.config().T_B_C;
   const geometry::SE3 T_O_W(Eigen::Quaterniond(Eigen::AngleAxisd(0.52, Eigen::Vector3d::UnitZ())),
                             Eigen::Vector3d(0.4, -0.3, 0.0));
@@ -77,10 +82,7 @@ TEST(FloorPlanReference, AFurnishedWorldOccludesThePlansWallsAndTheLocalizerConv
   const World world(floorplan::import_environment("office"), furnished, 0);
   const World plan_only(floorplan::import_environment("office"), bare, 0);
   ASSERT_FALSE(world.world_is_plan());
-  render::DepthCameraConfig cc;
-  cc.width = 96;
-  cc.height = 72;
-  const render::DepthCamera camera(cc);
+  const render::DepthCamera camera = mapping_camera();
   const geometry::SE3 T_B_C = camera.config().T_B_C;
   const geometry::SE3 T_O_W(Eigen::Quaterniond(Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ())),
                             Eigen::Vector3d(0.4, 0.3, 0.0));

@@ -189,6 +189,8 @@ class OdometrySimulator {
   void add_keyframe(std::int64_t tick, const geometry::SE3& T_W_B_true);
   void update_divergence(std::int64_t tick, std::size_t n_true);
   void detect(std::int64_t tick);
+  // A divergence event at `tick` on the newest keyframe.
+  void push_event(OdometryEvent::Kind kind, std::int64_t tick);
   // The prior gate of a loop fit T_old_new (LoopClosureConfig::gate_sigmas).
   bool passes_gate(const Keyframe& old, const Keyframe& query,
                    const geometry::SE3& T_old_new) const;
