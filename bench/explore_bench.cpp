@@ -1,6 +1,6 @@
-// `fpx explore` cost: a 30-minute rcp exploration of the maze (issue 5's
-// target: >= 30x real time on this 2-core machine). Results:
-// bench/results/explore.md.
+// `fpx explore` cost: a 30-minute rcp exploration of the maze under the ideal
+// and the realistic fidelity (target: >= 30x real time on a 2-core machine;
+// realistic within 1.25x of ideal's wall time). Results: bench/results/explore.md.
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>

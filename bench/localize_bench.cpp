@@ -1,4 +1,4 @@
-// One floor-plan localization update (issue 6 target: <= 5 ms on one core):
+// One floor-plan localization update (target: <= 5 ms on one core):
 // the mapping camera's depth image (96 x 72, 90 deg, 5 m) rendered at poses
 // along the maze's visibility route, placed with an estimate 0.3 m / 3 deg
 // off, matched against the plan's visible walls (CGAL visibility polygon +
