@@ -69,10 +69,7 @@ void run_reloc(RelocOptions o) {
   const std::string name = check_same_world(run, set, queries_file.string());
   // The run's fidelity decides the matcher: words when its measurements carry them.
   o.config.match = evaluation::detect_match(map);
-  std::vector<evaluation::KeyframeRecord> query_keyframes;
-  for (const auto& q : set.queries)
-    query_keyframes.insert(query_keyframes.end(), q.keyframes.begin(), q.keyframes.end());
-  if (evaluation::detect_match(query_keyframes) != o.config.match)
+  if (evaluation::detect_match(set) != o.config.match)
     throw geometry::InputError(queries_file.string(),
                                "the query set and the run were simulated with different "
                                "fidelities (appearance words in one only): regenerate the queries "

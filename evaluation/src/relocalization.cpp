@@ -284,6 +284,12 @@ RelocMatch detect_match(const std::vector<KeyframeRecord>& keyframes) {
   return RelocMatch::kLandmarkId;
 }
 
+RelocMatch detect_match(const QuerySet& queries) {
+  for (const QueryRecord& q : queries.queries)
+    if (detect_match(q.keyframes) == RelocMatch::kWord) return RelocMatch::kWord;
+  return RelocMatch::kLandmarkId;
+}
+
 RelocalizationResult evaluate_relocalization(const std::vector<KeyframeRecord>& map_keyframes,
                                              const QuerySet& queries,
                                              const RelocalizationConfig& config) {

@@ -90,6 +90,8 @@ struct RelocalizationResult {
 
 /// kWord when any measurement of `keyframes` carries a word, else kLandmarkId.
 RelocMatch detect_match(const std::vector<KeyframeRecord>& keyframes);
+/// The same over every keyframe of a query set.
+RelocMatch detect_match(const QuerySet& queries);
 
 /// Evaluates every query against the map of `map_keyframes`. Deterministic.
 RelocalizationResult evaluate_relocalization(const std::vector<KeyframeRecord>& map_keyframes,
