@@ -104,6 +104,20 @@ PolygonSet face_region(Arrangement::Face_const_handle face,
   return region;
 }
 
+// The union of polygons, each checked (simple rings, holes inside) before CGAL sees it.
+PolygonSet validated_set(const std::vector<geometry::PolygonWithHoles>& polygons,
+                         const std::string& what, const std::string& file) {
+  PolygonSet set;
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    geometry::PolygonWithHoles polygon = polygons[i];
+    geometry::normalize_orientation(polygon);
+    if (auto problem = geometry::find_polygon_problem(polygon))
+      throw InputError(file, what + " " + std::to_string(i) + ": " + *problem);
+    set.join(geometry::cgal::to_cgal(polygon));
+  }
+  return set;
+}
+
 std::vector<geometry::PolygonWithHoles> regions_from_walls(
     const std::vector<geometry::Segment2>& walls, const VectorPlanConfig& config,
     const std::string& file) {
@@ -157,9 +171,14 @@ std::vector<geometry::PolygonWithHoles> vector_free_regions(const VectorInput& i
         throw InputError(file, "free polygon " + std::to_string(i) + ": " + *problem);
       free.join(geometry::cgal::to_cgal(polygon));
     }
+    // free = A - ((S + W) - O): openings cut doors through walls and solids.
+    PolygonSet blocked;
     for (const auto& w : walls)
-      free.difference(thick_segment(geometry::cgal::to_cgal(w.a), geometry::cgal::to_cgal(w.b),
-                                    config.dangling_wall_thickness_m));
+      blocked.join(thick_segment(geometry::cgal::to_cgal(w.a), geometry::cgal::to_cgal(w.b),
+                                 config.dangling_wall_thickness_m));
+    blocked.join(validated_set(input.solids, "solid", file));
+    blocked.difference(validated_set(input.openings, "opening", file));
+    free.difference(blocked);
     collect(free, regions);
     if (regions.empty()) throw InputError(file, "free areas are empty after cutting the walls");
   }

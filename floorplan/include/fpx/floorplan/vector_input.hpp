@@ -38,11 +38,18 @@ struct VectorInput {
   /// courtyard, a solid column). Each one's free space is outer minus its holes; the
   /// result is unioned with free_areas. Hole-free polygons go to free_areas instead.
   std::vector<geometry::PolygonWithHoles> free_polygons;
-  std::vector<ObstacleFootprint> obstacles;  ///< footprints with heights
-  std::vector<LabelledBox> rooms;            ///< room labels (informative)
-  std::optional<geometry::Point2> start;     ///< a start point given by the file itself [m]
-  std::string units_note;                    ///< e.g. "$INSUNITS=4 (mm)"
-  std::vector<std::string> warnings;         ///< what the reader skipped or assumed
+  /// Full-height solids drawn as areas (wall polygons, columns, shafts, filled HATCH
+  /// walls, inaccessible space): cut from the free space.
+  std::vector<geometry::PolygonWithHoles> solids;
+  /// Openings (doors): where walls and solids are cut away again. An opening only
+  /// restores space inside the free areas (or rooms): free = A - ((S + W) - O).
+  std::vector<geometry::PolygonWithHoles> openings;
+  std::vector<ObstacleFootprint>
+      obstacles;                          ///< footprints with heights, standing in the free space
+  std::vector<LabelledBox> rooms;         ///< room labels (informative)
+  std::optional<geometry::Point2> start;  ///< a start point given by the file itself [m]
+  std::string units_note;                 ///< e.g. "$INSUNITS=4 (mm)"
+  std::vector<std::string> warnings;      ///< what the reader skipped or assumed
 };
 
 }  // namespace fpx::floorplan
