@@ -51,6 +51,15 @@ void add_import_options(CLI::App& c, ImportOptions& o, const std::string& plan_n
       ->group(vector);
   c.add_option("--units", o.units, "DXF: drawing units m|cm|mm|in|ft, overriding $INSUNITS")
       ->group(vector);
+  c.add_option("--role", o.roles,
+               "GeoJSON: KEY=VALUE:free|wall|obstacle|opening|start|ignore, a role for the "
+               "features whose property KEY is VALUE (* = any), before fpx:role and the WRLD, "
+               "IMDF and OSM indoor tables (repeatable; `fpx info` lists the roles found)")
+      ->group(vector);
+  c.add_option("--level", o.level,
+               "GeoJSON: the level to import from a multi-level file (IMDF level name, short "
+               "name, ordinal or id; OSM level value); a file with several lists them")
+      ->group(vector);
   c.add_option("--dangling-wall-thickness", o.dangling_wall_thickness,
                "Thickness given to walls with free space on both sides [m] (default 0.05)")
       ->group(vector);
@@ -97,6 +106,14 @@ floorplan::ImportConfig ImportOptions::config() const {
     throw InputError(input, "--min-passage-width must be >= 0");
   config.grid.min_passage_width_m = min_passage_width;
   config.limits.max_pixels = max_pixels;
+  for (const std::string& rule : roles) {
+    try {
+      config.geojson.role_rules.push_back(floorplan::parse_role_rule(rule));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(input, std::string("--role ") + e.what());
+    }
+  }
+  if (!level.empty()) config.geojson.level = level;
   config.dxf.layers = layers;
   config.dxf.units = units;
   if (!std::isfinite(dangling_wall_thickness) || dangling_wall_thickness <= 0)

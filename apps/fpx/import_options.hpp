@@ -30,6 +30,8 @@ struct ImportOptions {
   std::string units;
   double dangling_wall_thickness = 0.05;
   double min_region_width = 0.3;
+  std::vector<std::string> roles;  ///< GeoJSON KEY=VALUE:ROLE rules
+  std::string level;               ///< GeoJSON level name or ordinal; empty: the only one
 
   /// The validated configuration; throws InputError(input, ...) on bad values.
   floorplan::ImportConfig config() const;

@@ -14,6 +14,7 @@
 #include "fpx/floorplan/geojson_projection.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "geojson_crs.hpp"
+#include "geojson_items.hpp"
 
 namespace fpx::floorplan {
 namespace {
@@ -21,25 +22,9 @@ namespace {
 using geometry::Point2;
 using nlohmann::json;
 
-enum class Role { none, free, wall, obstacle, start, ignore };
-
-using RawRing = std::vector<Point2>;  // as in the file, closing position dropped
-
-struct RawPolygon {
-  std::vector<RawRing> rings;  // [0] outer, then holes
-};
-
-// One feature's geometry, still in file coordinates.
-struct RawItem {
-  Role role = Role::none;
-  std::vector<RawPolygon> polygons;
-  std::vector<std::vector<Point2>> lines;
-  std::vector<Point2> points;
-  double height_m = 0.0;
-  std::string label;
-  std::string layer;
-  std::string path;
-};
+using RawRing = geojson::RawRing;
+using RawPolygon = geojson::RawPolygon;
+using RawItem = geojson::RawItem;
 
 std::string fmt(double x) {
   std::ostringstream s;
@@ -65,6 +50,7 @@ class Reader {
     } else {
       RawItem item;
       item.path = "(root)";
+      item.role = indoor::classify(json(), "", has_polygons(j), config_.role_rules);
       geometry(j, "(root)", item);
       items_.push_back(std::move(item));
     }
@@ -87,38 +73,44 @@ class Reader {
                                j["type"].get<std::string>() + "\"");
     RawItem item;
     item.path = path;
-    item.height_m = config_.default_obstacle_height_m;
-    const auto props = j.find("properties");
-    if (props != j.end() && !props->is_null()) {
-      if (!props->is_object()) throw std::runtime_error(path + ".properties: expected an object");
-      properties(*props, path + ".properties", item);
+    static const json kNoProperties;
+    const json* props = &kNoProperties;
+    if (const auto p = j.find("properties"); p != j.end() && !p->is_null()) {
+      if (!p->is_object()) throw std::runtime_error(path + ".properties: expected an object");
+      properties(*p, path + ".properties", item);
+      props = &*p;
     }
     const auto geom = j.find("geometry");
     if (geom == j.end()) throw std::runtime_error(path + ": Feature without a \"geometry\" member");
     if (geom->is_null()) return;  // an unlocated feature (RFC 7946 3.2)
-    if (item.role == Role::ignore) return;
-    geometry(*geom, path + ".geometry", item);
+    std::string feature_type;     // IMDF's Feature member
+    if (const auto t = j.find("feature_type"); t != j.end() && t->is_string())
+      feature_type = t->get<std::string>();
+    static const json kNoId;
+    const auto id = j.find("id");
+    try {
+      item.role = indoor::classify(*props, feature_type, has_polygons(*geom), config_.role_rules);
+      item.level = indoor::level_tag(*props, id == j.end() ? kNoId : *id, feature_type);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(path + ".properties." + e.what());
+    }
+    if (item.role.role != FeatureRole::kIgnore) geometry(*geom, path + ".geometry", item);
     items_.push_back(std::move(item));
   }
 
+  // Whether a geometry holds polygons, read from its type members only.
+  static bool has_polygons(const json& g) {
+    if (!g.is_object()) return false;
+    const auto t = g.find("type");
+    if (t == g.end() || !t->is_string()) return false;
+    const std::string type = t->get<std::string>();
+    if (type == "Polygon" || type == "MultiPolygon") return true;
+    const auto members = g.find("geometries");
+    if (type != "GeometryCollection" || members == g.end() || !members->is_array()) return false;
+    return std::any_of(members->begin(), members->end(), has_polygons);
+  }
+
   static void properties(const json& p, const std::string& path, RawItem& item) {
-    if (const auto r = p.find("fpx:role"); r != p.end()) {
-      if (!r->is_string()) throw std::runtime_error(path + ".fpx:role: expected a string");
-      const std::string role = r->get<std::string>();
-      if (role == "free")
-        item.role = Role::free;
-      else if (role == "wall")
-        item.role = Role::wall;
-      else if (role == "obstacle")
-        item.role = Role::obstacle;
-      else if (role == "start")
-        item.role = Role::start;
-      else if (role == "ignore")
-        item.role = Role::ignore;
-      else
-        throw std::runtime_error(path + ".fpx:role: unknown role '" + role +
-                                 "' (expected free, wall, obstacle, start or ignore)");
-    }
     if (const auto h = p.find("height_m"); h != p.end() && !h->is_null()) {
       if (!h->is_number()) throw std::runtime_error(path + ".height_m: expected a number");
       const double height = h->get<double>();
@@ -127,9 +119,14 @@ class Reader {
                                  fmt(height));
       item.height_m = height;
     }
-    for (const char* key : {"name", "label"})
-      if (const auto n = p.find(key); n != p.end() && n->is_string() && item.label.empty())
-        item.label = n->get<std::string>();
+    for (const char* key : {"name", "label"}) {
+      const auto n = p.find(key);
+      if (n == p.end() || !item.label.empty()) continue;
+      if (n->is_string()) item.label = n->get<std::string>();
+      if (n->is_object())  // IMDF LABELS: {"en": "Lobby"}
+        for (const auto& [language, text] : n->items())
+          if (text.is_string() && item.label.empty()) item.label = text.get<std::string>();
+    }
     if (const auto l = p.find("layer"); l != p.end() && l->is_string())
       item.layer = l->get<std::string>();
   }
@@ -260,64 +257,6 @@ Point2 lonlat_centre(const std::vector<RawItem>& items) {
   return {std::remainder(c.x(), 360.0), c.y()};
 }
 
-VectorInput assemble(std::vector<RawItem>& items, const std::function<Point2(Point2)>& to_m) {
-  VectorInput out;
-  const auto ring_m = [&](const RawRing& r) {
-    geometry::Ring ring;
-    for (const Point2& p : r) ring.points.push_back(to_m(p));
-    return ring;
-  };
-  int unused_points = 0;
-  for (const RawItem& item : items) {
-    const Role role = item.role;
-    if (role == Role::start) {
-      if (item.points.size() != 1 || !item.polygons.empty() || !item.lines.empty())
-        throw std::runtime_error(item.path + ": a \"start\" feature must be a single Point");
-      if (out.start) throw std::runtime_error(item.path + ": more than one \"start\" feature");
-      out.start = to_m(item.points.front());
-      continue;
-    }
-    unused_points += static_cast<int>(item.points.size());
-    if (role == Role::free && !item.lines.empty())
-      throw std::runtime_error(item.path +
-                               ": a \"free\" feature must be a Polygon or MultiPolygon");
-    if (role == Role::obstacle && !item.lines.empty())
-      throw std::runtime_error(item.path +
-                               ": an \"obstacle\" feature must be a Polygon or MultiPolygon");
-    for (const auto& line : item.lines) {
-      Polyline pl;
-      for (const Point2& p : line) pl.points.push_back(to_m(p));
-      pl.layer = item.layer;
-      if (pl.points.size() >= 2) out.walls.push_back(std::move(pl));
-    }
-    for (const RawPolygon& poly : item.polygons) {
-      if (role == Role::wall) {
-        for (const RawRing& r : poly.rings)
-          out.walls.push_back(Polyline{ring_m(r).points, true, item.layer});
-      } else if (role == Role::obstacle) {
-        geometry::PolygonWithHoles shape{ring_m(poly.rings[0]), {}};
-        geometry::normalize_orientation(shape);
-        out.obstacles.push_back(ObstacleFootprint{shape.outer, item.height_m, item.label});
-        if (poly.rings.size() > 1)
-          out.warnings.push_back(item.path + ": obstacle holes ignored (footprint filled)");
-      } else {  // none or free
-        geometry::PolygonWithHoles shape{ring_m(poly.rings[0]), {}};
-        for (std::size_t h = 1; h < poly.rings.size(); ++h)
-          shape.holes.push_back(ring_m(poly.rings[h]));
-        geometry::normalize_orientation(shape);
-        if (shape.holes.empty())
-          out.free_areas.push_back(std::move(shape.outer));
-        else
-          out.free_polygons.push_back(std::move(shape));
-      }
-    }
-  }
-  if (unused_points > 0)
-    out.warnings.push_back(std::to_string(unused_points) +
-                           " Point positions without \"fpx:role\": \"start\" ignored");
-  return out;
-}
-
 }  // namespace
 
 VectorInput parse_geojson(std::string_view text, const std::string& source,
@@ -331,8 +270,8 @@ VectorInput parse_geojson(std::string_view text, const std::string& source,
   try {
     if (!(config.metric_scale > 0.0) || !std::isfinite(config.metric_scale))
       throw std::runtime_error("config: metric_scale must be a finite number > 0");
-    if (!(config.default_obstacle_height_m > 0.0))
-      throw std::runtime_error("config: default_obstacle_height_m must be > 0");
+    if (!(config.door_width_m > 0.0) || !(config.opening_line_depth_m > 0.0))
+      throw std::runtime_error("config: door_width_m and opening_line_depth_m must be > 0");
     if (!root.is_object()) throw std::runtime_error("expected a GeoJSON object at the top level");
     geojson::CrsInfo crs = geojson::interpret_crs(root);
     if (config.coordinates == GeoJsonCoordinates::lonlat) crs.frame = geojson::Frame::lonlat;
@@ -342,13 +281,24 @@ VectorInput parse_geojson(std::string_view text, const std::string& source,
     Reader reader(config, crs.frame);
     reader.root(root);
     std::vector<RawItem>& items = reader.items();
+    std::vector<indoor::LevelTag> levels;
+    for (const RawItem& item : items) levels.push_back(item.level);
+    const std::vector<bool> on_level = indoor::select_level(levels, config.level);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < items.size(); ++i)
+      if (on_level[i]) {
+        if (kept != i) items[kept] = std::move(items[i]);
+        ++kept;
+      }
+    items.resize(kept);
 
     VectorInput out;
     std::string note;
     if (crs.frame == geojson::Frame::metric) {
       const double s = config.metric_scale;
       note = "GeoJSON coordinates used as metric (" + crs_text + "), " + fmt(s) + " m per unit";
-      out = assemble(items, [s](Point2 p) -> Point2 { return s * p; });
+      out = geojson::assemble(
+          items, [s](Point2 p) -> Point2 { return s * p; }, config);
     } else {
       const bool mercator = crs.frame == geojson::Frame::web_mercator;
       const auto lonlat = [mercator](Point2 p) -> Point2 {
@@ -373,7 +323,8 @@ VectorInput parse_geojson(std::string_view text, const std::string& source,
              ") projected to a local tangent plane at lon " + fmt(origin.x()) + ", lat " +
              fmt(origin.y()) + " deg (WGS84 radii: meridian " + fmt(plane.meridian_radius_m) +
              " m, parallel " + fmt(plane.parallel_radius_m) + " m)";
-      out = assemble(items, [&plane](Point2 p) { return plane.project(p.x(), p.y()); });
+      out = geojson::assemble(
+          items, [&plane](Point2 p) { return plane.project(p.x(), p.y()); }, config);
       // A building-sized plan should be small; far-flung data suggests metres read as degrees.
       Eigen::AlignedBox2d box;
       for (const Polyline& w : out.walls)
@@ -388,11 +339,12 @@ VectorInput parse_geojson(std::string_view text, const std::string& source,
                                "coordinates are metres, set coordinates: metric");
     }
     out.units_note = note;
+    out.warnings.insert(out.warnings.begin(), geojson::roles_note(items));
     if (out.free_areas.empty() && out.free_polygons.empty() && out.walls.empty())
       throw std::runtime_error(
           "nothing usable: no Polygon free area and no LineString wall (found " +
-          std::to_string(out.obstacles.size()) + " obstacles" + (out.start ? ", a start" : "") +
-          ")");
+          std::to_string(out.obstacles.size() + out.solids.size()) + " obstacles" +
+          (out.start ? ", a start" : "") + "; " + geojson::roles_note(items) + ")");
     return out;
   } catch (const json::exception& e) {
     throw geometry::InputError(source, std::string("unexpected JSON content: ") + e.what());

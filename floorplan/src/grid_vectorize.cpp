@@ -101,8 +101,8 @@ GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig&
   if (config.min_passage_width_m > 0.0) {
     // Opening = erosion then dilation: keeps exactly the union of all discs
     // of diameter d that fit in the free space.
-    const int k = std::max(2, static_cast<int>(std::lround(config.min_passage_width_m /
-                                                           grid.resolution_m)));
+    const int k =
+        std::max(2, static_cast<int>(std::lround(config.min_passage_width_m / grid.resolution_m)));
     // Disc kernel: the cells whose centres lie within k/2 of the k x k
     // window's centre (OpenCV's small ellipses are crosses, which let
     // one-cell passages through).
@@ -118,8 +118,7 @@ GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig&
     const int a = k / 2;
     cv::Mat eroded, opened;
     cv::erode(mask, eroded, disc, {a, a}, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-    cv::dilate(eroded, opened, disc, {k - 1 - a, k - 1 - a}, 1, cv::BORDER_CONSTANT,
-               cv::Scalar(0));
+    cv::dilate(eroded, opened, disc, {k - 1 - a, k - 1 - a}, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
     result.narrow_cells_removed = static_cast<std::size_t>(cv::countNonZero(mask - opened));
     mask = opened;
     if (cv::countNonZero(mask) == 0)

@@ -66,7 +66,8 @@ std::vector<LabelledBox> rooms(const json& root) {
         throw std::runtime_error(bpath + ": expected [xmin, ymin, xmax, ymax]");
       LabelledBox box{label,
                       {number(b[0], bpath + "[0]"), number(b[1], bpath + "[1]")},
-                      {number(b[2], bpath + "[2]"), number(b[3], bpath + "[3]")}};
+                      {number(b[2], bpath + "[2]"), number(b[3], bpath + "[3]")},
+                      {}};
       if (box.min.x() > box.max.x() || box.min.y() > box.max.y())
         throw std::runtime_error(bpath + ": min exceeds max");
       out.push_back(std::move(box));

@@ -84,9 +84,11 @@ Plan import_grid(const OccupancyGrid& grid, const ImportConfig& config, const st
     plan.source.notes.push_back(std::to_string(regions.pinch_cells_removed) +
                                 " free cells dropped where free space touched only diagonally");
   if (regions.narrow_cells_removed > 0)
-    plan.source.notes.push_back(std::to_string(regions.narrow_cells_removed) +
-                                " free cells closed in passages narrower than " +
-                                std::to_string(static_cast<int>(std::lround(config.grid.min_passage_width_m * 1000))) + " mm");
+    plan.source.notes.push_back(
+        std::to_string(regions.narrow_cells_removed) +
+        " free cells closed in passages narrower than " +
+        std::to_string(static_cast<int>(std::lround(config.grid.min_passage_width_m * 1000))) +
+        " mm");
   return plan;
 }
 

@@ -1,6 +1,7 @@
 #include "fpx/floorplan/plan.hpp"
 
 #include <algorithm>
+#include <numbers>
 #include <sstream>
 
 #include "fpx/geometry/input_error.hpp"
@@ -27,6 +28,11 @@ Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions,
                    const RegionSelection& selection, const std::string& file) {
   const std::optional<geometry::Point2>& start = selection.start;
   if (regions.empty()) throw geometry::InputError(file, "no free region found");
+  // Later stages (offsets, visibility graphs) need valid polygons; say so here, with the file.
+  for (std::size_t i = 0; i < regions.size(); ++i)
+    if (auto problem = geometry::find_polygon_problem(regions[i]))
+      throw geometry::InputError(
+          file, "free region " + std::to_string(i) + " is not a valid polygon: " + *problem);
   std::size_t chosen = 0;
   if (start) {
     auto it = std::find_if(regions.begin(), regions.end(),
@@ -48,9 +54,11 @@ Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions,
   double narrow_area = 0.0;
   for (std::size_t i = 0; i < regions.size(); ++i) {
     if (i == chosen) continue;
-    // Too narrow: shrinking by half the width leaves nothing.
-    if (selection.min_other_region_width_m > 0.0 &&
-        geometry::shrink(regions[i], 0.5 * selection.min_other_region_width_m).empty()) {
+    // Too narrow: smaller than the disc (area < pi w^2 / 4), or shrinking by half the
+    // width leaves nothing.
+    const double w = selection.min_other_region_width_m;
+    if (w > 0.0 && (geometry::area(regions[i]) < 0.25 * std::numbers::pi * w * w ||
+                    geometry::shrink(regions[i], 0.5 * w).empty())) {
       ++narrow;
       narrow_area += geometry::area(regions[i]);
       continue;

@@ -95,9 +95,11 @@ std::string plan_to_json(const Plan& plan, int indent) {
     doc["obstacles"].push_back(
         {{"footprint", ring_json(o.footprint)}, {"height_m", o.height_m}, {"label", o.label}});
   doc["rooms"] = json::array();
-  for (const auto& r : plan.rooms)
-    doc["rooms"].push_back(
-        {{"label", r.label}, {"min", point_json(r.min)}, {"max", point_json(r.max)}});
+  for (const auto& r : plan.rooms) {
+    json room = {{"label", r.label}, {"min", point_json(r.min)}, {"max", point_json(r.max)}};
+    if (!r.outline.points.empty()) room["outline"] = ring_json(r.outline);
+    doc["rooms"].push_back(std::move(room));
+  }
   return doc.dump(indent) + "\n";
 }
 
@@ -153,6 +155,8 @@ Plan plan_from_json(const std::string& text, const std::string& file) {
       box.label = in.string(in.field((*it)[i], "label", where), where);
       box.min = in.point(in.field((*it)[i], "min", where), where);
       box.max = in.point(in.field((*it)[i], "max", where), where);
+      if (auto outline = (*it)[i].find("outline"); outline != (*it)[i].end())
+        box.outline = in.ring(*outline, where + ".outline");
       plan.rooms.push_back(box);
     }
   }

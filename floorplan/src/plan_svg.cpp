@@ -20,6 +20,17 @@ void polygon_path(std::ostream& out, const geometry::PolygonWithHoles& p, const 
   out << "\"/>\n";
 }
 
+// A room label's outline (or its box), dashed blue over the plan.
+void room_outline(std::ostream& out, const LabelledBox& room, double line) {
+  geometry::Ring ring = room.outline;
+  if (ring.points.empty())
+    ring.points = {room.min, {room.max.x(), room.min.y()}, room.max, {room.min.x(), room.max.y()}};
+  out << "<polygon fill=\"none\" stroke=\"#2f5f9f\" stroke-width=\"" << line
+      << "\" stroke-dasharray=\"" << 4 * line << ' ' << 3 * line << "\" points=\"";
+  for (const geometry::Point2& q : ring.points) out << q.x() << ',' << q.y() << ' ';
+  out << "\"/>\n";
+}
+
 }  // namespace
 
 std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
@@ -47,6 +58,7 @@ std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
   polygon_path(out, plan.free, "#ffffff", "#000000", 2.0 * line);
   for (const auto& o : plan.obstacles)
     polygon_path(out, {o.footprint, {}}, "#f0a040", "#8a4a00", line);
+  for (const auto& r : plan.rooms) room_outline(out, r, line);
   for (const SvgPolyline& path : style.paths) {
     if (path.points.size() < 2) continue;
     out << "<polyline fill=\"none\" stroke=\"" << geometry::xml_escape(path.colour)
@@ -81,6 +93,13 @@ std::string plan_to_svg(const Plan& plan, const SvgStyle& style) {
         << "\"/>\n<text x=\"" << lx + 1.3 * text << "\" y=\"" << -by << "\">"
         << geometry::xml_escape(path.label) << "</text>\n";
     lx += 1.3 * text + 0.6 * text * static_cast<double>(path.label.size()) + 2.0 * text;
+  }
+  for (const auto& r : plan.rooms) {
+    if (r.label.empty()) continue;
+    const Eigen::Vector2d c = 0.5 * (r.min + r.max);
+    out << "<text x=\"" << c.x() << "\" y=\"" << -c.y() << "\" font-size=\"" << 0.5 * text
+        << "\" text-anchor=\"middle\" fill=\"#2f5f9f\">" << geometry::xml_escape(r.label)
+        << "</text>\n";
   }
   for (const auto& o : plan.obstacles) {
     const Eigen::AlignedBox2d footprint_box = geometry::bounding_box({o.footprint, {}});

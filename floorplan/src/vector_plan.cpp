@@ -10,6 +10,7 @@
 #include "fpx/geometry/cgal_types.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/validate.hpp"
+#include "grown_union.hpp"
 
 namespace fpx::floorplan {
 
@@ -104,20 +105,6 @@ PolygonSet face_region(Arrangement::Face_const_handle face,
   return region;
 }
 
-// The union of polygons, each checked (simple rings, holes inside) before CGAL sees it.
-PolygonSet validated_set(const std::vector<geometry::PolygonWithHoles>& polygons,
-                         const std::string& what, const std::string& file) {
-  PolygonSet set;
-  for (std::size_t i = 0; i < polygons.size(); ++i) {
-    geometry::PolygonWithHoles polygon = polygons[i];
-    geometry::normalize_orientation(polygon);
-    if (auto problem = geometry::find_polygon_problem(polygon))
-      throw InputError(file, what + " " + std::to_string(i) + ": " + *problem);
-    set.join(geometry::cgal::to_cgal(polygon));
-  }
-  return set;
-}
-
 std::vector<geometry::PolygonWithHoles> regions_from_walls(
     const std::vector<geometry::Segment2>& walls, const VectorPlanConfig& config,
     const std::string& file) {
@@ -176,8 +163,8 @@ std::vector<geometry::PolygonWithHoles> vector_free_regions(const VectorInput& i
     for (const auto& w : walls)
       blocked.join(thick_segment(geometry::cgal::to_cgal(w.a), geometry::cgal::to_cgal(w.b),
                                  config.dangling_wall_thickness_m));
-    blocked.join(validated_set(input.solids, "solid", file));
-    blocked.difference(validated_set(input.openings, "opening", file));
+    blocked.join(grown_union(input.solids, config.feature_tolerance_m, "solid", file));
+    blocked.difference(grown_union(input.openings, config.feature_tolerance_m, "opening", file));
     free.difference(blocked);
     collect(free, regions);
     if (regions.empty()) throw InputError(file, "free areas are empty after cutting the walls");

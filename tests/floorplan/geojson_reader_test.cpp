@@ -158,7 +158,6 @@ TEST(GeoJsonReader, WebMercatorIsUnprojectedToGroundMetres) {
 TEST(GeoJsonReader, RolesWallsObstaclesStart) {
   GeoJsonConfig config;
   config.coordinates = GeoJsonCoordinates::metric;
-  config.default_obstacle_height_m = 1.25;
   const std::string features =
       polygon_feature(box_ring(0, 0, 10, 8)) + "," +
       R"({"type": "Feature", "properties": {"layer": "partition"}, "geometry": {"type": "LineString", "coordinates": [[5, 0], [5, 3]]}},)" +
@@ -177,10 +176,11 @@ TEST(GeoJsonReader, RolesWallsObstaclesStart) {
   EXPECT_FALSE(in.walls[0].closed);
   EXPECT_TRUE(in.walls[3].closed);
   EXPECT_EQ(in.walls[3].points.size(), 4u);
-  ASSERT_EQ(in.obstacles.size(), 2u);
+  ASSERT_EQ(in.obstacles.size(), 1u);  // with a height: a footprint standing in the free space
   EXPECT_EQ(in.obstacles[0].label, "shelf");
   EXPECT_DOUBLE_EQ(in.obstacles[0].height_m, 2.5);
-  EXPECT_DOUBLE_EQ(in.obstacles[1].height_m, 1.25);
+  ASSERT_EQ(in.solids.size(), 1u);  // without: a solid cut from the free space
+  EXPECT_NEAR(geometry::area(in.solids[0]), 1.0, 1e-12);
   ASSERT_TRUE(in.start.has_value());
   EXPECT_TRUE(in.start->isApprox(Point2(1.5, 0.5)));
 }
@@ -257,7 +257,7 @@ TEST(GeoJsonReaderErrors, WrongTypes) {
   EXPECT_NE(
       read_error(R"({"type": "Circle", "coordinates": [0, 0]})").find("unknown geometry type"),
       std::string::npos);
-  EXPECT_NE(read_error(polygon_feature(box_ring(0, 0, 1, 1), R"({"fpx:role": "door"})"))
+  EXPECT_NE(read_error(polygon_feature(box_ring(0, 0, 1, 1), R"({"fpx:role": "doorway"})"))
                 .find("unknown role"),
             std::string::npos);
   EXPECT_NE(read_error(polygon_feature(box_ring(0, 0, 1, 1),

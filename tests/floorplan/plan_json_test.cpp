@@ -17,7 +17,8 @@ Plan sample_plan() {
   plan.free.holes.push_back({{{1, 1}, {1, 2}, {2, 2}, {2, 1}}});
   plan.other_regions.push_back({{{{20, 20}, {21, 20}, {21, 21}}}, {}});
   plan.obstacles.push_back({{{{2.5, 3}, {3, 3}, {3, 4}, {2.5, 4}}}, 5.5, "shelf"});
-  plan.rooms.push_back({"kitchen", {0, 0}, {2, 2}});
+  plan.rooms.push_back({"kitchen", {0, 0}, {2, 2}, {}});
+  plan.rooms.push_back({"hall", {0, 0}, {1, 1}, geometry::Ring{{{0, 0}, {1, 0}, {0, 1}}}});
   plan.start = geometry::Point2(0.5, 0.5);
   plan.source = {"ros", "maps/x.yaml", 0.05, {"note a"}};
   return plan;
@@ -31,6 +32,9 @@ TEST(PlanJson, RoundTripsExactly) {
   EXPECT_EQ(back.free.outer.points[2], plan.free.outer.points[2]);  // bit-exact doubles
   EXPECT_EQ(back.obstacles[0].height_m, 5.5);
   EXPECT_EQ(back.rooms[0].label, "kitchen");
+  EXPECT_TRUE(back.rooms[0].outline.points.empty());
+  ASSERT_EQ(back.rooms[1].outline.points.size(), 3u);
+  EXPECT_EQ(back.rooms[1].outline.points[1], geometry::Point2(1, 0));
   EXPECT_EQ(*back.start, *plan.start);
 }
 

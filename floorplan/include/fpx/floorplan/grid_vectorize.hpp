@@ -29,9 +29,9 @@ struct GridVectorizeConfig {
 
 struct GridRegions {
   std::vector<geometry::PolygonWithHoles>
-      regions;                          ///< every free region (4-connected), largest first
-  std::size_t free_cells = 0;           ///< cells classified free before vectorization
-  std::size_t pinch_cells_removed = 0;  ///< free cells dropped to split diagonal-only contacts
+      regions;                           ///< every free region (4-connected), largest first
+  std::size_t free_cells = 0;            ///< cells classified free before vectorization
+  std::size_t pinch_cells_removed = 0;   ///< free cells dropped to split diagonal-only contacts
   std::size_t narrow_cells_removed = 0;  ///< free cells closed by min_passage_width_m
 };
 

@@ -36,7 +36,7 @@ struct PlanSummary {
   double free_area_m2 = 0.0;           ///< all free space kept: the plan plus other regions [m^2]
   double reachable_area_m2 = 0.0;      ///< the plan's region, reachable from the start [m^2]
   double other_regions_area_m2 = 0.0;  ///< regions not connected to the start [m^2]
-  double wall_length_m = 0.0;  ///< boundary length of the free region (outer + holes)
+  double wall_length_m = 0.0;          ///< boundary length of the free region (outer + holes)
   Eigen::AlignedBox2d bbox;
   std::size_t polygons = 0;  ///< polygons in the plan (1) plus other regions
   std::size_t holes = 0;     ///< holes of the plan's free region

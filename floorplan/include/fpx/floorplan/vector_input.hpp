@@ -29,6 +29,7 @@ struct LabelledBox {
   std::string label;
   geometry::Point2 min{0.0, 0.0};  ///< [m]
   geometry::Point2 max{0.0, 0.0};  ///< [m]
+  geometry::Ring outline;  ///< the room's outline where the file draws one [m]; may be empty
 };
 
 struct VectorInput {

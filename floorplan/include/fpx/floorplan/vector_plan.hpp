@@ -20,6 +20,9 @@ namespace fpx::floorplan {
 struct VectorPlanConfig {
   double dangling_wall_thickness_m =
       0.05;  ///< thickness given to walls with free space on both sides [m]
+  /// Solids and openings are grown by this before the Boolean operations, so features
+  /// drawn to meet but rounded apart leave no sliver (grown_union.hpp) [m]
+  double feature_tolerance_m = 1e-4;
 };
 
 /// Free regions, largest first. Throws InputError(file, ...) when there are no
