@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <set>
+#include <utility>
 
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/simplify.hpp"
@@ -28,32 +30,19 @@ cv::Mat free_mask(const OccupancyGrid& grid, const GridVectorizeConfig& config,
   return mask;
 }
 
-// Two free cells touching only at a corner (a 2x2 block [F O; O F]) would
-// make boundaries touch themselves. Split such contacts by dropping one free
-// cell of the pair; repeat until none is left (each pass only removes cells).
-std::size_t split_diagonal_contacts(cv::Mat& mask) {
-  std::size_t removed = 0;
-  bool changed = true;
-  while (changed) {
-    changed = false;
-    for (int y = 0; y + 1 < mask.rows; ++y) {
-      unsigned char* r0 = mask.ptr<unsigned char>(y);
-      unsigned char* r1 = mask.ptr<unsigned char>(y + 1);
-      for (int x = 0; x + 1 < mask.cols; ++x) {
-        const bool a = r0[x], b = r0[x + 1], c = r1[x], d = r1[x + 1];
-        if (a && d && !b && !c) {
-          r1[x + 1] = 0;
-          ++removed;
-          changed = true;
-        } else if (b && c && !a && !d) {
-          r1[x] = 0;
-          ++removed;
-          changed = true;
-        }
-      }
+// Lattice corners (see vectorize_grid) where two free cells touch only at a corner,
+// a 2x2 block [F O; O F]: the boundary passes such a point twice.
+std::set<std::pair<int, int>> diagonal_contacts(const cv::Mat& mask) {
+  std::set<std::pair<int, int>> corners;
+  for (int y = 0; y + 1 < mask.rows; ++y) {
+    const unsigned char* r0 = mask.ptr<unsigned char>(y);
+    const unsigned char* r1 = mask.ptr<unsigned char>(y + 1);
+    for (int x = 0; x + 1 < mask.cols; ++x) {
+      const bool a = r0[x], b = r0[x + 1], c = r1[x], d = r1[x + 1];
+      if ((a && d && !b && !c) || (b && c && !a && !d)) corners.insert({2 * x + 2, 2 * y + 2});
     }
   }
-  return removed;
+  return corners;
 }
 
 // OpenCV traces 8-connected chains, which cut across the corners where the
@@ -78,13 +67,33 @@ std::vector<cv::Point> rectilinear_corners(const std::vector<cv::Point>& chain) 
   return corners;
 }
 
-geometry::Ring to_world_ring(const std::vector<cv::Point>& contour, const OccupancyGrid& grid) {
+// Lattice coordinate k is cell corner k / 2 (see the lattice in vectorize_grid). At a
+// diagonal contact the vertex is replaced by a chamfer of kContactChamfer cells along
+// its two edges, p - e d_in and p + e d_out: the two passes of the boundary then lie
+// in different quadrants of the contact and no longer touch, and the area changes by
+// e^2 / 2 cells per pass.
+constexpr double kContactChamfer = 1e-3;  // [cells]
+
+geometry::Ring to_world_ring(const std::vector<cv::Point>& contour, const OccupancyGrid& grid,
+                             const std::set<std::pair<int, int>>& contacts) {
   geometry::Ring ring;
   const std::vector<cv::Point> corners = rectilinear_corners(contour);
   ring.points.reserve(corners.size());
-  // Lattice coordinate k is cell corner k / 2 (see the lattice in vectorize_grid).
-  for (const cv::Point& p : corners)
-    ring.points.push_back(grid.corner_to_world(0.5 * p.x, 0.5 * p.y));
+  for (std::size_t i = 0, n = corners.size(); i < n; ++i) {
+    const cv::Point p = corners[i];
+    if (!contacts.count({p.x, p.y})) {
+      ring.points.push_back(grid.corner_to_world(0.5 * p.x, 0.5 * p.y));
+      continue;
+    }
+    const cv::Point prev = corners[(i + n - 1) % n], next = corners[(i + 1) % n];
+    const auto unit = [](cv::Point d) {
+      return cv::Point2d(d.x > 0 ? 1 : (d.x < 0 ? -1 : 0), d.y > 0 ? 1 : (d.y < 0 ? -1 : 0));
+    };
+    const cv::Point2d in = unit(p - prev), out = unit(next - p), c(0.5 * p.x, 0.5 * p.y);
+    const cv::Point2d a = c - kContactChamfer * in, b = c + kContactChamfer * out;
+    ring.points.push_back(grid.corner_to_world(a.x, a.y));
+    ring.points.push_back(grid.corner_to_world(b.x, b.y));
+  }
   return ring;
 }
 
@@ -124,7 +133,8 @@ GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig&
     if (cv::countNonZero(mask) == 0)
       throw geometry::InputError(grid_file, "no free space is wider than --min-passage-width");
   }
-  result.pinch_cells_removed = split_diagonal_contacts(mask);
+  const std::set<std::pair<int, int>> contacts = diagonal_contacts(mask);
+  result.diagonal_contacts = contacts.size();
 
   // Lattice of cell centres, edges and corners: cell (x, y) is lattice point
   // (2x+1, 2y+1); a free cell claims its 3x3 lattice neighbourhood (centre,
@@ -145,9 +155,9 @@ GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig&
   for (std::size_t i = 0; i < contours.size(); ++i) {
     if (hierarchy[i][3] >= 0) continue;  // a hole; collected with its parent
     geometry::PolygonWithHoles polygon;
-    polygon.outer = to_world_ring(contours[i], grid);
+    polygon.outer = to_world_ring(contours[i], grid, contacts);
     for (int h = hierarchy[i][2]; h >= 0; h = hierarchy[h][0])
-      polygon.holes.push_back(to_world_ring(contours[std::size_t(h)], grid));
+      polygon.holes.push_back(to_world_ring(contours[std::size_t(h)], grid, contacts));
     geometry::normalize_orientation(polygon);
     if (config.simplify_tolerance_m > 0.0) {
       // CGAL's simplification preserves topology (no ring crosses another or

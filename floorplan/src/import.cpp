@@ -80,9 +80,9 @@ Plan import_grid(const OccupancyGrid& grid, const ImportConfig& config, const st
   plan.source.resolution_m = grid.resolution_m;
   plan.source.notes.push_back(std::to_string(regions.free_cells) + " free cells of " +
                               std::to_string(grid.data.size()));
-  if (regions.pinch_cells_removed > 0)
-    plan.source.notes.push_back(std::to_string(regions.pinch_cells_removed) +
-                                " free cells dropped where free space touched only diagonally");
+  if (regions.diagonal_contacts > 0)
+    plan.source.notes.push_back(std::to_string(regions.diagonal_contacts) +
+                                " corners where free cells touch only diagonally (kept)");
   if (regions.narrow_cells_removed > 0)
     plan.source.notes.push_back(
         std::to_string(regions.narrow_cells_removed) +

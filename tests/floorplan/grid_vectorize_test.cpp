@@ -65,12 +65,34 @@ TEST(GridVectorize, OneCellWallSeparatesRegions) {
   EXPECT_DOUBLE_EQ(geometry::area(r.regions[1]), 4.0);
 }
 
-TEST(GridVectorize, DiagonalContactIsSplitAndStaysValid) {
+TEST(GridVectorize, DiagonalContactKeepsBothCellsAndStaysValid) {
   const auto g = grid_from_rows({"####", "#.##", "##.#", "####"});
   const GridRegions r = vectorize_grid(g, exact(), "t");
-  EXPECT_EQ(r.pinch_cells_removed, 1u);
-  ASSERT_EQ(r.regions.size(), 1u);
-  EXPECT_DOUBLE_EQ(geometry::area(r.regions[0]), 1.0);
+  EXPECT_EQ(r.diagonal_contacts, 1u);
+  double area = 0.0;
+  for (const auto& region : r.regions) {
+    EXPECT_FALSE(geometry::find_polygon_problem(region)) << *geometry::find_polygon_problem(region);
+    area += geometry::area(region);
+  }
+  EXPECT_NEAR(area, 2.0, 2e-6);  // both cells, less two chamfers of 1e-3 cells at most
+}
+
+// A ring of free cells around an obstacle closed only by a diagonal contact: the
+// hole and the outer boundary meet at that corner, and must not touch after tracing.
+TEST(GridVectorize, DiagonalContactBetweenHoleAndOuterBoundary) {
+  const auto g = grid_from_rows({"######", "#...##", "#.#.##", "#..#.#", "###..#", "######"});
+  const GridRegions r = vectorize_grid(g, exact(), "t");
+  EXPECT_EQ(r.diagonal_contacts, 3u);
+  double area = 0.0;
+  for (const auto& region : r.regions) {
+    EXPECT_FALSE(geometry::find_polygon_problem(region)) << *geometry::find_polygon_problem(region);
+    area += geometry::area(region);
+  }
+  EXPECT_NEAR(area, double(r.free_cells), 1e-5);
+  GridVectorizeConfig simplified;
+  simplified.simplify_tolerance_m = 0.4;
+  for (const auto& region : vectorize_grid(g, simplified, "t").regions)
+    EXPECT_FALSE(geometry::find_polygon_problem(region));
 }
 
 TEST(GridVectorize, MinPassageWidthClosesSlitsAndSplitsAtNarrowDoors) {
@@ -137,7 +159,7 @@ TEST_P(RandomGrid, ExactAreaAndValidPolygons) {
     EXPECT_FALSE(geometry::find_polygon_problem(region)) << *geometry::find_polygon_problem(region);
     area += geometry::area(region);
   }
-  EXPECT_NEAR(area, double(r.free_cells - r.pinch_cells_removed) * 0.01, 1e-9);
+  EXPECT_NEAR(area, double(r.free_cells) * 0.01, 1e-8 * double(r.diagonal_contacts + 1));
 
   GridVectorizeConfig simplified;
   simplified.simplify_tolerance_m = 0.1;
@@ -175,20 +197,35 @@ INSTANTIATE_TEST_SUITE_P(
         "explore_bench/blueprints/room_with_corner.yaml", "grupp_maps/dummy_map_hires.yaml",
         "grupp_maps/dummy_map_lores.yaml", "grupp_maps/dummy_map_rot.yaml"));
 
-// grupp_maps/pixel_test.yaml is a 5 x 5 image at 10 m per pixel whose free
-// cells touch diagonally: fpx splits each diagonal-only contact by dropping a
-// cell (documented), 4 of 13 cells here, so this map is far outside 2 %.
-TEST(GridVectorize, PixelTestMapDropsItsDiagonalOnlyCells) {
-  const auto path = test::data_dir() / "maps/grupp_maps/pixel_test.yaml";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared test data not found: " << path;
+// Maps whose free cells touch diagonally: grupp_maps/pixel_test (13 free cells of 25
+// at 10 m per pixel, a checkerboard-like pattern) and nav2's depot SLAM map. Every free
+// cell stays: the free area is the free cell count x resolution^2, to the chamfers.
+class DiagonalContactMap : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DiagonalContactMap, FreeAreaIsFreeCellsTimesResolutionSquared) {
+  FPX_REQUIRE_DATA(std::string("maps/") + GetParam());
+  const auto path = test::data_dir() / "maps" / GetParam();
   const OccupancyGrid grid = load_ros_map(path.string());
-  const GridRegions r = vectorize_grid(grid, GridVectorizeConfig{}, path.string());
-  EXPECT_EQ(grid.count(OccupancyGrid::kFree), 13u);
-  EXPECT_EQ(r.pinch_cells_removed, 4u);
+  const GridRegions r = vectorize_grid(grid, exact(), path.string());
+  EXPECT_GT(r.diagonal_contacts, 0u);
+  const double cell = grid.resolution_m * grid.resolution_m;
   double area = 0.0;
-  for (const auto& region : r.regions) area += geometry::area(region);
-  EXPECT_NEAR(area, (13 - 4) * 100.0, 1e-9);
+  for (const auto& region : r.regions) {
+    EXPECT_FALSE(geometry::find_polygon_problem(region));
+    area += geometry::area(region);
+  }
+  // The independent count: map_server's free cells of the grid itself.
+  const double expected = double(grid.count(OccupancyGrid::kFree)) * cell;
+  EXPECT_NEAR(area, expected, 1e-6 * cell * double(r.diagonal_contacts) + 1e-9 * expected);
 }
+
+INSTANTIATE_TEST_SUITE_P(SharedMaps, DiagonalContactMap,
+                         ::testing::Values("grupp_maps/pixel_test.yaml", "nav2_bringup/depot.yaml",
+                                           "aws_small_house/map.yaml"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           return name.substr(0, name.find('/'));
+                         });
 
 }  // namespace
 }  // namespace fpx::floorplan

@@ -2,7 +2,10 @@
 // Occupancy grid -> free-space polygons with holes.
 //
 // The boundary follows cell edges exactly (not cell centres), so an
-// unsimplified region has exactly the area of its free cells. OpenCV's
+// unsimplified region has the area of its free cells: where two free cells
+// touch only at a corner, both stay, and the corner is cut by a chamfer of
+// 1e-3 cells so no ring touches itself or another (area error 1e-6 cells per
+// contact). OpenCV's
 // contour tracing with hierarchy finds the outer boundaries and holes; CGAL's
 // topology-preserving polyline simplification then removes the staircase.
 
@@ -31,7 +34,7 @@ struct GridRegions {
   std::vector<geometry::PolygonWithHoles>
       regions;                           ///< every free region (4-connected), largest first
   std::size_t free_cells = 0;            ///< cells classified free before vectorization
-  std::size_t pinch_cells_removed = 0;   ///< free cells dropped to split diagonal-only contacts
+  std::size_t diagonal_contacts = 0;     ///< corners where free cells touch only diagonally
   std::size_t narrow_cells_removed = 0;  ///< free cells closed by min_passage_width_m
 };
 
