@@ -1,5 +1,6 @@
 #include "gicp_match.hpp"
 
+#include <pcl/console/print.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/gicp.h>
@@ -20,6 +21,21 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr layered(const std::vector<Eigen::Vector2d>& 
   return cloud;
 }
 
+// PCL reports "not enough correspondences" and the like with PCL_ERROR on stderr;
+// fpx reports its own outcome (GicpResult::converged), so PCL stays quiet meanwhile.
+class QuietPcl {
+ public:
+  QuietPcl() : saved_(pcl::console::getVerbosityLevel()) {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  }
+  ~QuietPcl() { pcl::console::setVerbosityLevel(saved_); }
+  QuietPcl(const QuietPcl&) = delete;
+  QuietPcl& operator=(const QuietPcl&) = delete;
+
+ private:
+  pcl::console::VERBOSITY_LEVEL saved_;
+};
+
 }  // namespace
 
 GicpResult gicp_align(const std::vector<Eigen::Vector2d>& source,
@@ -34,6 +50,7 @@ GicpResult gicp_align(const std::vector<Eigen::Vector2d>& source,
   for (auto& p : s) p -= centre;
   for (auto& p : t) p -= centre;
 
+  const QuietPcl quiet;
   pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
   gicp.setInputSource(layered(s, layer_spacing_m));
   gicp.setInputTarget(layered(t, layer_spacing_m));

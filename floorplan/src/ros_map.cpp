@@ -9,6 +9,7 @@
 
 #include "fpx/floorplan/image_probe.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/stderr_capture.hpp"
 
 namespace fpx::floorplan {
 
@@ -108,6 +109,20 @@ MapMetadata read_map_yaml(const std::string& yaml_path) {
   return m;
 }
 
+namespace {
+
+// ": Unexpected end of input stream" from OpenCV's "... error: (-2:Unspecified error)
+// Unexpected end of input stream in function 'readBlock'"; empty when there is none.
+std::string decoder_reason(const std::string& printed) {
+  const auto start = printed.find("error) ");
+  if (start == std::string::npos) return "";
+  const auto end = printed.find(" in function", start);
+  return ": " +
+         printed.substr(start + 7, end == std::string::npos ? std::string::npos : end - start - 7);
+}
+
+}  // namespace
+
 OccupancyGrid load_map_image(const std::string& image_path, const MapMetadata& metadata,
                              const ImageLimits& limits) {
   if (!std::filesystem::is_regular_file(image_path))
@@ -121,12 +136,18 @@ OccupancyGrid load_map_image(const std::string& image_path, const MapMetadata& m
                                        std::to_string(limits.max_pixels) + " (raise --max-pixels)");
   }
   cv::Mat image;
-  try {
-    image = cv::imread(image_path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw InputError(image_path, "cannot decode image");
+  {
+    // OpenCV reports decoder failures on std::cerr (and libpng on stderr): keep them
+    // off the user's terminal and use them for the one-line error.
+    const geometry::StderrCapture capture;
+    try {
+      image = cv::imread(image_path, cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception& e) {
+      image.release();
+    }
+    if (image.empty())
+      throw InputError(image_path, "cannot decode image" + decoder_reason(capture.text()));
   }
-  if (image.empty()) throw InputError(image_path, "cannot decode image");
   if (std::uint64_t(image.total()) > limits.max_pixels)
     throw InputError(image_path, "image has " + std::to_string(image.total()) +
                                      " pixels, over the limit of " +

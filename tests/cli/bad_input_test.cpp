@@ -85,6 +85,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"over_pixel_limit", "map.yaml", yaml("m.pgm"), "--max-pixels 100", "over the limit",
                 "m.pgm", pgm(20, 20, 254, true)},
         BadCase{"not_an_image", "m.png", "this is not a png", "--resolution 0.05", "cannot decode"},
+        BadCase{"truncated_pgm", "m.pgm", pgm(10, 10, 254, true).substr(0, 40), "--resolution 0.05",
+                "cannot decode image: Unexpected end of input"},
+        BadCase{"truncated_pgm_in_map_yaml", "map.yaml", yaml("m.pgm"), "", "cannot decode",
+                "m.pgm", pgm(10, 10, 254, true).substr(0, 40)},
         BadCase{"image_without_resolution", "m.pgm", pgm(4, 4, 254, true), "", "--resolution"},
         BadCase{"dxf_no_walls", "plan.dxf", kDxfNoWalls, "", "no wall"},
         BadCase{"self_intersecting_geojson", "plan.geojson", kBowTieGeoJson, "",
@@ -97,8 +101,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(Cli, HelpOnEveryCommand) {
   TempDir dir("help");
-  for (const char* command :
-       {"", "import", "info", "plot", "mesh", "tsp", "route", "coverage", "simulate", "explore", "eval"}) {
+  for (const char* command : {"", "import", "info", "plot", "mesh", "tsp", "route", "coverage",
+                              "simulate", "explore", "eval"}) {
     const CommandResult r = run_fpx(std::string(command) + " --help", dir.path());
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
