@@ -61,6 +61,12 @@ const char* kBowTieGeoJson =
         [8.0, 47.001], [8.0, 47.0]]]}}]})";
 const char* kBowTiePlan =
     R"({"format": "fpx-plan", "version": 1, "free": {"outer": [[0,0],[2,2],[2,0],[0,2]], "holes": []}})";
+const char* kTwoLevelImdf =
+    R"({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "feature_type": "level", "id": "L0", "properties": {"ordinal": 0},
+         "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 0]]]}},
+        {"type": "Feature", "feature_type": "level", "id": "L1", "properties": {"ordinal": 1},
+         "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 0]]]}}]})";
 const char* kDxfNoWalls =
     "0\nSECTION\n2\nENTITIES\n0\nTEXT\n8\nnotes\n10\n0\n20\n0\n1\nhello\n0\nENDSEC\n0\nEOF\n";
 
@@ -93,6 +99,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"dxf_no_walls", "plan.dxf", kDxfNoWalls, "", "no wall"},
         BadCase{"self_intersecting_geojson", "plan.geojson", kBowTieGeoJson, "",
                 "self-intersecting"},
+        BadCase{"unknown_role_in_rule", "plan.geojson", kBowTieGeoJson,
+                "--role type=wall:solid", "unknown role 'solid'"},
+        BadCase{"level_not_chosen", "plan.geojson", kTwoLevelImdf, "",
+                "2 levels; choose one with --level"},
+        BadCase{"no_such_level", "plan.geojson", kTwoLevelImdf, "--level 7", "no such level"},
         BadCase{"self_intersecting_plan", "plan.json", kBowTiePlan, "", "self-intersecting"},
         BadCase{"missing_file", "absent.yaml", "", "", "no such file"},
         BadCase{"malformed_json", "plan.json", "{\"format\": \"fpx-plan\", ", "",
