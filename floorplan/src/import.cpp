@@ -115,7 +115,7 @@ namespace {
 std::string resolve_input_path(const std::string& path_or_name) {
   std::string path = path_or_name;
   // A directory named like a built-in (a sweep's output `office/`) is not a plan.
-  if (!std::filesystem::is_regular_file(path))
+  if (!std::filesystem::is_regular_file(path) && !is_imdf_directory(path))
     if (auto builtin = builtin_environment_path(path)) path = *builtin;
   if (!std::filesystem::exists(path))
     throw InputError(path, "no such file (nor a built-in environment name)");
@@ -126,8 +126,9 @@ std::string resolve_input_path(const std::string& path_or_name) {
 
 EnvironmentPlan import_environment(const std::string& path_or_name, const ImportConfig& config) {
   const std::string path = resolve_input_path(path_or_name);
-  const InputFormat format =
-      config.format == InputFormat::kAuto ? detect_format(path) : config.format;
+  const InputFormat format = config.format != InputFormat::kAuto ? config.format
+                             : is_imdf_directory(path)           ? InputFormat::kGeoJson
+                                                                 : detect_format(path);
   EnvironmentPlan out;
   if (format == InputFormat::kRos && is_environment_yaml(path)) {
     out.environment = read_environment(path);
@@ -141,6 +142,9 @@ EnvironmentPlan import_environment(const std::string& path_or_name, const Import
 
 Plan import_plan(const std::string& path_or_name, const ImportConfig& config) {
   const std::string path = resolve_input_path(path_or_name);
+  if ((config.format == InputFormat::kAuto || config.format == InputFormat::kGeoJson) &&
+      is_imdf_directory(path))
+    return import_vector(read_imdf_directory(path, config.geojson), config, path, "imdf");
   const InputFormat format =
       config.format == InputFormat::kAuto ? detect_format(path) : config.format;
   switch (format) {

@@ -182,6 +182,34 @@ TEST(IndoorMap, OsmSimpleIndoorTagging) {
   EXPECT_NEAR(free_area(parse(osm_floors(), config)), 39.0, 0.01);
 }
 
+// An unpacked IMDF archive: one collection per feature type, features typed by file.
+TEST(IndoorMap, ImdfDirectoryImportsAsOneCollection) {
+  const auto dir = std::filesystem::temp_directory_path() / "fpx_imdf_archive_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  json levels = json::array(), units = json::array(), openings = json::array();
+  for (json f : imdf_building()) {
+    const std::string type = f["feature_type"];
+    if (type != "opening") f.erase("feature_type");  // taken from the file name
+    (type == "level" ? levels : type == "opening" ? openings : units).push_back(f);
+  }
+  const auto write = [&](const char* name, const json& features) {
+    std::ofstream(dir / name) << json{{"type", "FeatureCollection"}, {"features", features}};
+  };
+  write("level.geojson", levels);
+  write("unit.geojson", units);  // also holds the fixture and venue here, typed "unit"
+  write("opening.geojson", openings);
+  ASSERT_TRUE(is_imdf_directory(dir.string()));
+  GeoJsonConfig config;
+  config.coordinates = GeoJsonCoordinates::metric;
+  config.level = "Ground";
+  const VectorInput in = read_imdf_directory(dir.string(), config);
+  const auto regions = vector_free_regions(in, {}, "mem");
+  ASSERT_EQ(regions.size(), 1u);
+  EXPECT_NEAR(geometry::area(regions[0]), 100.0 - 2.0 + 0.2, 0.01);
+  std::filesystem::remove_all(dir);
+}
+
 // ---- The real WRLD floors ------------------------------------------------------------
 
 // Independent check: a 2 cm raster of outline - (obstacles - doors), projected with

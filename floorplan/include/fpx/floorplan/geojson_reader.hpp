@@ -74,6 +74,14 @@ struct GeoJsonConfig {
 /// (no free area and no wall).
 VectorInput read_geojson(const std::string& path, const GeoJsonConfig& config = {});
 
+/// An Apple IMDF archive unpacked into a directory: every *.geojson in it (level,
+/// unit, opening, fixture, ...) is read as one collection; a feature without a
+/// "feature_type" member gets its file's name. Same errors as read_geojson.
+VectorInput read_imdf_directory(const std::string& directory, const GeoJsonConfig& config = {});
+
+/// True when `path` is a directory holding an IMDF level.geojson or unit.geojson.
+bool is_imdf_directory(const std::string& path);
+
 /// As read_geojson, on JSON text in memory; `source` names it in errors.
 VectorInput parse_geojson(std::string_view text, const std::string& source,
                           const GeoJsonConfig& config = {});
