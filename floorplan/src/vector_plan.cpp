@@ -2,27 +2,79 @@
 
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Boolean_set_operations_2.h>
-#include <CGAL/Polygon_set_2.h>
 
 #include <algorithm>
-#include <map>
+#include <cmath>
+#include <sstream>
 
 #include "fpx/geometry/cgal_types.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/validate.hpp"
+#include "vector_plan_polygons.hpp"
+#include "vector_plan_snap.hpp"
 
 namespace fpx::floorplan {
 
 namespace {
 
+using exact::Point;
+using exact::PolygonSet;
 using geometry::InputError;
-using Kernel = geometry::cgal::Kernel;
-using Point = Kernel::Point_2;
-using PolygonSet = CGAL::Polygon_set_2<Kernel>;
+using Kernel = exact::Kernel;
 using Arrangement = PolygonSet::Arrangement_2;
 using Curve = Arrangement::X_monotone_curve_2;
 using CgalPolygon = geometry::cgal::Polygon;
 using CgalPwh = geometry::cgal::PolygonWithHoles;
+
+// Every input coordinate must be finite and within this distance of the origin:
+// beyond it the areas overflow and the drawing's units are surely wrong [m].
+constexpr double kMaxCoordinate_m = 1e9;
+
+void check_point(const geometry::Point2& p, const std::string& what, const std::string& file) {
+  if (std::isfinite(p.x()) && std::isfinite(p.y()) && std::abs(p.x()) <= kMaxCoordinate_m &&
+      std::abs(p.y()) <= kMaxCoordinate_m)
+    return;
+  std::ostringstream s;
+  s << what << " has the point (" << p.x() << ", " << p.y() << ")";
+  if (std::isfinite(p.x()) && std::isfinite(p.y()))
+    s << ", farther than " << kMaxCoordinate_m << " m from the origin (wrong units?)";
+  else
+    s << ", which is not finite";
+  throw InputError(file, s.str());
+}
+
+void check_ring(const geometry::Ring& ring, const std::string& what, const std::string& file) {
+  for (const geometry::Point2& p : ring.points) check_point(p, what, file);
+}
+
+void check_polygons(const std::vector<geometry::PolygonWithHoles>& polygons,
+                    const std::string& what, const std::string& file) {
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    check_ring(polygons[i].outer, what + " " + std::to_string(i), file);
+    for (const geometry::Ring& hole : polygons[i].holes)
+      check_ring(hole, what + " " + std::to_string(i), file);
+  }
+}
+
+// Rejects what exact arithmetic cannot take (NaN, infinity) or should not (absurd
+// coordinates) before any of it becomes a CGAL number.
+void check_input(const VectorInput& input, const VectorPlanConfig& config,
+                 const std::string& file) {
+  const double t = config.dangling_wall_thickness_m;
+  if (!std::isfinite(t) || t < 1e-6 || t > 100.0)
+    throw InputError(file, "dangling wall thickness must lie in [1e-6, 100] m");
+  const double snap = config.snap_distance_m;
+  if (!std::isfinite(snap) || snap < 0.0 || snap > 0.01)
+    throw InputError(file, "wall snap distance must lie in [0, 0.01] m");
+  for (std::size_t i = 0; i < input.walls.size(); ++i)
+    for (const geometry::Point2& p : input.walls[i].points)
+      check_point(p, "wall " + std::to_string(i) + " (layer '" + input.walls[i].layer + "')", file);
+  for (std::size_t i = 0; i < input.free_areas.size(); ++i)
+    check_ring(input.free_areas[i], "free area " + std::to_string(i), file);
+  check_polygons(input.free_polygons, "free polygon", file);
+  check_polygons(input.solids, "solid", file);
+  check_polygons(input.openings, "opening", file);
+}
 
 std::vector<geometry::Segment2> wall_segments(const VectorInput& input) {
   std::vector<geometry::Segment2> segments;
@@ -31,33 +83,7 @@ std::vector<geometry::Segment2> wall_segments(const VectorInput& input) {
     for (std::size_t i = 0; i + 1 < p.size(); ++i) segments.push_back({p[i], p[i + 1]});
     if (line.closed && p.size() > 2) segments.push_back({p.back(), p.front()});
   }
-  // Zero-length pieces carry no wall.
-  std::erase_if(segments, [](const geometry::Segment2& s) { return s.a == s.b; });
   return segments;
-}
-
-// A rectangle of width `thickness` around segment ab, extended by half the
-// thickness past both ends (a wall of that thickness).
-CgalPolygon thick_segment(const Point& a, const Point& b, double thickness) {
-  const geometry::Point2 pa = geometry::cgal::to_eigen(a), pb = geometry::cgal::to_eigen(b);
-  const geometry::Point2 dir = (pb - pa).normalized() * (0.5 * thickness);
-  const geometry::Point2 normal(-dir.y(), dir.x());
-  CgalPolygon rect;
-  rect.push_back(geometry::cgal::to_cgal(pa - dir - normal));
-  rect.push_back(geometry::cgal::to_cgal(pb + dir - normal));
-  rect.push_back(geometry::cgal::to_cgal(pb + dir + normal));
-  rect.push_back(geometry::cgal::to_cgal(pa - dir + normal));
-  return rect;
-}
-
-void collect(const PolygonSet& set, std::vector<geometry::PolygonWithHoles>& out) {
-  std::vector<CgalPwh> pieces;
-  set.polygons_with_holes(std::back_inserter(pieces));
-  for (const CgalPwh& piece : pieces) {
-    geometry::PolygonWithHoles p = geometry::cgal::to_polygon(piece);
-    geometry::normalize_orientation(p);
-    if (geometry::area(p) > 0.0) out.push_back(std::move(p));
-  }
 }
 
 // The region of one bounded face of the wall arrangement, without its
@@ -105,21 +131,60 @@ PolygonSet face_region(Arrangement::Face_const_handle face,
 }
 
 // The union of polygons, each checked (simple rings, holes inside) before CGAL sees it.
-PolygonSet validated_set(const std::vector<geometry::PolygonWithHoles>& polygons,
-                         const std::string& what, const std::string& file) {
-  PolygonSet set;
+std::vector<CgalPwh> validated(const std::vector<geometry::PolygonWithHoles>& polygons,
+                               const std::string& what, const std::string& file) {
+  std::vector<CgalPwh> out;
+  out.reserve(polygons.size());
   for (std::size_t i = 0; i < polygons.size(); ++i) {
     geometry::PolygonWithHoles polygon = polygons[i];
     geometry::normalize_orientation(polygon);
     if (auto problem = geometry::find_polygon_problem(polygon))
       throw InputError(file, what + " " + std::to_string(i) + ": " + *problem);
-    set.join(geometry::cgal::to_cgal(polygon));
+    out.push_back(geometry::cgal::to_cgal(polygon));
   }
+  return out;
+}
+
+PolygonSet union_of(const std::vector<CgalPwh>& polygons) {
+  PolygonSet set;
+  if (!polygons.empty()) set.join(polygons.begin(), polygons.end());
   return set;
 }
 
+/// Solids less openings, as pieces with bounding boxes so that each room
+/// subtracts only the pieces it overlaps.
+struct Cut {
+  std::vector<CgalPwh> pieces;
+  std::vector<CGAL::Bbox_2> boxes;
+
+  void subtract_from(PolygonSet& region, const CGAL::Bbox_2& box) const {
+    std::vector<CgalPwh> near;
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+      if (CGAL::do_overlap(boxes[i], box)) near.push_back(pieces[i]);
+    if (!near.empty()) region.difference(union_of(near));
+  }
+};
+
+Cut solids_less_openings(const VectorInput& input, const std::string& file) {
+  PolygonSet set = union_of(validated(input.solids, "solid", file));
+  if (!input.openings.empty()) set.difference(union_of(validated(input.openings, "opening", file)));
+  Cut cut;
+  set.polygons_with_holes(std::back_inserter(cut.pieces));
+  for (const CgalPwh& piece : cut.pieces) cut.boxes.push_back(piece.outer_boundary().bbox());
+  return cut;
+}
+
+CGAL::Bbox_2 face_box(Arrangement::Face_const_handle face) {
+  CGAL::Bbox_2 box;
+  auto he = face->outer_ccb();
+  const auto first = he;
+  do box += he->source()->point().bbox();
+  while (++he != first);
+  return box;
+}
+
 std::vector<geometry::PolygonWithHoles> regions_from_walls(
-    const std::vector<geometry::Segment2>& walls, const VectorPlanConfig& config,
+    const std::vector<geometry::Segment2>& walls, const Cut& cut, const VectorPlanConfig& config,
     const std::string& file) {
   Arrangement arrangement;
   std::vector<Curve> curves;
@@ -130,15 +195,65 @@ std::vector<geometry::PolygonWithHoles> regions_from_walls(
   CGAL::insert(arrangement, curves.begin(), curves.end());
 
   std::vector<geometry::PolygonWithHoles> regions;
+  bool enclosed = false;
   for (auto face = arrangement.faces_begin(); face != arrangement.faces_end(); ++face) {
     if (face->is_unbounded()) continue;
+    enclosed = true;
     std::vector<std::pair<Point, Point>> dangling;
     PolygonSet region = face_region(face, dangling);
-    for (const auto& [a, b] : dangling)
-      region.difference(thick_segment(a, b, config.dangling_wall_thickness_m));
-    collect(region, regions);
+    std::vector<CgalPolygon> rects;
+    rects.reserve(dangling.size());
+    for (const auto& [a, b] : dangling) {
+      // A piece shorter than rounding noise (a wall overshooting another by an ulp) is no wall.
+      if (CGAL::squared_distance(a, b) < snap::kNoiseLength_m * snap::kNoiseLength_m) continue;
+      rects.push_back(exact::thick_segment(a, b, config.dangling_wall_thickness_m));
+    }
+    if (!rects.empty()) {
+      PolygonSet blocked;
+      blocked.join(rects.begin(), rects.end());
+      region.difference(blocked);
+    }
+    cut.subtract_from(region, face_box(face));
+    exact::append_pieces(region, regions, file);
   }
-  if (regions.empty()) throw InputError(file, "walls enclose no area (no closed room)");
+  if (!enclosed) throw InputError(file, "walls enclose no area (no closed room)");
+  if (regions.empty()) throw InputError(file, "walls and solids leave no free area");
+  return regions;
+}
+
+PolygonSet free_area_union(const VectorInput& input, const std::string& file) {
+  std::vector<CgalPwh> areas;
+  for (std::size_t i = 0; i < input.free_areas.size(); ++i) {
+    const geometry::Ring& ring = input.free_areas[i];
+    if (!geometry::is_simple(ring))
+      throw InputError(file,
+                       "free area " + std::to_string(i) + " is self-intersecting or degenerate");
+    CgalPolygon polygon = geometry::cgal::to_cgal(ring);
+    if (polygon.orientation() == CGAL::CLOCKWISE) polygon.reverse_orientation();
+    areas.emplace_back(polygon);
+  }
+  const std::vector<CgalPwh> polygons = validated(input.free_polygons, "free polygon", file);
+  areas.insert(areas.end(), polygons.begin(), polygons.end());
+  return union_of(areas);
+}
+
+// free = A - ((S + W) - O): openings cut doors through walls and solids.
+std::vector<geometry::PolygonWithHoles> regions_from_areas(
+    const VectorInput& input, const std::vector<geometry::Segment2>& walls,
+    const VectorPlanConfig& config, const std::string& file) {
+  PolygonSet free = free_area_union(input, file);
+  std::vector<CgalPwh> blocking = validated(input.solids, "solid", file);
+  for (const auto& w : walls)
+    blocking.emplace_back(exact::thick_segment(geometry::cgal::to_cgal(w.a),
+                                               geometry::cgal::to_cgal(w.b),
+                                               config.dangling_wall_thickness_m));
+  PolygonSet blocked = union_of(blocking);
+  if (!input.openings.empty())
+    blocked.difference(union_of(validated(input.openings, "opening", file)));
+  free.difference(blocked);
+  std::vector<geometry::PolygonWithHoles> regions;
+  exact::append_pieces(free, regions, file);
+  if (regions.empty()) throw InputError(file, "free areas are empty after cutting the walls");
   return regions;
 }
 
@@ -147,41 +262,14 @@ std::vector<geometry::PolygonWithHoles> regions_from_walls(
 std::vector<geometry::PolygonWithHoles> vector_free_regions(const VectorInput& input,
                                                             const VectorPlanConfig& config,
                                                             const std::string& file) {
-  const std::vector<geometry::Segment2> walls = wall_segments(input);
+  check_input(input, config, file);
+  const std::vector<geometry::Segment2> walls =
+      snap::snap_walls(wall_segments(input), config.snap_distance_m);
   const bool has_areas = !input.free_areas.empty() || !input.free_polygons.empty();
   if (walls.empty() && !has_areas) throw InputError(file, "no walls and no free areas");
-  std::vector<geometry::PolygonWithHoles> regions;
-  if (!has_areas) {
-    regions = regions_from_walls(walls, config, file);
-  } else {
-    PolygonSet free;
-    for (std::size_t i = 0; i < input.free_areas.size(); ++i) {
-      geometry::Ring ring = input.free_areas[i];
-      if (!geometry::is_simple(ring))
-        throw InputError(file,
-                         "free area " + std::to_string(i) + " is self-intersecting or degenerate");
-      CgalPolygon polygon = geometry::cgal::to_cgal(ring);
-      if (polygon.orientation() == CGAL::CLOCKWISE) polygon.reverse_orientation();
-      free.join(polygon);
-    }
-    for (std::size_t i = 0; i < input.free_polygons.size(); ++i) {
-      geometry::PolygonWithHoles polygon = input.free_polygons[i];
-      geometry::normalize_orientation(polygon);
-      if (auto problem = geometry::find_polygon_problem(polygon))
-        throw InputError(file, "free polygon " + std::to_string(i) + ": " + *problem);
-      free.join(geometry::cgal::to_cgal(polygon));
-    }
-    // free = A - ((S + W) - O): openings cut doors through walls and solids.
-    PolygonSet blocked;
-    for (const auto& w : walls)
-      blocked.join(thick_segment(geometry::cgal::to_cgal(w.a), geometry::cgal::to_cgal(w.b),
-                                 config.dangling_wall_thickness_m));
-    blocked.join(validated_set(input.solids, "solid", file));
-    blocked.difference(validated_set(input.openings, "opening", file));
-    free.difference(blocked);
-    collect(free, regions);
-    if (regions.empty()) throw InputError(file, "free areas are empty after cutting the walls");
-  }
+  std::vector<geometry::PolygonWithHoles> regions =
+      has_areas ? regions_from_areas(input, walls, config, file)
+                : regions_from_walls(walls, solids_less_openings(input, file), config, file);
   std::stable_sort(regions.begin(), regions.end(), [](const auto& a, const auto& b) {
     return geometry::area(a) > geometry::area(b);
   });
