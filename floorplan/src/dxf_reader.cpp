@@ -1,330 +1,25 @@
-// DXF reader: entities (and expanded blocks) -> wall polylines in metres.
+// DXF reader: entities (and expanded blocks) -> walls and solids in metres,
+// on the layers that hold walls.
 
 #include "fpx/floorplan/dxf_reader.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
-#include "dxf_curves.hpp"
+#include "dxf_emitter.hpp"
+#include "dxf_fill.hpp"
+#include "dxf_layers.hpp"
 #include "dxf_model.hpp"
 #include "dxf_tokens.hpp"
 #include "fpx/geometry/input_error.hpp"
 
 namespace fpx::floorplan {
 namespace {
-
-using dxf::Entity;
-using geometry::Point2;
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-/// p -> linear * p + offset: drawing (or block, or object) coordinates to metres.
-struct Transform {
-  Eigen::Matrix2d linear = Eigen::Matrix2d::Identity();
-  Eigen::Vector2d offset = Eigen::Vector2d::Zero();
-
-  Point2 apply(const Point2& p) const { return linear * p + offset; }
-  Transform then(const Transform& inner) const {  // this o inner
-    return {linear * inner.linear, linear * inner.offset + offset};
-  }
-  double max_scale() const { return Eigen::JacobiSVD<Eigen::Matrix2d>(linear).singularValues()(0); }
-};
-
-/// The object coordinate system of a planar entity with extrusion direction N
-/// (groups 210/220/230), by the DXF arbitrary-axis algorithm:
-///   Ax = (|Nx| < 1/64 and |Ny| < 1/64) ? Wy x N : Wz x N,   Ay = N x Ax,
-///   world = x Ax + y Ay + elevation N, projected to XY.
-/// Returns nullopt when the entity's plane is (nearly) perpendicular to the floor.
-std::optional<Transform> object_frame(const Entity& e, double elevation) {
-  Eigen::Vector3d n(e.number(210, 0.0), e.number(220, 0.0), e.number(230, 1.0));
-  if (n.norm() == 0.0) n = Eigen::Vector3d::UnitZ();
-  n.normalize();
-  if (std::abs(n.z()) < 1e-3) return std::nullopt;
-  if (n == Eigen::Vector3d::UnitZ() && elevation == 0.0) return Transform{};
-  const double limit = 1.0 / 64.0;
-  Eigen::Vector3d ax = (std::abs(n.x()) < limit && std::abs(n.y()) < limit)
-                           ? Eigen::Vector3d::UnitY().cross(n)
-                           : Eigen::Vector3d::UnitZ().cross(n);
-  ax.normalize();
-  const Eigen::Vector3d ay = n.cross(ax).normalized();
-  Transform t;
-  t.linear.col(0) = ax.head<2>();
-  t.linear.col(1) = ay.head<2>();
-  t.offset = elevation * n.head<2>();
-  return t;
-}
-
-bool equals_ignore_case(std::string_view a, std::string_view b) {
-  return dxf::upper(a) == dxf::upper(b);
-}
-
-class Emitter {
- public:
-  Emitter(const DxfConfig& config, const dxf::Drawing& drawing, VectorInput& out)
-      : config_(config), drawing_(drawing), out_(out) {}
-
-  void entity(const Entity& e, const Transform& to_m, const std::string& inherited_layer,
-              int depth) {
-    // Nested MINSERTs multiply; a hostile or broken file must not expand forever.
-    if (++expanded_ > kMaxExpandedEntities)
-      throw std::runtime_error("the drawing expands to more than " +
-                               std::to_string(kMaxExpandedEntities) +
-                               " entities through its blocks");
-    std::string layer = e.text(8, "0");
-    if (layer == "0" && !inherited_layer.empty()) layer = inherited_layer;
-    if (e.type == "INSERT") return insert(e, to_m, layer, depth);
-    if (e.type == "POINT") return point(e, to_m, layer);
-    static const char* const kCurves[] = {"LINE", "LWPOLYLINE", "POLYLINE",
-                                          "ARC",  "CIRCLE",     "ELLIPSE"};
-    if (std::find(std::begin(kCurves), std::end(kCurves), e.type) == std::end(kCurves)) {
-      ++ignored_[e.type];
-      return;
-    }
-    auto& seen = layers_[dxf::upper(layer)];
-    seen.first = layer;
-    ++seen.second;
-    if (!keep_layer(layer)) return;
-    if (e.type == "LINE") line(e, to_m, layer);
-    if (e.type == "LWPOLYLINE") lwpolyline(e, to_m, layer);
-    if (e.type == "POLYLINE") polyline(e, to_m, layer);
-    if (e.type == "ARC" || e.type == "CIRCLE") arc(e, to_m, layer);
-    if (e.type == "ELLIPSE") ellipse(e, to_m, layer);
-  }
-
-  void finish() {
-    for (const auto& [type, count] : ignored_)
-      out_.warnings.push_back("ignored " + std::to_string(count) + " " + type + " entities");
-    if (degenerate_ > 0)
-      out_.warnings.push_back("skipped " + std::to_string(degenerate_) +
-                              " degenerate curves (zero length or radius)");
-    if (off_plane_ > 0)
-      out_.warnings.push_back("skipped " + std::to_string(off_plane_) +
-                              " curves whose plane is perpendicular to the floor");
-  }
-
-  /// "A-WALL (12), DOORS (3)" or "none".
-  std::string layers_found() const {
-    std::string s;
-    for (const auto& [key, entry] : layers_)
-      s += (s.empty() ? "" : ", ") + entry.first + " (" + std::to_string(entry.second) + ")";
-    return s.empty() ? "none" : s;
-  }
-
- private:
-  bool keep_layer(const std::string& layer) const {
-    if (config_.layers.empty()) return true;
-    return std::any_of(config_.layers.begin(), config_.layers.end(),
-                       [&](const std::string& l) { return equals_ignore_case(l, layer); });
-  }
-
-  dxf::ChordRule rule_for(const Transform& to_m) const {
-    const double scale = to_m.max_scale();
-    return {scale > 0.0 ? config_.chord_tolerance_m / scale : config_.chord_tolerance_m,
-            config_.max_segments_per_arc};
-  }
-
-  // Local points -> metres, dropping repeated points; degenerate curves are counted.
-  void emit(const std::vector<Point2>& local, bool closed, const Transform& to_m,
-            const std::string& layer) {
-    Polyline pl;
-    pl.layer = layer;
-    for (const Point2& p : local) {
-      const Point2 q = to_m.apply(p);
-      if (!pl.points.empty() && (q - pl.points.back()).norm() <= 1e-9) continue;
-      pl.points.push_back(q);
-    }
-    if (closed && pl.points.size() > 1 && (pl.points.front() - pl.points.back()).norm() <= 1e-9)
-      pl.points.pop_back();
-    pl.closed = closed && pl.points.size() >= 3;
-    if (pl.points.size() < 2) {
-      ++degenerate_;
-      return;
-    }
-    out_.walls.push_back(std::move(pl));
-  }
-
-  void line(const Entity& e, const Transform& to_m, const std::string& layer) {
-    emit({{e.number(10, 0.0), e.number(20, 0.0)}, {e.number(11, 0.0), e.number(21, 0.0)}}, false,
-         to_m, layer);
-  }
-
-  // Vertices with bulges; bulge i belongs to the segment from vertex i to i+1
-  // (to vertex 0 for the closing segment of a closed polyline).
-  void bulged(const std::vector<Point2>& v, const std::vector<double>& bulge, bool closed,
-              const Transform& to_m, const std::string& layer) {
-    const dxf::ChordRule rule = rule_for(to_m);
-    std::vector<Point2> pts;
-    const std::size_t n = v.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      pts.push_back(v[i]);
-      if (i + 1 < n)
-        dxf::append_bulge(pts, v[i], v[i + 1], bulge[i], rule);
-      else if (closed)
-        dxf::append_bulge(pts, v[i], v[0], bulge[i], rule);
-    }
-    emit(pts, closed, to_m, layer);
-  }
-
-  void lwpolyline(const Entity& e, const Transform& to_m, const std::string& layer) {
-    const auto frame = object_frame(e, e.number(38, 0.0));
-    if (!frame) return void(++off_plane_);
-    std::vector<Point2> v;
-    std::vector<double> bulge;
-    for (const dxf::Group& g : e.groups) {
-      if (g.code == 10) {
-        v.emplace_back(dxf::to_double(g), 0.0);
-        bulge.push_back(0.0);
-      } else if (g.code == 20 && !v.empty()) {
-        v.back().y() = dxf::to_double(g);
-      } else if (g.code == 42 && !v.empty()) {
-        bulge.back() = dxf::to_double(g);
-      }
-    }
-    bulged(v, bulge, (e.integer(70, 0) & 1) != 0, to_m.then(*frame), layer);
-  }
-
-  void polyline(const Entity& e, const Transform& to_m, const std::string& layer) {
-    const long flags = e.integer(70, 0);
-    if (flags & (16 | 64)) {
-      ++ignored_["POLYLINE (polygon/polyface mesh)"];
-      return;
-    }
-    const bool is_3d = (flags & 8) != 0;  // 3D polyline: WCS vertices, no bulges
-    std::optional<Transform> frame = Transform{};
-    if (!is_3d) frame = object_frame(e, e.number(30, 0.0));
-    if (!frame) return void(++off_plane_);
-    std::vector<Point2> v;
-    std::vector<double> bulge;
-    for (const Entity& vertex : e.vertices) {
-      if (vertex.integer(70, 0) & 16) continue;  // spline frame control point
-      v.emplace_back(vertex.number(10, 0.0), vertex.number(20, 0.0));
-      bulge.push_back(is_3d ? 0.0 : vertex.number(42, 0.0));
-    }
-    bulged(v, bulge, (flags & 1) != 0, to_m.then(*frame), layer);
-  }
-
-  void arc(const Entity& e, const Transform& to_m, const std::string& layer) {
-    const auto frame = object_frame(e, e.number(30, 0.0));
-    if (!frame) return void(++off_plane_);
-    const Point2 centre(e.number(10, 0.0), e.number(20, 0.0));
-    const double radius = e.number(40, 0.0);
-    if (!(radius > 0.0)) return void(++degenerate_);
-    const Transform t = to_m.then(*frame);
-    const dxf::ChordRule rule = rule_for(t);
-    std::vector<Point2> pts;
-    if (e.type == "CIRCLE") {
-      // n points at angles 2 pi k / n, k < n; the closing chord is implicit.
-      const int n = dxf::arc_segments(radius, 2.0 * std::numbers::pi, rule);
-      for (int k = 0; k < n; ++k) {
-        const double a = 2.0 * std::numbers::pi * k / n;
-        pts.emplace_back(centre.x() + radius * std::cos(a), centre.y() + radius * std::sin(a));
-      }
-      return emit(pts, true, t, layer);
-    }
-    // ARC: counter-clockwise from start angle 50 to end angle 51 [deg].
-    const double a0 = e.number(50, 0.0) * kDegToRad;
-    double sweep = e.number(51, 360.0) * kDegToRad - a0;
-    sweep = std::fmod(sweep, 2.0 * std::numbers::pi);
-    if (sweep <= 0.0) sweep += 2.0 * std::numbers::pi;
-    dxf::append_arc(pts, centre, radius, a0, sweep, rule, true);
-    emit(pts, false, t, layer);
-  }
-
-  void ellipse(const Entity& e, const Transform& to_m, const std::string& layer) {
-    // Centre and major axis are in WCS; the minor axis is ratio * (N x major).
-    const Eigen::Vector3d c(e.number(10, 0.0), e.number(20, 0.0), e.number(30, 0.0));
-    const Eigen::Vector3d major(e.number(11, 0.0), e.number(21, 0.0), e.number(31, 0.0));
-    Eigen::Vector3d n(e.number(210, 0.0), e.number(220, 0.0), e.number(230, 1.0));
-    if (n.norm() == 0.0) n = Eigen::Vector3d::UnitZ();
-    n.normalize();
-    if (std::abs(n.z()) < 1e-3) return void(++off_plane_);
-    const double ratio = e.number(40, 1.0);
-    if (!(major.norm() > 0.0) || !(ratio > 0.0)) return void(++degenerate_);
-    const Eigen::Vector3d minor = ratio * n.cross(major);
-    const double t0 = e.number(41, 0.0);
-    double sweep = std::fmod(e.number(42, 2.0 * std::numbers::pi) - t0, 2.0 * std::numbers::pi);
-    if (sweep <= 1e-12) sweep += 2.0 * std::numbers::pi;
-    const bool full = std::abs(sweep - 2.0 * std::numbers::pi) < 1e-9;
-    std::vector<Point2> pts;
-    dxf::append_ellipse(pts, c.head<2>(), major.head<2>(), minor.head<2>(), t0, t0 + sweep,
-                        rule_for(to_m), !full);
-    emit(pts, full, to_m, layer);
-  }
-
-  void point(const Entity& e, const Transform& to_m, const std::string& layer) {
-    if (config_.start_layer.empty() || !equals_ignore_case(layer, config_.start_layer)) {
-      ++ignored_["POINT"];
-      return;
-    }
-    const Point2 p = to_m.apply({e.number(10, 0.0), e.number(20, 0.0)});
-    if (out_.start) {
-      out_.warnings.push_back("more than one POINT on layer " + config_.start_layer +
-                              "; the first is the start");
-      return;
-    }
-    out_.start = p;
-  }
-
-  void insert(const Entity& e, const Transform& to_m, const std::string& layer, int depth) {
-    const std::string name = e.text(2, "");
-    const auto it = drawing_.blocks.find(dxf::upper(name));
-    if (it == drawing_.blocks.end()) {
-      out_.warnings.push_back("line " + std::to_string(e.line) + ": INSERT of undefined block '" +
-                              name + "' ignored");
-      return;
-    }
-    const dxf::Block& block = it->second;
-    if (block.external) {
-      out_.warnings.push_back("external reference block '" + name + "' not loaded");
-      return;
-    }
-    if (depth >= config_.max_block_depth)
-      throw std::runtime_error("line " + std::to_string(e.line) + ": INSERT nesting deeper than " +
-                               std::to_string(config_.max_block_depth) + " (block '" + name +
-                               "' inserts itself?)");
-    const auto frame = object_frame(e, e.number(30, 0.0));
-    if (!frame) return void(++off_plane_);
-    // block point p -> OCS: insertion + R(rotation) (S (p - base) + array offset)
-    const double rotation = e.number(50, 0.0) * kDegToRad;
-    const Eigen::Matrix2d rot = Eigen::Rotation2Dd(rotation).toRotationMatrix();
-    const Eigen::Matrix2d scale =
-        Eigen::Vector2d(e.number(41, 1.0), e.number(42, 1.0)).asDiagonal();
-    const long columns = std::max(1L, e.integer(70, 1));
-    const long rows = std::max(1L, e.integer(71, 1));
-    if (columns > 100000 || rows > 100000 || columns * rows > 100000)
-      throw std::runtime_error("line " + std::to_string(e.line) + ": MINSERT of " +
-                               std::to_string(columns * rows) + " copies is implausible");
-    const Point2 insertion(e.number(10, 0.0), e.number(20, 0.0));
-    const double column_spacing = e.number(44, 0.0);
-    const double row_spacing = e.number(45, 0.0);
-    for (long r = 0; r < rows; ++r) {
-      for (long c = 0; c < columns; ++c) {
-        const Point2 array_offset(c * column_spacing, r * row_spacing);
-        Transform local;
-        local.linear = rot * scale;
-        local.offset = insertion + rot * (array_offset - scale * block.base);
-        const Transform child = to_m.then(*frame).then(local);
-        for (const Entity& inner : block.entities) entity(inner, child, layer, depth + 1);
-      }
-    }
-  }
-
-  const DxfConfig& config_;
-  const dxf::Drawing& drawing_;
-  VectorInput& out_;
-  std::map<std::string, std::pair<std::string, int>> layers_;  // upper name -> (name, count)
-  std::map<std::string, int> ignored_;
-  int degenerate_ = 0;
-  int off_plane_ = 0;
-  long expanded_ = 0;
-  static constexpr long kMaxExpandedEntities = 5'000'000;
-};
 
 std::string format_number(double x) {
   std::ostringstream s;
@@ -393,6 +88,104 @@ bool looks_like_dxf(std::string_view text) {
   return false;
 }
 
+// "ignored: 1204 TEXT, 88 DIMENSION" (most frequent first).
+std::string ignored_note(const std::map<std::string, long>& ignored) {
+  std::vector<std::pair<std::string, long>> types(ignored.begin(), ignored.end());
+  std::stable_sort(types.begin(), types.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::string s;
+  for (const auto& [type, count] : types)
+    s += (s.empty() ? "ignored: " : ", ") + std::to_string(count) + " " + type;
+  return s;
+}
+
+std::string names(const std::map<std::string, long>& counts) {
+  std::string s;
+  for (const auto& [name, count] : counts)
+    s += (s.empty() ? "" : ", ") + name + (count > 1 ? " (" + std::to_string(count) + ")" : "");
+  return s;
+}
+
+void count_note(std::vector<std::string>& notes, long count, const std::string& what) {
+  if (count > 0) notes.push_back(std::to_string(count) + " " + what);
+}
+
+std::vector<std::string> collection_notes(const dxf::Collected& c, const DxfConfig& config) {
+  std::vector<std::string> notes;
+  if (!c.ignored.empty()) notes.push_back(ignored_note(c.ignored));
+  if (!c.undefined_blocks.empty()) {
+    long n = 0;
+    for (const auto& [name, count] : c.undefined_blocks) n += count;
+    notes.push_back("ignored: " + std::to_string(n) +
+                    " INSERT of undefined blocks: " + names(c.undefined_blocks));
+  }
+  for (const std::string& name : c.external_blocks)
+    notes.push_back("external reference block '" + name + "' not loaded");
+  count_note(notes, c.paper_space, "paper-space entities skipped");
+  count_note(notes, c.degenerate, "degenerate curves skipped (zero length or radius)");
+  count_note(notes, c.off_plane, "curves skipped whose plane is perpendicular to the floor");
+  std::ostringstream far;
+  far << "curves skipped with a point farther than " << config.max_coordinate_m
+      << " m from the origin or not finite";
+  count_note(notes, c.far_away, far.str());
+  count_note(notes, c.bad_hatches, "HATCH entities skipped: malformed boundary data");
+  count_note(notes, c.hatch_gaps, "HATCH boundary loops closed across a gap between edges");
+  count_note(notes, c.bad_splines, "SPLINE entities skipped: invalid knots, weights or counts");
+  if (c.extra_starts > 0)
+    notes.push_back("more than one POINT on layer " + config.start_layer +
+                    "; the first is the start");
+  return notes;
+}
+
+// Filled areas on the kept layers: their loops are walls (a hatched wall with no
+// outline still separates rooms); when the layers were chosen as walls their
+// even-odd fill is also solid.
+void add_fills(const dxf::Collected& c, const dxf::LayerChoice& choice, VectorInput& out) {
+  long not_simple = 0, dropped = 0;
+  for (const dxf::FilledArea& area : c.fills) {
+    if (!choice.keeps(area.layer)) continue;
+    for (const geometry::Ring& loop : area.loops)
+      out.walls.push_back({loop.points, true, area.layer});
+    if (!choice.fills_are_solids) continue;
+    dxf::Fill fill = dxf::even_odd_fill(area.loops);
+    not_simple += fill.loops_not_simple;
+    dropped += fill.dropped ? 1 : 0;
+    for (auto& p : fill.polygons) out.solids.push_back(std::move(p));
+  }
+  count_note(out.warnings, not_simple,
+             "HATCH/SOLID boundary loops self-intersecting: outlines only, not solid");
+  count_note(out.warnings, dropped,
+             "HATCH/SOLID fills not representable in doubles: outlines only");
+}
+
+std::string no_walls_message(const dxf::Collected& c, const DxfConfig& config) {
+  std::string filter;
+  for (const std::string& l : config.layers) filter += (filter.empty() ? "" : ", ") + l;
+  std::string found;
+  for (const auto& [key, use] : c.layers)
+    if (use.geometry)
+      found += (found.empty() ? "" : ", ") + use.name + " (" + std::to_string(use.entities) + ")";
+  return "no walls: no LINE/LWPOLYLINE/POLYLINE/ARC/CIRCLE/ELLIPSE/SPLINE/HATCH " +
+         (filter.empty() ? std::string("on the wall layers") : "on layers [" + filter + "]") +
+         "; layers with such entities: " + (found.empty() ? std::string("none") : found);
+}
+
+VectorInput vector_input(const dxf::Drawing& drawing, const DxfConfig& config,
+                         double metres_per_unit) {
+  const dxf::Collected c = dxf::collect(drawing, config, metres_per_unit);
+  const dxf::LayerChoice choice = dxf::choose_layers(c.layers, config);
+  VectorInput out;
+  out.start = c.start;
+  out.warnings = drawing.warnings;
+  out.warnings.push_back(choice.note);
+  for (const Polyline& curve : c.curves)
+    if (choice.keeps(curve.layer)) out.walls.push_back(curve);
+  add_fills(c, choice, out);
+  for (std::string& note : collection_notes(c, config)) out.warnings.push_back(std::move(note));
+  if (out.walls.empty()) throw std::runtime_error(no_walls_message(c, config));
+  return out;
+}
+
 }  // namespace
 
 VectorInput parse_dxf(std::string_view text, const std::string& source, const DxfConfig& config) {
@@ -404,29 +197,14 @@ VectorInput parse_dxf(std::string_view text, const std::string& source, const Dx
                                "not a DXF file: expected group-code/value lines starting with "
                                "0 / SECTION");
   try {
-    const dxf::Drawing drawing = dxf::build_drawing(dxf::tokenize(text));
-    VectorInput out;
-    const auto [metres_per_unit, note] = resolve_units(config, drawing.insunits);
-    out.units_note = note;
-    out.warnings = drawing.warnings;
-    if (!(config.chord_tolerance_m > 0.0))
+    if (!(config.chord_tolerance_m > 0.0) || !std::isfinite(config.chord_tolerance_m))
       throw std::runtime_error("config: chord_tolerance_m must be > 0");
-    Transform to_m;
-    to_m.linear *= metres_per_unit;
-    Emitter emitter(config, drawing, out);
-    for (const Entity& e : drawing.entities) {
-      if (e.integer(67, 0) == 1) continue;  // paper space: layout sheets, not the building
-      emitter.entity(e, to_m, "", 0);
-    }
-    emitter.finish();
-    if (out.walls.empty()) {
-      std::string filter;
-      for (const std::string& l : config.layers) filter += (filter.empty() ? "" : ", ") + l;
-      throw std::runtime_error(
-          "no walls: no LINE/LWPOLYLINE/POLYLINE/ARC/CIRCLE/ELLIPSE " +
-          (filter.empty() ? std::string("in the drawing") : "on layers [" + filter + "]") +
-          "; layers with such entities: " + emitter.layers_found());
-    }
+    if (!(config.max_coordinate_m > 0.0))
+      throw std::runtime_error("config: max_coordinate_m must be > 0");
+    const dxf::Drawing drawing = dxf::build_drawing(dxf::tokenize(text));
+    const auto [metres_per_unit, note] = resolve_units(config, drawing.insunits);
+    VectorInput out = vector_input(drawing, config, metres_per_unit);
+    out.units_note = note;
     return out;
   } catch (const geometry::InputError&) {
     throw;

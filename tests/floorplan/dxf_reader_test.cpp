@@ -15,87 +15,13 @@
 #include <utility>
 #include <vector>
 
+#include "dxf_test_util.hpp"
 #include "fpx/geometry/input_error.hpp"
 
 namespace fpx::floorplan {
 namespace {
 
-namespace fs = std::filesystem;
-using geometry::Point2;
-using Pairs = std::vector<std::pair<int, std::string>>;
-constexpr double kPi = std::numbers::pi;
-
-// DXF text from (code, value) pairs.
-std::string dxf_text(const Pairs& pairs) {
-  std::string s;
-  for (const auto& [code, value] : pairs) s += std::to_string(code) + "\n" + value + "\n";
-  return s;
-}
-
-// A drawing: optional header $INSUNITS, optional BLOCKS body, then ENTITIES.
-std::string drawing(const Pairs& entities, int insunits = -1, const Pairs& blocks = {}) {
-  Pairs all;
-  if (insunits >= 0)
-    all.insert(all.end(), {{0, "SECTION"},
-                           {2, "HEADER"},
-                           {9, "$ACADVER"},
-                           {1, "AC1015"},
-                           {9, "$INSUNITS"},
-                           {70, std::to_string(insunits)},
-                           {0, "ENDSEC"}});
-  if (!blocks.empty()) {
-    all.insert(all.end(), {{0, "SECTION"}, {2, "BLOCKS"}});
-    all.insert(all.end(), blocks.begin(), blocks.end());
-    all.push_back({0, "ENDSEC"});
-  }
-  all.insert(all.end(), {{0, "SECTION"}, {2, "ENTITIES"}});
-  all.insert(all.end(), entities.begin(), entities.end());
-  all.insert(all.end(), {{0, "ENDSEC"}, {0, "EOF"}});
-  return dxf_text(all);
-}
-
-// Each test writes its fixture into its own temporary directory.
-fs::path write_fixture(const std::string& name, const std::string& text) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() /
-                       (std::string("fpx_dxf_") + info->test_suite_name() + "_" + info->name());
-  fs::create_directories(dir);
-  const fs::path path = dir / name;
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
-
-VectorInput read(const std::string& text, const DxfConfig& config = {}) {
-  return read_dxf(write_fixture("drawing.dxf", text).string(), config);
-}
-
-std::string read_error(const std::string& text, const DxfConfig& config = {}) {
-  const fs::path path = write_fixture("bad.dxf", text);
-  try {
-    read_dxf(path.string(), config);
-  } catch (const geometry::InputError& e) {
-    EXPECT_EQ(e.file(), path.string());
-    return e.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
-
-Pairs line(const std::string& layer, double x0, double y0, double x1, double y1) {
-  return {{0, "LINE"},
-          {8, layer},
-          {10, std::to_string(x0)},
-          {20, std::to_string(y0)},
-          {30, "0"},
-          {11, std::to_string(x1)},
-          {21, std::to_string(y1)},
-          {31, "0"}};
-}
-
-Pairs operator+(Pairs a, const Pairs& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
+using namespace dxf_test;
 
 double ring_area(const Polyline& pl) { return geometry::signed_area(geometry::Ring{pl.points}); }
 
@@ -391,9 +317,11 @@ TEST(DxfReader, StartPointAndPaperSpace) {
 
 TEST(DxfReader, IgnoredEntitiesAreReported) {
   const Pairs text = {{0, "TEXT"}, {8, "W"}, {10, "0"}, {20, "0"}, {40, "1"}, {1, "Kitchen"}};
-  const VectorInput in = read(drawing(line("W", 0, 0, 1, 0) + text + text));
-  ASSERT_EQ(in.warnings.size(), 1u);
-  EXPECT_NE(in.warnings[0].find("2 TEXT"), std::string::npos) << in.warnings[0];
+  const Pairs mtext = {{0, "MTEXT"}, {8, "W"}, {10, "0"}, {20, "0"}, {1, "Hall"}};
+  const Pairs dimension = {{0, "DIMENSION"}, {8, "DIMS"}, {10, "0"}, {20, "0"}};
+  const VectorInput in =
+      read(drawing(line("W", 0, 0, 1, 0) + text + text + mtext + dimension + dimension + text));
+  EXPECT_EQ(warning_with(in, "ignored: "), "ignored: 3 TEXT, 2 DIMENSION, 1 MTEXT");
 }
 
 TEST(DxfReader, CrLfLineEndingsAndComments) {
@@ -431,7 +359,8 @@ TEST(DxfReader, Release2013StyleFileWithPaddedCodesAndTables) {
   EXPECT_TRUE(in.walls[1].points.front().isApprox(Point2(1.0, 0.0), 1e-12));
   EXPECT_TRUE(in.walls[1].points.back().isApprox(Point2(0.0, 1.0), 1e-12));
   EXPECT_NEAR(in.walls[2].points[1].x(), 1.5, 1e-12);
-  EXPECT_TRUE(in.warnings.empty());
+  ASSERT_EQ(in.warnings.size(), 1u);  // only which layers hold the walls
+  EXPECT_EQ(in.warnings[0], "wall layers by name: WALLS");
 }
 
 TEST(DxfReader, RandomCorruptionOnlyEverThrowsInputError) {
@@ -505,15 +434,16 @@ TEST(DxfReader, RandomCorruptionOnlyEverThrowsInputError) {
 
 TEST(DxfReader, ApartmentAsset) {
   const fs::path path = fs::path(FPX_SOURCE_DIR) / "assets/plans/apartment.dxf";
-  const VectorInput all = read_dxf(path.string());
+  DxfConfig every_layer;
+  every_layer.layer_policy = DxfLayerPolicy::kAll;
+  const VectorInput all = read_dxf(path.string(), every_layer);
   EXPECT_NE(all.units_note.find("mm"), std::string::npos);
   ASSERT_TRUE(all.start.has_value());
   EXPECT_TRUE(all.start->isApprox(Point2(2.0, 2.5)));
-  DxfConfig walls_only;
-  walls_only.layers = {"A-WALL"};
-  const VectorInput in = read_dxf(path.string(), walls_only);
+  EXPECT_EQ(all.walls.size(), 5u);                 // + the table on A-FURN
+  const VectorInput in = read_dxf(path.string());  // A-WALL by the layer standard
   ASSERT_EQ(in.walls.size(), 4u);
-  EXPECT_EQ(all.walls.size(), 5u);  // + the table on A-FURN
+  EXPECT_EQ(in.warnings.at(0), "wall layers by AIA/NCS: A-WALL (ignored: A-FURN (1))");
   // Shell: 9 m x 5 m plus the circular segment of the bowed east wall (chord
   // c = 5 m, bulge b = 0.2: theta = 4 atan b, R = c (1 + b^2) / (4 b), segment
   // area R^2 (theta - sin theta) / 2), less at most tolerance x arc length.
