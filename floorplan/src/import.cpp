@@ -107,6 +107,13 @@ Plan import_vector(const VectorInput& input, const ImportConfig& config, const s
   return plan;
 }
 
+// GeoJSON plans grow their solids and openings by the reader's tolerance.
+ImportConfig geojson_config(const ImportConfig& config) {
+  ImportConfig c = config;
+  c.vector.feature_tolerance_m = config.geojson.feature_tolerance_m;
+  return c;
+}
+
 }  // namespace
 
 namespace {
@@ -144,7 +151,8 @@ Plan import_plan(const std::string& path_or_name, const ImportConfig& config) {
   const std::string path = resolve_input_path(path_or_name);
   if ((config.format == InputFormat::kAuto || config.format == InputFormat::kGeoJson) &&
       is_imdf_directory(path))
-    return import_vector(read_imdf_directory(path, config.geojson), config, path, "imdf");
+    return import_vector(read_imdf_directory(path, config.geojson), geojson_config(config), path,
+                         "imdf");
   const InputFormat format =
       config.format == InputFormat::kAuto ? detect_format(path) : config.format;
   switch (format) {
@@ -179,7 +187,8 @@ Plan import_plan(const std::string& path_or_name, const ImportConfig& config) {
     case InputFormat::kDxf:
       return import_vector(read_dxf(path, config.dxf), config, path, "dxf");
     case InputFormat::kGeoJson:
-      return import_vector(read_geojson(path, config.geojson), config, path, "geojson");
+      return import_vector(read_geojson(path, config.geojson), geojson_config(config), path,
+                           "geojson");
     case InputFormat::kPlan:
       return read_plan_file(path);
     case InputFormat::kAuto:

@@ -63,6 +63,10 @@ struct GeoJsonConfig {
   double door_width_m = 0.9;
   /// Depth across a LineString opening (IMDF openings lie along the wall). [m]
   double opening_line_depth_m = 0.6;
+  /// Solids and openings are grown by this when the plan is built
+  /// (VectorPlanConfig::feature_tolerance_m): lon/lat features drawn to meet miss each
+  /// other by ~1e-10 m once projected, and would leave slivers. [m]
+  double feature_tolerance_m = 1e-4;
   /// Warn when lon/lat data spans more than this (a building plan should not). [m]
   double max_plausible_extent_m = 20000.0;
 };
