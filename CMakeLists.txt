@@ -13,8 +13,28 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(FPX_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FPX_BUILD_BENCH "Build the benchmarks under bench/" ON)
+option(FPX_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer, -O1 -g" OFF)
+option(FPX_FUZZ "Build the libFuzzer harnesses under fuzz/ (clang; ASan + UBSan, -O1 -g)" OFF)
 set(FPX_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Shared real test data (maps, tsplib, trajectories); tests skip when absent")
+
+# Sanitizers apply to every target (third-party libraries from Debian stay uninstrumented);
+# -O1 -g come after the build type's flags and win (NDEBUG stays as in the release).
+set(FPX_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                        -fno-omit-frame-pointer)
+if(FPX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FPX_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link ${FPX_SANITIZER_FLAGS} -O1 -g)
+  add_link_options(${FPX_SANITIZER_FLAGS})
+elseif(FPX_SANITIZE)
+  # Under -fsanitize GCC's -Wmaybe-uninitialized reports false positives inside CGAL's
+  # headers (CGAL/Epic_converter.h); the release build keeps the warning.
+  add_compile_options(${FPX_SANITIZER_FLAGS} -O1 -g
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  add_link_options(${FPX_SANITIZER_FLAGS})
+endif()
 
 # All third-party libraries come from Debian's packages.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,9 +1,10 @@
 # Warnings as errors for project code only (third-party headers are SYSTEM).
 function(fpx_warnings target)
   # -Wno-restrict: GCC 12 reports false positives inside std::string at -O3
-  # (GCC bug 105329).
+  # (GCC bug 105329); clang has no such option.
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror
-                                           -Wno-unused-parameter -Wno-restrict)
+                                           -Wno-unused-parameter
+                                           $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 endfunction()
 
 # fpx_module(<name> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
