@@ -59,6 +59,7 @@ add_subdirectory(render)
 add_subdirectory(explorer)
 add_subdirectory(evaluation)
 add_subdirectory(apps)
+add_subdirectory(fuzz)
 
 if(FPX_BUILD_TESTS)
   enable_testing()
