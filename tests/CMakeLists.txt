@@ -22,6 +22,7 @@ fpx_test_suite(render fpx::render)
 fpx_test_suite(explorer fpx::explorer)
 fpx_test_suite(evaluation fpx::evaluation)
 fpx_test_suite(cli fpx::geometry nlohmann_json::nlohmann_json)
+fpx_test_suite(fuzz fpx_fuzz_targets)
 if(TARGET explorer_test)
   # voxel_map_test reads the .bt back with octomap's own reader.
   target_include_directories(explorer_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
