@@ -31,9 +31,7 @@ Trajectory parse_euroc(std::istream& in, const std::string& name) {
     double v[8];
     for (int k = 0; k < 8; ++k) v[k] = detail::parse_number(fields[k], name, line_number);
     const double stamp = v[0] / 1e9;  // ns -> s, as evo does
-    const Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
-    if (!(q.norm() > 1e-9))
-      throw geometry::InputError(name, detail::at_line(line_number) + "quaternion has zero norm");
+    const Eigen::Quaterniond q = detail::quaternion(v[4], v[5], v[6], v[7], name, line_number);
     detail::check_stamp_order(trajectory, stamp, name, line_number);
     trajectory.push_back(stamp, geometry::SE3(q, Eigen::Vector3d(v[1], v[2], v[3])));
   }

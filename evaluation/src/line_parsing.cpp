@@ -80,6 +80,16 @@ double parse_number(std::string_view field, const std::string& file, std::size_t
   return v;
 }
 
+Eigen::Quaterniond quaternion(double w, double x, double y, double z, const std::string& file,
+                              std::size_t line_number) {
+  const Eigen::Quaterniond q(w, x, y, z);
+  if (!(q.norm() > 1e-9))
+    throw geometry::InputError(file, at_line(line_number) + "quaternion has zero norm");
+  if (!std::isfinite(q.norm()))
+    throw geometry::InputError(file, at_line(line_number) + "quaternion norm overflows");
+  return q;
+}
+
 void check_stamp_order(const Trajectory& trajectory, double stamp, const std::string& file,
                        std::size_t line_number) {
   if (!trajectory.empty() && !(stamp > trajectory.stamps.back()))

@@ -2,6 +2,7 @@
 // Shared helpers of the trajectory readers: splitting a line into fields and
 // converting them to numbers with "line N: ..." errors.
 
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <string>
 #include <string_view>
@@ -23,6 +24,11 @@ std::vector<std::string_view> split_commas(std::string_view line);
 double parse_number(std::string_view field, const std::string& file, std::size_t line_number);
 /// True when the whole field parses as a number.
 bool is_number(std::string_view field);
+
+/// The quaternion (w, x, y, z), or InputError when its norm is zero or overflows (the
+/// pose would not be a rotation after normalizing).
+Eigen::Quaterniond quaternion(double w, double x, double y, double z, const std::string& file,
+                              std::size_t line_number);
 
 /// Throws unless `stamp` is finite and after the last stamp of `trajectory`.
 void check_stamp_order(const Trajectory& trajectory, double stamp, const std::string& file,

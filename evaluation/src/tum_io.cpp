@@ -32,9 +32,7 @@ Trajectory parse_tum(std::istream& in, const std::string& name) {
                                            std::to_string(fields.size()) + " fields");
     double v[8];
     for (int k = 0; k < 8; ++k) v[k] = detail::parse_number(fields[k], name, line_number);
-    const Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);  // Eigen takes (w, x, y, z)
-    if (!(q.norm() > 1e-9))
-      throw geometry::InputError(name, detail::at_line(line_number) + "quaternion has zero norm");
+    const Eigen::Quaterniond q = detail::quaternion(v[7], v[4], v[5], v[6], name, line_number);
     detail::check_stamp_order(trajectory, v[0], name, line_number);
     trajectory.push_back(v[0], geometry::SE3(q, Eigen::Vector3d(v[1], v[2], v[3])));
   }
