@@ -101,13 +101,9 @@ std::string plan_to_json(const Plan& plan, int indent) {
   return doc.dump(indent) + "\n";
 }
 
-Plan plan_from_json(const std::string& text, const std::string& file) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(file, std::string("malformed JSON: ") + e.what());
-  }
+namespace {
+
+Plan plan_from_document(const json& doc, const std::string& file) {
   const Reader in{file};
   if (!doc.is_object() || doc.value("format", "") != "fpx-plan")
     throw InputError(file, "not an fpx plan (expected \"format\": \"fpx-plan\")");
@@ -157,6 +153,22 @@ Plan plan_from_json(const std::string& text, const std::string& file) {
     }
   }
   return plan;
+}
+
+}  // namespace
+
+Plan plan_from_json(const std::string& text, const std::string& file) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e999
+    throw InputError(file, std::string("malformed JSON: ") + e.what());
+  }
+  try {
+    return plan_from_document(doc, file);
+  } catch (const json::exception& e) {  // type_error: a member of the wrong type
+    throw InputError(file, std::string("unexpected JSON content: ") + e.what());
+  }
 }
 
 Plan read_plan_file(const std::string& path) {
