@@ -44,14 +44,9 @@ std::optional<std::string> builtin_environment_path(const std::string& name) {
   return path.string();
 }
 
-Environment read_environment(const std::string& yaml_path) {
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(yaml_path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(
-        yaml_path, "malformed YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-  }
+namespace {
+
+Environment environment_from(const YAML::Node& doc, const std::string& yaml_path) {
   const Fields f{yaml_path};
   if (!doc.IsMap()) throw InputError(yaml_path, "an environment YAML must be a mapping");
   f.only(doc,
@@ -110,6 +105,23 @@ Environment read_environment(const std::string& yaml_path) {
   if (const YAML::Node w = doc["world"]) env.true_world = read_world_section(w, f);
   env.yaml_path = yaml_path;
   return env;
+}
+
+}  // namespace
+
+Environment read_environment(const std::string& yaml_path) {
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(yaml_path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(
+        yaml_path, "malformed YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
+  }
+  try {
+    return environment_from(doc, yaml_path);
+  } catch (const YAML::Exception& e) {  // a value of the wrong type (a list for a name, ...)
+    throw InputError(yaml_path, e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
+  }
 }
 
 Eigen::AlignedBox3d flight_bounds(const Environment& environment, const Plan& plan) {

@@ -10,6 +10,7 @@ using geometry::InputError;
 
 void Fields::only(const YAML::Node& node, const std::set<std::string>& valid,
                   const std::string& where) const {
+  if (!node.IsMap()) throw InputError(file, where + "expected a mapping of keys");
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
     if (!valid.count(key)) {

@@ -1,0 +1,2 @@
+plan: plan.json
+start: 5
