@@ -146,6 +146,12 @@ dictionary() {
 }
 
 # --- run --------------------------------------------------------------------
+# Inputs libFuzzer saved as failures (slow-unit-* files are only slow, not failures).
+count_artifacts() {
+  find "$1" -type f \( -name 'crash-*' -o -name 'timeout-*' -o -name 'oom-*' -o -name 'leak-*' \) |
+    wc -l
+}
+
 mkdir -p "$BUILD_DIR/fuzz-logs" "$BUILD_DIR/fuzz-tmp"
 export TMPDIR=$PWD/$BUILD_DIR/fuzz-tmp  # the harnesses' scratch directories
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
@@ -158,7 +164,7 @@ for target in "${selected[@]}"; do
   assemble_corpus "$target"
   artifacts=$BUILD_DIR/fuzz-artifacts/$target
   mkdir -p "$artifacts"
-  before=$(find "$artifacts" -type f | wc -l)
+  before=$(count_artifacts "$artifacts")
   dict=$(dictionary "$target")
   log=$BUILD_DIR/fuzz-logs/$target.log
   echo "fpx fuzz: $target (${SECONDS_PER_TARGET} s${FPX_FUZZ_RUNS:+, at most $FPX_FUZZ_RUNS runs})" >&2
@@ -168,7 +174,7 @@ for target in "${selected[@]}"; do
     -artifact_prefix="$artifacts/" "$BUILD_DIR/fuzz-corpus/$target" > "$log" 2>&1 || status=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-  crashes=$(($(find "$artifacts" -type f | wc -l) - before))
+  crashes=$(($(count_artifacts "$artifacts") - before))
   if [ "$status" -ne 0 ] && [ "$crashes" -eq 0 ]; then crashes=1; fi  # e.g. a startup failure
   [ "$crashes" -eq 0 ] || { failed=1; echo "fpx fuzz: $target crashed, see $log" >&2; }
   rows+=("$(printf '%-16s %12s %8s %8s' "$target" "${execs:-?}" "$crashes" "${rate:-?}")")
