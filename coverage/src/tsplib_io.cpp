@@ -208,6 +208,7 @@ TsplibInstance parse_tsplib(std::istream& in, const std::string& source) {
       if (upper(value) != "TSP") r.fail("TYPE '" + value + "' is not a symmetric TSP");
       have_type = true;
     } else if (key == "DIMENSION") {
+      if (inst.dimension != 0) r.fail("DIMENSION given twice");
       inst.dimension = parse_dimension(r, value);
     } else if (key == "EDGE_WEIGHT_TYPE") {
       inst.weight_type = parse_weight_type(r, value);
