@@ -46,6 +46,13 @@ std::string differ_value(const char* what, const auto& wanted, const auto& exist
   return s.str();
 }
 
+// A JSON whole number >= 0 (nlohmann's get<std::uint64_t>() of a float like 1e20 is UB).
+std::uint64_t whole_number(const nlohmann::json& value, const std::string& file,
+                           const std::string& what) {
+  if (!value.is_number_unsigned()) throw InputError(file, "'" + what + "' is not a whole number");
+  return value.get<std::uint64_t>();
+}
+
 }  // namespace
 
 SweepManifest make_manifest(const SweepGrid& grid) { return {grid, expand_grid(grid)}; }
@@ -79,17 +86,19 @@ SweepManifest parse_manifest(const std::string& text, const std::string& file) {
     SweepGrid& g = m.grid;
     g.envs = j.at("envs").get<std::vector<std::string>>();
     g.planners = j.at("planners").get<std::vector<std::string>>();
-    g.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
+    if (!j.at("seeds").is_array()) throw InputError(file, "'seeds' is not an array");
+    for (const auto& seed : j.at("seeds")) g.seeds.push_back(whole_number(seed, file, "seeds"));
     g.durations_s = j.at("durations_s").get<std::map<std::string, double>>();
-    g.queries_n = j.at("queries").at("n").get<std::size_t>();
-    g.queries_seed = j.at("queries").at("seed").get<std::uint64_t>();
+    g.queries_n = whole_number(j.at("queries").at("n"), file, "queries.n");
+    g.queries_seed = whole_number(j.at("queries").at("seed"), file, "queries.seed");
     g.d_thresh_m = j.at("d_thresh_m").get<double>();
     g.reloc = j.at("reloc").get<bool>();
     // Manifests from before fidelity profiles were simulated as `ideal` is now.
     g.fidelity = j.value("fidelity", std::string("ideal"));
     for (const auto& r : j.at("runs"))
       m.runs.push_back({r.at("env").get<std::string>(), r.at("planner").get<std::string>(),
-                        r.at("seed").get<std::uint64_t>(), r.at("dir").get<std::string>()});
+                        whole_number(r.at("seed"), file, "runs.seed"),
+                        r.at("dir").get<std::string>()});
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, std::string("is not a valid sweep manifest: ") + e.what());
   }
