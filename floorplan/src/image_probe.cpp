@@ -9,6 +9,8 @@ namespace fpx::floorplan {
 
 namespace {
 
+constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+
 std::uint32_t big_endian32(const unsigned char* p) {
   return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
          std::uint32_t(p[3]);
@@ -42,13 +44,32 @@ std::optional<std::uint64_t> netpbm_number(std::istream& in) {
 
 }  // namespace
 
+bool png_chunks_fit(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return true;  // the decoder reports it
+  const auto size = std::uint64_t(in.tellg());
+  std::array<unsigned char, 8> head{};
+  in.seekg(0);
+  if (!in.read(reinterpret_cast<char*>(head.data()), head.size()) ||
+      !std::equal(kPng, kPng + 8, head.begin()))
+    return true;
+  for (std::uint64_t pos = 8; pos + 8 <= size;) {  // chunks: length, type, data, CRC
+    in.seekg(std::streamoff(pos));
+    if (!in.read(reinterpret_cast<char*>(head.data()), head.size())) return true;
+    const std::uint64_t end = pos + 12 + big_endian32(head.data());
+    if (end > size) return false;
+    if (std::equal(head.begin() + 4, head.end(), "IEND")) return true;
+    pos = end;
+  }
+  return true;
+}
+
 std::optional<ImageSize> probe_image_size(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   std::array<unsigned char, 26> header{};
   in.read(reinterpret_cast<char*>(header.data()), header.size());
   const auto got = std::size_t(in.gcount());
-  static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   if (got >= 24 && std::equal(kPng, kPng + 8, header.begin()))
     return ImageSize{big_endian32(&header[16]), big_endian32(&header[20])};
   if (got >= 26 && header[0] == 'B' && header[1] == 'M') {

@@ -120,6 +120,8 @@ OccupancyGrid load_map_image(const std::string& image_path, const MapMetadata& m
                                        " pixels, over the limit of " +
                                        std::to_string(limits.max_pixels) + " (raise --max-pixels)");
   }
+  if (!png_chunks_fit(image_path))
+    throw InputError(image_path, "corrupt PNG: a chunk is longer than the rest of the file");
   cv::Mat image;
   try {
     image = cv::imread(image_path, cv::IMREAD_UNCHANGED);

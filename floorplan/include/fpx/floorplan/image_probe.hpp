@@ -17,4 +17,8 @@ struct ImageSize {
 /// for other formats (those are checked after decoding).
 std::optional<ImageSize> probe_image_size(const std::string& path);
 
+/// False when `path` is a PNG with a chunk longer than the rest of the file
+/// (libpng allocates a chunk's claimed length before it finds the file short).
+bool png_chunks_fit(const std::string& path);
+
 }  // namespace fpx::floorplan
