@@ -15,6 +15,27 @@ void check_height(double height_m, const std::string& what) {
 
 }  // namespace
 
+namespace {
+
+// Obstacles, room labels and the start, as a reader or a plan carries them.
+void check_extras(const std::vector<floorplan::ObstacleFootprint>& obstacles,
+                  const std::vector<floorplan::LabelledBox>& rooms,
+                  const std::optional<geometry::Point2>& start, bool footprints_are_polygons) {
+  for (const auto& o : obstacles) {
+    if (footprints_are_polygons)
+      check(o.footprint.points.size() >= 3, "obstacle with fewer than 3 vertices");
+    check_finite(o.footprint, "obstacle");
+    check_height(o.height_m, "obstacle");
+  }
+  for (const auto& room : rooms) {
+    check_finite(room.min, "room");
+    check_finite(room.max, "room");
+  }
+  if (start) check_finite(*start, "start");
+}
+
+}  // namespace
+
 void check_usable(const floorplan::VectorInput& input) {
   for (const auto& wall : input.walls) check_finite(geometry::Ring{wall.points}, "wall");
   for (const auto& area : input.free_areas) {
@@ -25,15 +46,7 @@ void check_usable(const floorplan::VectorInput& input) {
     check(polygon.outer.points.size() >= 3, "free polygon with fewer than 3 vertices");
     check_finite(polygon, "free polygon");
   }
-  for (const auto& o : input.obstacles) {
-    check_finite(o.footprint, "obstacle");
-    check_height(o.height_m, "obstacle");
-  }
-  for (const auto& room : input.rooms) {
-    check_finite(room.min, "room");
-    check_finite(room.max, "room");
-  }
-  if (input.start) check_finite(*input.start, "start");
+  check_extras(input.obstacles, input.rooms, input.start, false);
 }
 
 void check_usable(const floorplan::OccupancyGrid& grid) {
@@ -54,16 +67,7 @@ void check_usable(const floorplan::Plan& plan) {
   };
   valid(plan.free, "free");
   for (const auto& r : plan.other_regions) valid(r, "other region");
-  for (const auto& o : plan.obstacles) {
-    check(o.footprint.points.size() >= 3, "obstacle with fewer than 3 vertices");
-    check_finite(o.footprint, "obstacle");
-    check_height(o.height_m, "obstacle");
-  }
-  for (const auto& room : plan.rooms) {
-    check_finite(room.min, "room");
-    check_finite(room.max, "room");
-  }
-  if (plan.start) check_finite(*plan.start, "start");
+  check_extras(plan.obstacles, plan.rooms, plan.start, true);
 }
 
 void check_usable(const geometry::TriangleMesh& mesh) {

@@ -110,13 +110,7 @@ Environment environment_from(const YAML::Node& doc, const std::string& yaml_path
 }  // namespace
 
 Environment read_environment(const std::string& yaml_path) {
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(yaml_path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(
-        yaml_path, "malformed YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-  }
+  const YAML::Node doc = load_yaml_file(yaml_path);
   try {
     return environment_from(doc, yaml_path);
   } catch (const YAML::Exception& e) {  // a value of the wrong type (a list for a name, ...)

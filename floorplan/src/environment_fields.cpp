@@ -6,6 +6,15 @@
 
 namespace fpx::floorplan {
 
+YAML::Node load_yaml_file(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw geometry::InputError(
+        path, "malformed YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
+  }
+}
+
 using geometry::InputError;
 
 void Fields::only(const YAML::Node& node, const std::set<std::string>& valid,

@@ -12,6 +12,9 @@
 
 namespace fpx::floorplan {
 
+/// The YAML document of a file; malformed YAML is an InputError naming the file and line.
+YAML::Node load_yaml_file(const std::string& path);
+
 struct Fields {
   const std::string& file;
 

@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 
+#include "environment_fields.hpp"
 #include "fpx/floorplan/image_probe.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/stderr_capture.hpp"
@@ -50,13 +51,7 @@ std::string resolve_image_path(const std::string& yaml_path, const std::string& 
 
 MapMetadata read_map_yaml(const std::string& yaml_path) {
   if (!std::filesystem::is_regular_file(yaml_path)) throw InputError(yaml_path, "no such file");
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(yaml_path);
-  } catch (const YAML::Exception& e) {
-    throw InputError(
-        yaml_path, "malformed YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")");
-  }
+  const YAML::Node doc = load_yaml_file(yaml_path);
   if (!doc.IsMap()) throw InputError(yaml_path, "malformed map YAML: expected a mapping of keys");
   MapMetadata m;
   for (const char* key : {"image", "resolution", "origin"})
