@@ -49,6 +49,11 @@ void add_import_options(CLI::App& c, ImportOptions& o, const std::string& plan_n
   auto* vector = "Vector input";
   c.add_option("--layer", o.layers, "DXF: keep only these layers (repeatable; default all)")
       ->group(vector);
+  c.add_option("--dxf-layers", o.dxf_layers,
+               "DXF without --layer: auto (AIA/NCS wall layers, else layers named like walls, "
+               "else all; the choice is in the notes) or all (every layer; hatches are outlines "
+               "only) (default auto)")
+      ->group(vector);
   c.add_option("--units", o.units, "DXF: drawing units m|cm|mm|in|ft, overriding $INSUNITS")
       ->group(vector);
   c.add_option("--role", o.roles,
@@ -114,6 +119,12 @@ floorplan::ImportConfig ImportOptions::config() const {
     }
   }
   if (!level.empty()) config.geojson.level = level;
+  if (dxf_layers == "auto")
+    config.dxf.layer_policy = floorplan::DxfLayerPolicy::kAuto;
+  else if (dxf_layers == "all")
+    config.dxf.layer_policy = floorplan::DxfLayerPolicy::kAll;
+  else
+    throw InputError(input, "--dxf-layers must be auto or all, not '" + dxf_layers + "'");
   config.dxf.layers = layers;
   config.dxf.units = units;
   if (!std::isfinite(dangling_wall_thickness) || dangling_wall_thickness <= 0)

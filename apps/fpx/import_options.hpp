@@ -28,6 +28,7 @@ struct ImportOptions {
   std::uint64_t max_pixels = 200'000'000;
   std::vector<std::string> layers;
   std::string units;
+  std::string dxf_layers = "auto";  ///< DXF layer policy when no --layer is given: auto|all
   double dangling_wall_thickness = 0.05;
   double min_region_width = 0.3;
   std::vector<std::string> roles;  ///< GeoJSON KEY=VALUE:ROLE rules
