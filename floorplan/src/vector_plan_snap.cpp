@@ -57,7 +57,7 @@ std::vector<Point2> free_ends(const std::vector<Segment2>& walls) {
 // Segments by the cells of a coarse grid their (widened) bounding boxes cover.
 class SegmentGrid {
  public:
-  SegmentGrid(const std::vector<Segment2>& walls, double margin) : margin_(margin) {
+  SegmentGrid(const std::vector<Segment2>& walls, double margin) {
     Eigen::AlignedBox2d box;
     for (const Segment2& w : walls) box.extend(w.a).extend(w.b);
     size_ = std::max(
@@ -77,7 +77,6 @@ class SegmentGrid {
   }
 
  private:
-  double margin_;
   double size_ = 1.0;
   std::map<Cell, std::vector<std::size_t>> cells_;
 };
