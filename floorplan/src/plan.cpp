@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/offset.hpp"
@@ -23,6 +24,22 @@ PlanSummary summarize(const Plan& plan) {
   s.obstacles = plan.obstacles.size();
   return s;
 }
+
+namespace {
+
+// geometry::shrink with its failure on a nearly degenerate region reported
+// against the file.
+std::vector<geometry::PolygonWithHoles> shrink_region(const geometry::PolygonWithHoles& region,
+                                                      double radius_m, std::size_t index,
+                                                      const std::string& file) {
+  try {
+    return geometry::shrink(region, radius_m);
+  } catch (const std::invalid_argument& e) {
+    throw geometry::InputError(file, "free region " + std::to_string(index) + ": " + e.what());
+  }
+}
+
+}  // namespace
 
 Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions,
                    const RegionSelection& selection, const std::string& file) {
@@ -58,7 +75,7 @@ Plan assemble_plan(std::vector<geometry::PolygonWithHoles> regions,
     // width leaves nothing.
     const double w = selection.min_other_region_width_m;
     if (w > 0.0 && (geometry::area(regions[i]) < 0.25 * std::numbers::pi * w * w ||
-                    geometry::shrink(regions[i], 0.5 * w).empty())) {
+                    shrink_region(regions[i], 0.5 * w, i, file).empty())) {
       ++narrow;
       narrow_area += geometry::area(regions[i]);
       continue;
