@@ -92,8 +92,17 @@ int find(const Element& e, const std::string& name) {
   return -1;
 }
 
+// The index of a scalar (not list) property, or -1 when the element has none by that name.
+int find_scalar(const Element& e, const std::string& name, const std::string& path) {
+  const int k = find(e, name);
+  if (k >= 0 && e.properties[k].list)
+    throw InputError(path, e.name + " property " + name + " is a list, not a number");
+  return k;
+}
+
 void add_vertices(std::istream& in, const Element& e, TriangleMesh& mesh, const std::string& path) {
-  const int x = find(e, "x"), y = find(e, "y"), z = find(e, "z");
+  const int x = find_scalar(e, "x", path), y = find_scalar(e, "y", path),
+            z = find_scalar(e, "z", path);
   if (x < 0 || y < 0 || z < 0) throw InputError(path, "vertex element without x, y, z");
   for (std::size_t i = 0; i < e.count; ++i) {
     const auto v = read_row(in, e, i, path);
@@ -107,7 +116,7 @@ void add_faces(std::istream& in, const Element& e, TriangleMesh& mesh, TextureCl
   if (list < 0) list = find(e, "vertex_index");
   if (list < 0 || !e.properties[list].list)
     throw InputError(path, "face element without a vertex_indices list");
-  const int texture = find(e, "texture"), surface = find(e, "surface");
+  const int texture = find_scalar(e, "texture", path), surface = find_scalar(e, "surface", path);
   for (std::size_t i = 0; i < e.count; ++i) {
     const auto row = read_row(in, e, i, path);
     const auto& idx = row[list];
@@ -138,7 +147,7 @@ TriangleMesh read_ply(const std::string& path, TextureClass default_texture) {
       add_vertices(in, e, mesh, path);
     else if (e.name == "face")
       add_faces(in, e, mesh, default_texture, path);
-    else
+    else if (!e.properties.empty())  // rows without properties hold nothing to skip
       for (std::size_t i = 0; i < e.count; ++i) read_row(in, e, i, path);
   }
   if (mesh.triangles.empty()) throw InputError(path, "the mesh has no faces");

@@ -104,6 +104,19 @@ INSTANTIATE_TEST_SUITE_P(
                 "y\nproperty float z\nelement face 1\nproperty list uchar int "
                 "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n",
                 "face 0: vertex index out of range"},
+        BadMesh{"ply_coordinate_a_list", "k.ply",
+                "ply\nformat ascii 1.0\nelement vertex 1\nproperty list uchar float x\n"
+                "property float y\nproperty float z\nend_header\n0 0 0\n",
+                "vertex property x is a list, not a number"},
+        BadMesh{"ply_texture_a_list", "l.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "
+                "y\nproperty float z\nelement face 1\nproperty list uchar int "
+                "vertex_indices\nproperty list uchar uchar texture\nend_header\n0 0 0\n1 0 0\n"
+                "0 1 0\n3 0 1 2 0\n",
+                "face property texture is a list, not a number"},
+        BadMesh{"ply_endless_empty_element", "m.ply",
+                "ply\nformat ascii 1.0\nelement padding 9000000000000000000\nend_header\n",
+                "no faces"},
         BadMesh{"not_a_ply", "i.ply", "solid ascii stl\n", "not a PLY file"},
         BadMesh{"other_extension", "j.stl", "solid\n", "must be .ply or .obj"}),
     [](const auto& info) { return std::string(info.param.name); });
