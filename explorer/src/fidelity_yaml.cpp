@@ -73,6 +73,7 @@ class Section {
   void parse(const YAML::Node& node) const {
     if (!node.IsMap()) fail("must be a mapping");
     for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) fail("a key is not a plain name");
       const std::string key = kv.first.as<std::string>();
       const auto it = fields_.find(key);
       if (it == fields_.end()) fail("unknown key '" + key + "' (valid: " + key_list(fields_) + ")");
@@ -152,6 +153,7 @@ void read_sections(const std::string& path, const YAML::Node& doc, FidelityConfi
                                                  {"drift", &drift},
                                                  {"divergence", &divergence}};
   for (const auto& kv : doc) {
+    if (!kv.first.IsScalar()) throw InputError(path, "a key is not a plain name");
     const std::string key = kv.first.as<std::string>();
     if (key == "profile") continue;
     if (key == "world") {

@@ -120,6 +120,7 @@ PlannerConfig read_planner_preset(const std::string& path) {
   number("drift_lambda", c.drift_lambda);
   number("drift_beta", c.drift_beta);
   for (const auto& kv : doc) {
+    if (!kv.first.IsScalar()) throw InputError(path, "a key is not a plain name");
     const std::string key = kv.first.as<std::string>();
     const auto it = fields.find(key);
     if (it == fields.end()) {

@@ -21,6 +21,7 @@ void Fields::only(const YAML::Node& node, const std::set<std::string>& valid,
                   const std::string& where) const {
   if (!node.IsMap()) throw InputError(file, where + "expected a mapping of keys");
   for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) throw InputError(file, where + "a key is not a plain name");
     const std::string key = kv.first.as<std::string>();
     if (!valid.count(key)) {
       std::string list;
