@@ -65,6 +65,14 @@ class Reader {
     return v;
   }
 
+  // Within +-1e11, so that every integer distance (and a tour of up to 10^7 of
+  // them) fits in 64 bits.
+  double coordinate(const std::string& token) const {
+    const double v = number(token, "coordinate");
+    if (std::abs(v) > 1e11) fail("coordinate '" + token + "' beyond +-1e11");
+    return v;
+  }
+
   std::int64_t integer(const std::string& token, const char* what) const {
     const double v = number(token, what);
     if (v != std::floor(v) || std::abs(v) > 9e15)
@@ -137,7 +145,7 @@ void read_coordinates(Reader& r, TsplibInstance& inst) {
       r.fail("node id " + std::to_string(id) + " outside 1.." + std::to_string(n));
     if (seen[id - 1]) r.fail("node id " + std::to_string(id) + " repeated");
     seen[id - 1] = 1;
-    inst.coords[id - 1] = {r.number(parts[1], "coordinate"), r.number(parts[2], "coordinate")};
+    inst.coords[id - 1] = {r.coordinate(parts[1]), r.coordinate(parts[2])};
   }
 }
 
