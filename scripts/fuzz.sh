@@ -9,8 +9,10 @@ usage() {
   cat <<'EOF'
 Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
 
-Configures and builds the fuzz tree (FPX_FUZZ=ON, clang-14; every fpx library
-compiled with -fsanitize=fuzzer-no-link,address,undefined) if needed, then runs
+Installs what is missing (scripts/setup.sh --packages-only clang-14
+libclang-rt-14-dev), configures and builds the fuzz tree (FPX_FUZZ=ON,
+clang-14; every fpx library compiled with
+-fsanitize=fuzzer-no-link,address,undefined) if needed, then runs
 each libFuzzer target for SECONDS (default 60; 0 = no time limit) with
 -rss_limit_mb=2048 -timeout=10, and prints one row per target: executions,
 crashes (crashes, timeouts, out-of-memory and leaks) and executions per second.
@@ -64,6 +66,7 @@ JOBS=${FPX_JOBS:-$(nproc)}
 MAX_SEED_BYTES=65536
 
 # --- build ------------------------------------------------------------------
+./scripts/setup.sh --packages-only clang-14 libclang-rt-14-dev
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
     -DCMAKE_BUILD_TYPE=Release -DFPX_FUZZ=ON -DFPX_BUILD_TESTS=OFF -DFPX_BUILD_BENCH=OFF \
@@ -152,8 +155,16 @@ count_artifacts() {
     wc -l
 }
 
-mkdir -p "$BUILD_DIR/fuzz-logs" "$BUILD_DIR/fuzz-tmp"
-export TMPDIR=$PWD/$BUILD_DIR/fuzz-tmp  # the harnesses' scratch directories
+# The harnesses write each input to a scratch file: in memory (/dev/shm) when
+# there is one, else in the build directory (a disk write per input is 7x slower).
+scratch=$PWD/$BUILD_DIR/fuzz-tmp
+[ -d /dev/shm ] && [ -w /dev/shm ] && scratch=/dev/shm/fpx-fuzz-$$
+mkdir -p "$BUILD_DIR/fuzz-logs" "$scratch"
+trap 'rm -rf "/dev/shm/fpx-fuzz-$$"' EXIT
+export TMPDIR=$scratch
+# ASan fills fresh allocations with 0xbe only to make uninitialized reads stand
+# out (it does not detect them); off for speed. Its error checks stay on.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-max_malloc_fill_size=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 runs_flag=()
 [ -n "${FPX_FUZZ_RUNS:-}" ] && runs_flag=("-runs=$FPX_FUZZ_RUNS")

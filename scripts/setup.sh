@@ -2,8 +2,18 @@
 # Sets up fpx on Debian 12: installs the Debian packages it needs (only the
 # missing ones; apt-get as root, or through sudo), configures and builds into
 # build/. Safe to run again: it does only what is left to do.
+#   scripts/setup.sh --packages-only [PACKAGE...]   installs the packages (and
+#   the extra ones named, e.g. clang-14 for scripts/fuzz.sh) without building.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+packages_only=0
+extra=()
+if [ "${1:-}" = "--packages-only" ]; then
+  packages_only=1
+  shift
+  extra=("$@")
+fi
 
 PACKAGES=(
   cmake ninja-build g++ pkg-config
@@ -13,6 +23,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   slurm-wlm munge
   chromium  # the fpx report test opens report.html in headless Chromium
+  ${extra[@]+"${extra[@]}"}
 )
 
 missing=()
@@ -26,6 +37,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+[ $packages_only -eq 1 ] && exit 0
 
 BUILD_DIR=${FPX_BUILD_DIR:-build}
 JOBS=${FPX_JOBS:-$(nproc)}
