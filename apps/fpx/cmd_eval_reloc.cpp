@@ -14,6 +14,7 @@
 #include "fpx/evaluation/relocalization.hpp"
 #include "fpx/geometry/atomic_write.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/path_checks.hpp"
 
 namespace fpx::cli {
 namespace {
@@ -55,7 +56,7 @@ std::string check_same_world(const std::filesystem::path& run, const evaluation:
 
 void run_reloc(RelocOptions o) {
   const std::filesystem::path run(o.run);
-  const std::filesystem::path queries_file = std::filesystem::is_directory(o.queries)
+  const std::filesystem::path queries_file = geometry::is_dir(o.queries)
                                                  ? std::filesystem::path(o.queries) / "queries.json"
                                                  : std::filesystem::path(o.queries);
   try {

@@ -8,6 +8,7 @@
 #include "fpx/evaluation/report.hpp"
 #include "fpx/floorplan/import.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/path_checks.hpp"
 
 namespace fpx::cli {
 
@@ -45,7 +46,7 @@ std::map<std::string, evaluation::EnvironmentMap> load_maps(const evaluation::Sw
 
 void run_report(const ReportOptions& o) {
   const std::filesystem::path out(o.output);
-  if (out.filename().empty() || std::filesystem::is_directory(out))
+  if (out.filename().empty() || geometry::is_dir(out))
     throw geometry::InputError(o.output, "-o must name the HTML file, e.g. out/report.html");
   const evaluation::SweepResults sweep = evaluation::read_sweep(o.sweep);
   const auto maps = load_maps(sweep);

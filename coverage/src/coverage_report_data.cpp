@@ -10,6 +10,7 @@
 #include "fpx/coverage/coverage_report.hpp"
 #include "fpx/geometry/atomic_write.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/path_checks.hpp"
 
 namespace fpx::coverage {
 
@@ -57,7 +58,8 @@ std::string coverage_report_json(const CoverageReport& report) {
   nlohmann::ordered_json walls = nlohmann::ordered_json::array();
   for (const auto& s : unseen)
     if ((s.b - s.a).norm() >= 1e-6)
-      walls.push_back({{"from", {s.a.x(), s.a.y()}}, {"to", {s.b.x(), s.b.y()}},
+      walls.push_back({{"from", {s.a.x(), s.a.y()}},
+                       {"to", {s.b.x(), s.b.y()}},
                        {"length_m", (s.b - s.a).norm()}});
   j["unseen_walls"] = walls;
   j["sensor"] = {{"range_m", report.sensor.range_m},
@@ -114,7 +116,7 @@ void write_coverage_report(const std::string& dir, const CoverageReport& report,
                            const CoverageSvgStyle& style) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir))
+  if (error || !geometry::is_dir(dir))
     throw geometry::InputError(dir, "cannot create the output directory");
   const std::filesystem::path base(dir);
   geometry::write_file_atomically((base / "report.json").string(), coverage_report_json(report));

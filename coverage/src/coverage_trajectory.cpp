@@ -9,6 +9,7 @@
 #include <string>
 
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/path_checks.hpp"
 
 namespace fpx::coverage {
 
@@ -17,7 +18,7 @@ namespace {
 using geometry::InputError;
 
 std::ifstream open_or_throw(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path, "no such trajectory file");
+  if (!geometry::is_file(path)) throw InputError(path, "no such trajectory file");
   std::ifstream in(path);
   if (!in) throw InputError(path, "cannot open the trajectory file");
   return in;

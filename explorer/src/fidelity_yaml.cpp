@@ -11,6 +11,7 @@
 
 #include "fpx/explorer/fidelity.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/path_checks.hpp"
 
 namespace fpx::explorer {
 
@@ -175,7 +176,7 @@ void read_sections(const std::string& path, const YAML::Node& doc, FidelityConfi
 
 FidelityConfig read_fidelity(const std::string& name_or_file) {
   if (const auto p = profile_named(name_or_file)) return fidelity_profile(*p);
-  if (!std::filesystem::is_regular_file(name_or_file))
+  if (!geometry::is_file(name_or_file))
     throw InputError(name_or_file,
                      "not a fidelity profile (ideal, realistic, harsh) nor a readable YAML file");
   YAML::Node doc;

@@ -10,6 +10,7 @@
 
 #include "fpx/explorer/explore.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/path_checks.hpp"
 
 namespace fpx::explorer {
 
@@ -146,12 +147,12 @@ PlannerConfig read_planner_preset(const std::string& path) {
 }
 
 PlannerConfig load_planner_preset(const std::string& name_or_path) {
-  if (std::filesystem::exists(name_or_path)) return read_planner_preset(name_or_path);
+  if (geometry::path_exists(name_or_path)) return read_planner_preset(name_or_path);
   const char* env = std::getenv("FPX_ASSETS_DIR");
   const std::filesystem::path assets =
       env ? std::filesystem::path(env) : std::filesystem::path(FPX_SOURCE_DIR) / "assets";
   const auto path = assets / "planners" / (name_or_path + ".yaml");
-  if (!std::filesystem::exists(path))
+  if (!geometry::path_exists(path))
     throw InputError(name_or_path,
                      "no such preset file nor built-in planner (see assets/planners/)");
   return read_planner_preset(path.string());

@@ -12,6 +12,7 @@
 #include "environment_fields.hpp"
 #include "fpx/floorplan/ros_map.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/path_checks.hpp"
 #include "fpx/geometry/validate.hpp"
 
 namespace fpx::floorplan {
@@ -40,7 +41,7 @@ std::optional<std::string> builtin_environment_path(const std::string& name) {
   if (name.empty() || name.find('/') != std::string::npos || name.find('.') != std::string::npos)
     return std::nullopt;
   const auto path = assets_dir() / "environments" / (name + ".yaml");
-  if (!std::filesystem::is_regular_file(path)) return std::nullopt;
+  if (!geometry::is_file(path)) return std::nullopt;
   return path.string();
 }
 

@@ -9,6 +9,7 @@
 #include "fpx/floorplan/houseexpo_reader.hpp"
 #include "fpx/floorplan/plan_json.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/path_checks.hpp"
 
 namespace fpx::floorplan {
 
@@ -122,9 +123,9 @@ namespace {
 std::string resolve_input_path(const std::string& path_or_name) {
   std::string path = path_or_name;
   // A directory named like a built-in (a sweep's output `office/`) is not a plan.
-  if (!std::filesystem::is_regular_file(path) && !is_imdf_directory(path))
+  if (!geometry::is_file(path) && !is_imdf_directory(path))
     if (auto builtin = builtin_environment_path(path)) path = *builtin;
-  if (!std::filesystem::exists(path))
+  if (!geometry::path_exists(path))
     throw InputError(path, "no such file (nor a built-in environment name)");
   return path;
 }

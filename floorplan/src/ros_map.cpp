@@ -10,6 +10,7 @@
 #include "environment_fields.hpp"
 #include "fpx/floorplan/image_probe.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/path_checks.hpp"
 #include "fpx/geometry/stderr_capture.hpp"
 
 namespace fpx::floorplan {
@@ -50,7 +51,7 @@ std::string resolve_image_path(const std::string& yaml_path, const std::string& 
 }
 
 MapMetadata read_map_yaml(const std::string& yaml_path) {
-  if (!std::filesystem::is_regular_file(yaml_path)) throw InputError(yaml_path, "no such file");
+  if (!geometry::is_file(yaml_path)) throw InputError(yaml_path, "no such file");
   const YAML::Node doc = load_yaml_file(yaml_path);
   if (!doc.IsMap()) throw InputError(yaml_path, "malformed map YAML: expected a mapping of keys");
   MapMetadata m;
@@ -120,8 +121,7 @@ std::string decoder_reason(const std::string& printed) {
 
 OccupancyGrid load_map_image(const std::string& image_path, const MapMetadata& metadata,
                              const ImageLimits& limits) {
-  if (!std::filesystem::is_regular_file(image_path))
-    throw InputError(image_path, "image file not found");
+  if (!geometry::is_file(image_path)) throw InputError(image_path, "image file not found");
   if (const auto size = probe_image_size(image_path)) {
     if (size->width == 0 || size->height == 0)
       throw InputError(image_path, "image is empty (0 pixels)");
@@ -218,7 +218,7 @@ OccupancyGrid load_map_image(const std::string& image_path, const MapMetadata& m
 OccupancyGrid load_ros_map(const std::string& yaml_path, const ImageLimits& limits) {
   const MapMetadata metadata = read_map_yaml(yaml_path);
   const std::string image = resolve_image_path(yaml_path, metadata.image);
-  if (!std::filesystem::is_regular_file(image))
+  if (!geometry::is_file(image))
     throw InputError(yaml_path,
                      "image '" + metadata.image + "' not found (looked for " + image + ")");
   return load_map_image(image, metadata, limits);
