@@ -13,7 +13,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(FPX_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FPX_BUILD_BENCH "Build the benchmarks under bench/" ON)
-option(FPX_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer, -O1 -g" OFF)
+option(FPX_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer, -O1 -g1" OFF)
 option(FPX_FUZZ "Build the libFuzzer harnesses under fuzz/ (clang; ASan + UBSan, -O1 -g)" OFF)
 set(FPX_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Shared real test data (maps, tsplib, trajectories); tests skip when absent")
@@ -31,7 +31,8 @@ if(FPX_FUZZ)
 elseif(FPX_SANITIZE)
   # Under -fsanitize GCC's -Wmaybe-uninitialized reports false positives inside CGAL's
   # headers (CGAL/Epic_converter.h); the release build keeps the warning.
-  add_compile_options(${FPX_SANITIZER_FLAGS} -O1 -g
+  # -g1 (line tables) is all a sanitizer's stack trace needs, and builds much faster than -g.
+  add_compile_options(${FPX_SANITIZER_FLAGS} -O1 -g1
                       $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(${FPX_SANITIZER_FLAGS})
 endif()
@@ -47,8 +48,6 @@ find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(spdlog REQUIRED)
-find_package(TBB REQUIRED)
 
 include(cmake/FpxModule.cmake)
 

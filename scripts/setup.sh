@@ -19,7 +19,7 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libeigen3-dev libopencv-dev libembree-dev liboctomap-dev libpcl-dev libceres-dev
-  nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libtbb-dev
+  nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libbenchmark-dev
   slurm-wlm munge
   chromium  # the fpx report test opens report.html in headless Chromium
