@@ -1,5 +1,5 @@
 #pragma once
-// The re-localization metric (DESIGN.md "Evaluation", the seed's chapter 5):
+// The re-localization metric (after chapter 5 of the seed thesis, docs/results.md):
 // how well short query trajectories localize in the map a planner built.
 //
 // The map: the run's keyframes at their optimized poses and the landmarks

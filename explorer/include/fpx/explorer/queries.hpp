@@ -1,5 +1,5 @@
 #pragma once
-// The query set of the re-localization metric (DESIGN.md "Evaluation"): short
+// The query set of the re-localization metric (evaluation/relocalization.hpp): short
 // trajectories (about 7 s, 2.5 m) flown through the building from varied
 // start points, heights and headings, each with its own drifting odometry and
 // noisy landmark measurements at its keyframes. One seeded set per

@@ -39,7 +39,7 @@ enum class FollowMode : std::uint8_t {
 
 struct MappingConfig {
   /// The mapping camera: a downsampled depth image, because OctoMap insertion
-  /// (not rendering) is the cost (DESIGN.md "where the time goes"). 96 x 72
+  /// (not rendering) is the cost (bench/results/simulate.md). 96 x 72
   /// over 90 deg puts neighbouring rays 0.94 deg apart, 8 cm at the 5 m range:
   /// still denser than the 0.15 m voxels everywhere in range.
   render::DepthCameraConfig camera = [] {

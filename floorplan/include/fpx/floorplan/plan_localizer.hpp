@@ -1,6 +1,6 @@
 #pragma once
-// Floor-plan localization from one depth image (DESIGN.md "Floor-plan
-// localization"): the depth points, placed with the estimated pose, are kept
+// Floor-plan localization from one depth image (docs/localization.md): the
+// depth points, placed with the estimated pose, are kept
 // in a wall band (not floor, ceiling or low clutter), projected to z = 0 and
 // thinned; the target is the plan's walls (and the outlines of obstacles that
 // reach into the band) visible from the predicted camera position inside the
