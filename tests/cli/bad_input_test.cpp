@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <ostream>
 #include <regex>
 
 #include "cli/cli_runner.hpp"
@@ -34,6 +35,9 @@ struct BadCase {
   std::string aux_name = "";
   std::string aux_content = "";
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
 
 class BadInput : public ::testing::TestWithParam<BadCase> {};
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
+
 #include "cli/cli_runner.hpp"
 
 namespace fpx::test {
@@ -39,6 +41,9 @@ struct BadWorldCase {
   std::string yaml;
   const char* expect;
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const BadWorldCase& c, std::ostream* os) { *os << c.name; }
 
 class BadWorldCli : public ::testing::TestWithParam<BadWorldCase> {};
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 
 #include "fpx/evaluation/association.hpp"
@@ -19,6 +20,9 @@ struct Expected {
   std::size_t pairs;
   double scale, rmse, mean, median, std, min, max;
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const Expected& c, std::ostream* os) { *os << c.estimate; }
 
 // Rows of the table in data/README.md ("trajectories/").
 constexpr Expected kExpected[] = {

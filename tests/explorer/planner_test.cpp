@@ -11,6 +11,8 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <ostream>
+#include <string>
 
 #include "fpx/explorer/explore.hpp"
 #include "fpx/explorer/landmarks_observation.hpp"
@@ -86,7 +88,11 @@ TEST_P(PlannerSlope, NoEdgeIsSteeperThanTheCameraSees) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Trees, PlannerSlope,
-                         ::testing::Values(TreeKind::kRrtRebuild, TreeKind::kRrtStar));
+                         ::testing::Values(TreeKind::kRrtRebuild, TreeKind::kRrtStar),
+                         [](const auto& info) {
+                           return std::string(info.param == TreeKind::kRrtStar ? "rrt_star"
+                                                                               : "rrt_rebuild");
+                         });
 
 TEST(Planner, TimeCostIsTheExecutorsFlightAndTurnTime) {
   // v_max 1 m/s, yaw rate 1.57 rad/s, cone 0.52 rad, moves over 0.5 m turn first.
@@ -203,6 +209,9 @@ struct TreeGainCase {
   double gain_m3;  // of the only child
   bool followed;
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const TreeGainCase& c, std::ostream* os) { *os << "gain " << c.gain_m3 << " m3"; }
 class PlannerTreeMinGain : public ::testing::TestWithParam<TreeGainCase> {};
 
 TEST_P(PlannerTreeMinGain, ATreeOfCrumbsHandsOverToTheBackTracker) {
@@ -326,6 +335,12 @@ struct LookAheadCase {
   bool expect_off_axis;     // the camera turns off the motion axis during flights
   bool faces_short_moves;   // moves over turn_min_distance_few_landmarks_m are faced
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const LookAheadCase& c, std::ostream* os) {
+  *os << (c.yaw_while_flying ? "yaw while flying" : "no yaw while flying") << ", min tracked "
+      << c.min_tracked;
+}
 
 class ExploreLookAhead : public ::testing::TestWithParam<LookAheadCase> {};
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <set>
 #include <tuple>
 
@@ -98,6 +99,12 @@ struct HandCount {
   std::size_t voxels;  // hand count of the best window
   double yaw_rad;      // its centre
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const HandCount& c, std::ostream* os) {
+  *os << "gain kind " << static_cast<int>(c.kind) << ", " << c.sections_per_view
+      << " sections per view";
+}
 
 class ViewGainHandCount : public ::testing::TestWithParam<HandCount> {};
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <random>
 
 #include "box_world.hpp"
@@ -105,6 +106,9 @@ struct PlanWorldCase {
   const char* input;
   TrueWorld truth;
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const PlanWorldCase& c, std::ostream* os) { *os << c.name; }
 
 class WorldIsThePlan : public ::testing::TestWithParam<PlanWorldCase> {};
 

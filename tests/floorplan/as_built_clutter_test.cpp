@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <ostream>
 
 #include "fpx/floorplan/as_built.hpp"
 #include "fpx/floorplan/import.hpp"
@@ -74,6 +75,9 @@ struct ClutterCase {
   const char* environment;
   std::uint64_t seed;
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const ClutterCase& c, std::ostream* os) { *os << c.name << " seed " << c.seed; }
 
 class Clutter : public ::testing::TestWithParam<ClutterCase> {};
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <numbers>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,9 @@ struct CorpusCase {
   double above_m2 = 0.0;                // allowed excess (chords inside hatched columns)
   std::vector<std::string> notes = {};  // substrings some note must contain
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const CorpusCase& c, std::ostream* os) { *os << c.file; }
 
 class DxfCorpus : public ::testing::TestWithParam<CorpusCase> {};
 
@@ -136,6 +140,9 @@ struct ErrorCase {
   std::string file;
   std::string what;
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const ErrorCase& c, std::ostream* os) { *os << c.file; }
 
 class DxfCorpusErrors : public ::testing::TestWithParam<ErrorCase> {};
 

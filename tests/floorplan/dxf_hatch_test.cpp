@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -182,6 +183,9 @@ struct StyleCase {
   double area;
   std::size_t loops;  // the loops the style fills are outlines; the others are not
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const StyleCase& c, std::ostream* os) { *os << c.name; }
 
 class DxfHatchStyle : public ::testing::TestWithParam<StyleCase> {};
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -51,6 +52,9 @@ struct NameCase {
   std::string layer;
   bool wall_like;
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const NameCase& c, std::ostream* os) { *os << c.layer; }
 
 class DxfLayerNames : public ::testing::TestWithParam<NameCase> {};
 

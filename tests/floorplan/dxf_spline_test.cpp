@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -140,6 +141,9 @@ struct ReferenceCase {
   SplineData spline;
 };
 
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const ReferenceCase& c, std::ostream* os) { *os << c.name; }
+
 class DxfSplineReference : public ::testing::TestWithParam<ReferenceCase> {};
 
 TEST_P(DxfSplineReference, FollowsTheDefinitionWithinTolerance) {
@@ -201,6 +205,9 @@ struct InvalidCase {
   std::string name;
   SplineData spline;
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const InvalidCase& c, std::ostream* os) { *os << c.name; }
 
 class DxfSplineInvalid : public ::testing::TestWithParam<InvalidCase> {};
 

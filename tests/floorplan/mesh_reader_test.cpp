@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 
 #include "fpx/floorplan/extrude.hpp"
 #include "fpx/floorplan/import.hpp"
@@ -68,6 +69,9 @@ struct BadMesh {
   const char* content;
   const char* expect;
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const BadMesh& c, std::ostream* os) { *os << c.name; }
 
 class MalformedMesh : public ::testing::TestWithParam<BadMesh> {};
 

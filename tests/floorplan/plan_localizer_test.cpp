@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <ostream>
 
 namespace fpx::floorplan {
 namespace {
@@ -80,6 +81,11 @@ std::vector<Eigen::Vector3f> depth_points(const Plan& plan, const Pose2& truth, 
 struct Offset {
   double dx, dy, dyaw_deg;
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const Offset& c, std::ostream* os) {
+  *os << "dx " << c.dx << " m, dy " << c.dy << " m, dyaw " << c.dyaw_deg << " deg";
+}
 
 class KnownOffset : public ::testing::TestWithParam<Offset> {};
 

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <ostream>
 #include <sstream>
 
 #include "fpx/geometry/input_error.hpp"
@@ -149,6 +150,9 @@ struct BadWorld {
   const char* section;
   std::vector<const char*> expect;
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const BadWorld& c, std::ostream* os) { *os << c.name; }
 
 class BadWorldSection : public ::testing::TestWithParam<BadWorld> {};
 

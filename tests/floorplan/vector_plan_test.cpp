@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <ostream>
 
 #include "fpx/floorplan/plan.hpp"
 #include "fpx/geometry/input_error.hpp"
@@ -161,6 +162,9 @@ struct HostileCase {
   double tolerance_m2 = 1e-9;
   VectorPlanConfig config = {};
 };
+
+// Readable in gtest's failure messages (instead of a byte dump).
+void PrintTo(const HostileCase& c, std::ostream* os) { *os << c.name; }
 
 class HostileWalls : public ::testing::TestWithParam<HostileCase> {};
 
