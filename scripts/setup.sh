@@ -44,4 +44,5 @@ JOBS=${FPX_JOBS:-$(nproc)}
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release ${FPX_CMAKE_ARGS:-} > "$BUILD_DIR.configure.log" 2>&1 \
   || { cat "$BUILD_DIR.configure.log"; exit 1; }
 rm -f "$BUILD_DIR.configure.log"
-cmake --build "$BUILD_DIR" -j "$JOBS"
+# FPX_BUILD_TARGETS: only these targets (scripts/test.sh --modules).
+cmake --build "$BUILD_DIR" -j "$JOBS" ${FPX_BUILD_TARGETS:+--target $FPX_BUILD_TARGETS}

@@ -12,7 +12,9 @@ function(fpx_test_suite module)
     FPX_BINARY="$<TARGET_FILE:fpx>")
   target_include_directories(${module}_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   fpx_warnings(${module}_test)
-  gtest_discover_tests(${module}_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "FPX_DATA_DIR=${FPX_DATA_DIR}")
+  # The label names the suite's module: ctest -L floorplan (scripts/test.sh --modules).
+  gtest_discover_tests(${module}_test DISCOVERY_TIMEOUT 60 PROPERTIES
+    ENVIRONMENT "FPX_DATA_DIR=${FPX_DATA_DIR}" LABELS ${module})
 endfunction()
 
 fpx_test_suite(geometry fpx::geometry)
