@@ -28,7 +28,8 @@ const std::vector<explorer::Waypoint>& flight() {
     coverage::RouteConfig config;
     config.sensor.fov_rad = std::numbers::pi / 2.0;
     const geometry::Point2 start = world.start().position.head<2>();
-    const coverage::RouteResult route = coverage::plan_visibility_route(world.plan(), start, config);
+    const coverage::RouteResult route =
+        coverage::plan_visibility_route(world.plan(), start, config);
     std::vector<Eigen::Vector2d> path = route.path;
     path.insert(path.end(), route.path.rbegin() + 1, route.path.rend());  // and back
     return explorer::waypoints_along(path, world.start().position.z());
@@ -65,7 +66,12 @@ void BM_SimulateMaze30Min(benchmark::State& state) {
   state.counters["peak_rss_mb"] = peak_rss_mb();
   state.SetLabel(config.mapping.background_insertion ? "map on a 2nd thread" : "one thread");
 }
-BENCHMARK(BM_SimulateMaze30Min)->Arg(1)->Arg(0)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_SimulateMaze30Min)
+    ->Arg(1)
+    ->Arg(0)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -15,9 +15,9 @@ void add_info_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "info", "Print the free area, extent, polygons, holes and wall length of a plan");
   add_import_options(*c, *options);
-  c->add_flag(
-      "--json", *json,
-      "Print JSON (keys: free_area_m2 (all free regions), reachable_area_m2, bbox, polygons, holes, vertices, wall_length_m, ...)");
+  c->add_flag("--json", *json,
+              "Print JSON (keys: free_area_m2 (all free regions), reachable_area_m2, bbox, "
+              "polygons, holes, vertices, wall_length_m, ...)");
   c->callback([options, json] {
     const floorplan::Plan plan = options->import();
     const nlohmann::json summary = plan_summary_json(plan);

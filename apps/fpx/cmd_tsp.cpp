@@ -55,7 +55,8 @@ void add_tsp_command(CLI::App& app) {
       "tsp",
       "Solve a symmetric TSPLIB instance (EUC_2D, CEIL_2D, ATT, GEO, EXPLICIT) by iterated "
       "2-opt/Or-opt local search and write the tour as a TSPLIB TOUR file. Prints the tour "
-      "length (TSPLIB integer distances), the seconds taken and the kicks done. With --tour, checks and measures a "
+      "length (TSPLIB integer distances), the seconds taken and the kicks done. With --tour, "
+      "checks and measures a "
       "given tour instead.");
   cmd->add_option("file", opts->input, "TSPLIB .tsp instance")
       ->required()

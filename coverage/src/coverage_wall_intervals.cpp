@@ -93,7 +93,8 @@ std::vector<geometry::Segment2> WallIntervals::unseen_segments() const {
   for (const Wall& w : walls_) {
     double from = 0.0;
     auto gap = [&](double to) {
-      if (to > from) out.push_back({w.segment.a + from * w.direction, w.segment.a + to * w.direction});
+      if (to > from)
+        out.push_back({w.segment.a + from * w.direction, w.segment.a + to * w.direction});
     };
     for (const auto& [t0, t1] : w.seen) {
       gap(t0);

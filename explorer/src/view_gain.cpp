@@ -15,7 +15,8 @@ ViewGainEvaluator::ViewGainEvaluator(const VoxelMap& map, const ViewGainConfig& 
       !(config.vertical_fov_rad > 0.0))
     throw std::invalid_argument("gain: ray spacing, range and fov must be > 0");
   const double width = 2.0 * std::numbers::pi / config.yaw_sections;
-  const int per_section = std::max(1, static_cast<int>(std::lround(width / config.ray_spacing_rad)));
+  const int per_section =
+      std::max(1, static_cast<int>(std::lround(width / config.ray_spacing_rad)));
   const int rows =
       std::max(1, static_cast<int>(std::lround(config.vertical_fov_rad / config.ray_spacing_rad)));
   directions_.resize(static_cast<std::size_t>(config.yaw_sections));
@@ -39,7 +40,8 @@ ViewGain ViewGainEvaluator::evaluate(const Eigen::Vector3d& position) const {
   for (int s = 0; s < n; ++s) {
     keys_.clear();
     for (const Eigen::Vector3d& d : directions_[static_cast<std::size_t>(s)])
-      out.visited += map_->trace_unknown(position, position + config_.max_range_m * d, frontier, keys_);
+      out.visited +=
+          map_->trace_unknown(position, position + config_.max_range_m * d, frontier, keys_);
     std::sort(keys_.begin(), keys_.end());
     count[static_cast<std::size_t>(s)] =
         static_cast<std::size_t>(std::unique(keys_.begin(), keys_.end()) - keys_.begin());

@@ -37,7 +37,8 @@ struct VoxelMap::Impl {
   void update(const octomap::OcTreeKey& k, bool occupied) {
     const octomap::OcTreeNode* n = tree.updateNode(k, occupied, false);
     if (std::uint8_t* c = cell(k))
-      *c = static_cast<std::uint8_t>(tree.isNodeOccupied(n) ? VoxelState::kOccupied : VoxelState::kFree);
+      *c = static_cast<std::uint8_t>(tree.isNodeOccupied(n) ? VoxelState::kOccupied
+                                                            : VoxelState::kFree);
   }
 };
 
@@ -99,7 +100,8 @@ void VoxelMap::insert(const Eigen::Vector3d& origin_W, std::span<const Eigen::Ve
   // update sets in the same order.
   octomap::KeySet free_cells, occupied_cells;
   if (config_.discretize)
-    impl_->tree.computeDiscreteUpdate(cloud, origin, free_cells, occupied_cells, config_.max_range_m);
+    impl_->tree.computeDiscreteUpdate(cloud, origin, free_cells, occupied_cells,
+                                      config_.max_range_m);
   else
     impl_->tree.computeUpdate(cloud, origin, free_cells, occupied_cells, config_.max_range_m);
   for (const auto& k : free_cells) impl_->update(k, false);
@@ -198,7 +200,8 @@ bool VoxelMap::segment_free(const Eigen::Vector3d& from, const Eigen::Vector3d& 
   auto& ray = impl_->ray;
   auto free = [&](const octomap::OcTreeKey& k) { return impl_->state(k) == VoxelState::kFree; };
   octomap::OcTreeKey a, b;
-  if (!tree.coordToKeyChecked(point(from), a) || !tree.coordToKeyChecked(point(to), b)) return false;
+  if (!tree.coordToKeyChecked(point(from), a) || !tree.coordToKeyChecked(point(to), b))
+    return false;
   if (!free(a) || !free(b)) return false;
   if (!tree.computeRayKeys(point(from), point(to), ray)) return false;
   for (const auto& k : ray)

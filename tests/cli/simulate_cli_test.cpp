@@ -17,11 +17,14 @@ const char* kRoute = R"({"path": [[1.25, 1.25], [2.0, 11.0], [1.25, 1.25]]})";
 TEST(SimulateCli, WritesTheRunDirectoryDeterministically) {
   TempDir dir("simulate");
   dir.write("route.json", kRoute);
-  const CommandResult a = run_fpx("simulate --env maze --trajectory route.json -o a --seed 3", dir.path());
+  const CommandResult a =
+      run_fpx("simulate --env maze --trajectory route.json -o a --seed 3", dir.path());
   ASSERT_EQ(a.status, 0) << a.err;
-  const CommandResult b = run_fpx("simulate --env maze --trajectory route.json -o b --seed 3", dir.path());
+  const CommandResult b =
+      run_fpx("simulate --env maze --trajectory route.json -o b --seed 3", dir.path());
   ASSERT_EQ(b.status, 0) << b.err;
-  for (const char* f : {"gt.tum", "est.tum", "keyframes.json", "events.jsonl", "tracking.csv", "map.bt"}) {
+  for (const char* f :
+       {"gt.tum", "est.tum", "keyframes.json", "events.jsonl", "tracking.csv", "map.bt"}) {
     const std::string bytes = read_text(dir.path() / "a" / f);
     if (std::string(f) != "events.jsonl") {  // a short flight may have no event
       EXPECT_FALSE(bytes.empty()) << f;

@@ -21,8 +21,8 @@ const char* kRectangle =
     "1 0 0\n2 30 40\n3 15 0\n4 0 40\n5 30 0\n6 15 40\n7 0 20\n8 30 20\nEOF\n";
 
 std::string tour(const std::string& ids, int dimension = 8) {
-  return "NAME : t\nTYPE : TOUR\nDIMENSION : " + std::to_string(dimension) +
-         "\nTOUR_SECTION\n" + ids + "\n-1\nEOF\n";
+  return "NAME : t\nTYPE : TOUR\nDIMENSION : " + std::to_string(dimension) + "\nTOUR_SECTION\n" +
+         ids + "\n-1\nEOF\n";
 }
 
 TEST(TspCli, SolvesToTheOptimumAndWritesAPermutation) {

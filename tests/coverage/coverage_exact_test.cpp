@@ -184,8 +184,8 @@ TEST(CoverageExact, TurningInPlaceAndRevisitingChangeOnlyTheHeatMap) {
   auto c = config(3.0, 360.0);
   c.tile_m = 2.0;
   c.heat_cell_m = 0.5;
-  const std::vector<PoseSample> once{pose(1, 1), pose(6, 1), pose(11, 1), pose(11, 7),
-                                     pose(6, 7), pose(1, 7)};
+  const std::vector<PoseSample> once{pose(1, 1),  pose(6, 1), pose(11, 1),
+                                     pose(11, 7), pose(6, 7), pose(1, 7)};
   std::vector<PoseSample> twice;
   for (int pass = 0; pass < 2; ++pass)
     for (const auto& p : once) {

@@ -144,7 +144,8 @@ TEST_F(ObserverFixture, FrustumRangeGrazingAndOcclusion) {
 
 TEST_F(ObserverFixture, FineLandmarksOnlyWithinTheirRange) {
   const Eigen::Vector3d n(-1, 0, 0);
-  std::vector<Landmark> lms = {{0, {1.4, 0, 0}, n, 1.5}, {1, {1.6, 0, 0}, n, 1.5}, {2, {4, 0, 0}, n}};
+  std::vector<Landmark> lms = {
+      {0, {1.4, 0, 0}, n, 1.5}, {1, {1.6, 0, 0}, n, 1.5}, {2, {4, 0, 0}, n}};
   const test::BoxLineOfSight los({});
   EXPECT_EQ(seen(lms, los), (std::vector<std::uint32_t>{0, 2}));
 }

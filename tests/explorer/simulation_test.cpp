@@ -47,18 +47,20 @@ TEST(Simulation, SameSeedGivesByteIdenticalLogs) {
   const World world = hall();
   const auto path = loop_path(2);
   SimulationConfig config;
-  const fs::path a = fs::temp_directory_path() / "fpx_sim_a", b = fs::temp_directory_path() / "fpx_sim_b",
+  const fs::path a = fs::temp_directory_path() / "fpx_sim_a",
+                 b = fs::temp_directory_path() / "fpx_sim_b",
                  c = fs::temp_directory_path() / "fpx_sim_c";
   write_run_logs(a.string(), simulate_flight(world, path, config, 42));
   config.mapping.background_insertion = false;  // threading must not change a byte
   write_run_logs(b.string(), simulate_flight(world, path, config, 42));
   write_run_logs(c.string(), simulate_flight(world, path, config, 43));
-  for (const char* f : {"gt.tum", "est.tum", "keyframes.json", "events.jsonl", "tracking.csv", "map.bt"}) {
+  for (const char* f :
+       {"gt.tum", "est.tum", "keyframes.json", "events.jsonl", "tracking.csv", "map.bt"}) {
     const std::string bytes = read_bytes(a / f);
     EXPECT_GT(bytes.size(), 100u) << f;
     EXPECT_EQ(bytes, read_bytes(b / f)) << f;
   }
-  EXPECT_EQ(read_bytes(a / "gt.tum"), read_bytes(c / "gt.tum"));  // truth follows the path
+  EXPECT_EQ(read_bytes(a / "gt.tum"), read_bytes(c / "gt.tum"));    // truth follows the path
   EXPECT_NE(read_bytes(a / "est.tum"), read_bytes(c / "est.tum"));  // another seed, other drift
   for (const auto& d : {a, b, c}) fs::remove_all(d);
 }

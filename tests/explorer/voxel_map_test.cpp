@@ -21,9 +21,7 @@ namespace {
 // wall lies on a voxel boundary (where float rounding picks the side).
 constexpr double kShift = 0.05;
 const test::Box kRoom{{kShift, kShift, kShift}, {6 + kShift, 4 + kShift, 3 + kShift}};
-Eigen::Vector3d at(double x, double y, double z) {
-  return {x + kShift, y + kShift, z + kShift};
-}
+Eigen::Vector3d at(double x, double y, double z) { return {x + kShift, y + kShift, z + kShift}; }
 
 VoxelMap scanned_room(const VoxelMapConfig& config) {
   geometry::TriangleMesh mesh;
@@ -84,8 +82,8 @@ TEST_P(RoomMap, WallsOccupiedInsideFreeBehindUnknown) {
     }
   EXPECT_GE(free, inside * 95 / 100) << free << " of " << inside;
   // Behind the walls: never reached by a ray.
-  for (const Eigen::Vector3d& p : {at(-0.5, 2, 1.5), at(6.5, 2, 1.5),
-                                  at(3, -0.5, 1.5), at(3, 4.5, 1.5)})
+  for (const Eigen::Vector3d& p :
+       {at(-0.5, 2, 1.5), at(6.5, 2, 1.5), at(3, -0.5, 1.5), at(3, 4.5, 1.5)})
     EXPECT_EQ(map.state(p), VoxelState::kUnknown) << p.transpose();
   // The free volume cannot exceed the room's (and the walls' shell fits in
   // the occupied count): 6 x 4 x 3 = 72 m^3 of inside.

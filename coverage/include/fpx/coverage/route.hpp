@@ -26,8 +26,9 @@ struct RouteConfig {
   bool fly_over_obstacles = false;    ///< warehouse variant: edges may cross obstacle footprints
   double obstacle_cost_factor = 2.0;  ///< cost per metre inside obstacles, relative to free [-]
   // Visibility method.
-  double wall_sample_spacing_m = 0.1;  ///< distance between wall samples [m] (0.25 left 0.1 % of the depot walls unseen)
-  double candidate_spacing_m = 0.5;     ///< lattice pitch of viewpoint candidates [m]
+  double wall_sample_spacing_m =
+      0.1;  ///< distance between wall samples [m] (0.25 left 0.1 % of the depot walls unseen)
+  double candidate_spacing_m = 0.5;  ///< lattice pitch of viewpoint candidates [m]
   // Both.
   TspConfig tsp;  ///< TSP solver settings (deterministic by default)
   /// Wall-sample coverage estimate along the finished route, sampled every this

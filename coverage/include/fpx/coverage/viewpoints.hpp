@@ -80,8 +80,8 @@ class WallVisibility {
 struct ViewpointConfig {
   SensorModel sensor;
   double wall_sample_spacing_m = 0.1;  ///< distance between wall samples [m]
-  double robot_radius_m = 0.3;          ///< candidates keep this clearance from walls [m]
-  double candidate_spacing_m = 0.5;     ///< lattice pitch of the grid candidates [m]
+  double robot_radius_m = 0.3;         ///< candidates keep this clearance from walls [m]
+  double candidate_spacing_m = 0.5;    ///< lattice pitch of the grid candidates [m]
   /// Extra candidates off each reflex corner of the plan (where the view around
   /// the corner opens), along the corner bisector.
   bool reflex_candidates = true;
@@ -97,14 +97,14 @@ struct ViewpointConfig {
 };
 
 struct ViewpointSelection {
-  std::vector<ViewPose> viewpoints;  ///< chosen, in selection order
-  std::vector<WallSample> samples;   ///< all wall samples
-  std::vector<bool> coverable;       ///< sample seen by at least one candidate (or the start)
-  double wall_length_m = 0.0;        ///< total boundary length [m]
-  double coverable_fraction = 0.0;   ///< coverable wall length / wall length [-]
-  std::size_t candidates = 0;        ///< candidate positions tried [count]
+  std::vector<ViewPose> viewpoints;   ///< chosen, in selection order
+  std::vector<WallSample> samples;    ///< all wall samples
+  std::vector<bool> coverable;        ///< sample seen by at least one candidate (or the start)
+  double wall_length_m = 0.0;         ///< total boundary length [m]
+  double coverable_fraction = 0.0;    ///< coverable wall length / wall length [-]
+  std::size_t candidates = 0;         ///< candidate positions tried [count]
   std::size_t sample_candidates = 0;  ///< of which targeted at samples the others missed [count]
-  std::size_t poses = 0;             ///< candidate poses (positions x headings) [count]
+  std::size_t poses = 0;              ///< candidate poses (positions x headings) [count]
 };
 
 /// Candidate positions: a lattice (pitch candidate_spacing_m, aligned to the

@@ -33,9 +33,9 @@ struct ViewGainConfig {
 };
 
 struct ViewGain {
-  double gain_m3 = 0.0;  ///< volume of the counted voxels of the best window [m^3]
-  double yaw_rad = 0.0;  ///< heading of the best window's centre [rad]
-  std::size_t voxels = 0;  ///< counted voxels of the best window [-]
+  double gain_m3 = 0.0;     ///< volume of the counted voxels of the best window [m^3]
+  double yaw_rad = 0.0;     ///< heading of the best window's centre [rad]
+  std::size_t voxels = 0;   ///< counted voxels of the best window [-]
   std::size_t visited = 0;  ///< voxels traversed by all rays (cost measure) [-]
 };
 

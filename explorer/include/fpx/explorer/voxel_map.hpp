@@ -6,9 +6,9 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <optional>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -20,10 +20,10 @@ struct VoxelMapConfig {
   /// Rays are integrated up to this length; a point farther away only clears
   /// the free space up to it (how no-return pixels are inserted) [m].
   double max_range_m = 5.0;
-  double prob_hit = 0.7;         ///< occupancy probability of an endpoint update [-]
-  double prob_miss = 0.4;        ///< occupancy probability of a traversed-voxel update [-]
-  double clamping_min = 0.1192;  ///< lower clamping threshold (OctoMap's default) [-]
-  double clamping_max = 0.971;   ///< upper clamping threshold (OctoMap's default) [-]
+  double prob_hit = 0.7;             ///< occupancy probability of an endpoint update [-]
+  double prob_miss = 0.4;            ///< occupancy probability of a traversed-voxel update [-]
+  double clamping_min = 0.1192;      ///< lower clamping threshold (OctoMap's default) [-]
+  double clamping_max = 0.971;       ///< upper clamping threshold (OctoMap's default) [-]
   double occupancy_threshold = 0.5;  ///< above: occupied, below: free [-]
   /// OctoMap's discretized insertion (one ray per endpoint voxel): 5-10x
   /// faster at the cost of sub-voxel endpoint accuracy.
