@@ -76,43 +76,25 @@ void split_at_repeats(const Ring& ring, std::vector<Ring>& loops) {
 
 geometry::cgal::Polygon to_exact(const Ring& ring) { return geometry::cgal::to_cgal(ring); }
 
-// Signed area about the ring's first vertex: accurate far from the origin too.
-double area_about(const Ring& ring) {
-  if (ring.points.empty()) return 0.0;
-  const Point2 o = ring.points.front();
-  double twice = 0.0;
-  for (std::size_t i = 0, n = ring.points.size(); i < n; ++i) {
-    const Point2 a = ring.points[i] - o, b = ring.points[(i + 1) % n] - o;
-    twice += a.x() * b.y() - b.x() * a.y();
-  }
-  return 0.5 * twice;
-}
-
-double area_about(const PolygonWithHoles& p) {
-  double a = std::abs(area_about(p.outer));
-  for (const Ring& h : p.holes) a -= std::abs(area_about(h));
-  return a;
-}
-
 // Counter-clockwise loops are outer rings, clockwise loops holes of the smallest
 // outer ring that contains them (tested at the midpoint of a hole edge).
 std::vector<PolygonWithHoles> assemble(const std::vector<Ring>& loops) {
   std::vector<PolygonWithHoles> polygons;
   std::vector<geometry::cgal::Polygon> outers;
   for (const Ring& loop : loops) {
-    if (area_about(loop) > 0.0) {
+    if (geometry::signed_area(loop) > 0.0) {
       polygons.push_back({loop, {}});
       outers.push_back(to_exact(loop));
     }
   }
   for (const Ring& loop : loops) {
-    if (!(area_about(loop) < 0.0)) continue;
+    if (!(geometry::signed_area(loop) < 0.0)) continue;
     const Point2 probe = 0.5 * (loop.points[0] + loop.points[1]);
     std::size_t best = polygons.size();
     for (std::size_t i = 0; i < polygons.size(); ++i) {
       if (outers[i].bounded_side(geometry::cgal::to_cgal(probe)) != CGAL::ON_BOUNDED_SIDE) continue;
       if (best == polygons.size() ||
-          area_about(polygons[i].outer) < area_about(polygons[best].outer))
+          geometry::signed_area(polygons[i].outer) < geometry::signed_area(polygons[best].outer))
         best = i;
     }
     if (best < polygons.size()) polygons[best].holes.push_back(loop);
@@ -133,15 +115,17 @@ void append_repaired(const PolygonWithHoles& piece, std::vector<PolygonWithHoles
   split_at_repeats(clean(piece.outer), loops);
   for (const Ring& hole : piece.holes) {
     const Ring cleaned = clean(hole);
-    if (std::abs(area_about(cleaned)) >= kNegligibleArea_m2) split_at_repeats(cleaned, loops);
+    if (std::abs(geometry::signed_area(cleaned)) >= kNegligibleArea_m2)
+      split_at_repeats(cleaned, loops);
   }
   for (PolygonWithHoles& p : assemble(loops)) {
-    std::erase_if(p.holes,
-                  [](const Ring& h) { return std::abs(area_about(h)) < kNegligibleArea_m2; });
+    std::erase_if(p.holes, [](const Ring& h) {
+      return std::abs(geometry::signed_area(h)) < kNegligibleArea_m2;
+    });
     const auto problem = geometry::find_polygon_problem(p);
     if (!problem) {
       out.push_back(std::move(p));
-    } else if (area_about(p) >= kNegligibleArea_m2) {
+    } else if (geometry::area(p) >= kNegligibleArea_m2) {
       throw geometry::InputError(file, where(p) + " is not a valid polygon in double precision (" +
                                            *problem +
                                            "): walls closer than the rounding of coordinates");

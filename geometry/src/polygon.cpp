@@ -4,12 +4,16 @@
 
 namespace fpx::geometry {
 
+// Shoelace about the first vertex o: 2A = sum (p_i - o) x (p_{i+1} - o). The same
+// value as about the origin, without the cancellation far from it (UTM coordinates).
 double signed_area(const Ring& ring) {
   const auto& p = ring.points;
+  if (p.empty()) return 0.0;
+  const Point2 o = p.front();
   double twice_area = 0.0;
   for (std::size_t i = 0, n = p.size(); i < n; ++i) {
-    const Point2& a = p[i];
-    const Point2& b = p[(i + 1) % n];
+    const Point2 a = p[i] - o;
+    const Point2 b = p[(i + 1) % n] - o;
     twice_area += a.x() * b.y() - b.x() * a.y();
   }
   return 0.5 * twice_area;
