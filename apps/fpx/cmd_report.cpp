@@ -1,6 +1,7 @@
 // fpx report DIR -o report.html: the sweep's tables and figures as one
 // self-contained HTML page, plus summary.json and CSV tables next to it.
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -17,8 +18,24 @@ namespace {
 struct ReportOptions {
   std::string sweep;
   std::string output;
+  std::string baseline = "rcp";  ///< "none": no comparison
+  bool baseline_given = false;   ///< --baseline on the command line: it must be in the sweep
   evaluation::ReportConfig config;
 };
+
+// --baseline: "none" or a planner of the sweep (the default rcp may be absent).
+void set_baseline(const ReportOptions& o, const evaluation::SweepResults& sweep,
+                  evaluation::BaselineConfig& baseline) {
+  baseline.planner = o.baseline == "none" ? "" : o.baseline;
+  if (!o.baseline_given || baseline.planner.empty()) return;
+  const auto& planners = sweep.planners;
+  if (std::find(planners.begin(), planners.end(), baseline.planner) != planners.end()) return;
+  std::string list;
+  for (const std::string& p : planners) list += (list.empty() ? "" : ", ") + p;
+  throw geometry::InputError((std::filesystem::path(o.sweep) / "manifest.json").string(),
+                             "--baseline '" + baseline.planner +
+                                 "' is not a planner of the sweep (planners: " + list + ")");
+}
 
 /// The plan of each environment for the trajectory maps: the name in the runs'
 /// summary.json ("maze", "warehouse" or an environment file), imported like --env.
@@ -49,9 +66,11 @@ void run_report(const ReportOptions& o) {
   if (out.filename().empty() || geometry::is_dir(out))
     throw geometry::InputError(o.output, "-o must name the HTML file, e.g. out/report.html");
   const evaluation::SweepResults sweep = evaluation::read_sweep(o.sweep);
+  evaluation::ReportConfig config = o.config;
+  set_baseline(o, sweep, config.aggregate.baseline);
   const auto maps = load_maps(sweep);
   const evaluation::Report report =
-      evaluation::build_report(sweep, maps, out.filename().string(), o.config);
+      evaluation::build_report(sweep, maps, out.filename().string(), config);
   evaluation::write_report(report, out.parent_path());
   std::size_t complete = 0;
   for (const auto& r : sweep.runs) complete += r.status == evaluation::RunStatus::kComplete;
@@ -72,7 +91,10 @@ void add_report_command(CLI::App& app) {
       "query, floor-plan localization error and top-down maps with trajectories. Writes "
       "summary.json (every aggregated number) and CSV tables (runs, reloc_localized, "
       "reloc_histogram, reloc_heatmap, ate, ate_boxes, coverage_final, coverage_curve, "
-      "floorplan_localization) next to the page. Runs without DONE are listed as missing.");
+      "floorplan_localization, baseline_ratios) next to the page. Every planner is compared "
+      "with the baseline (--baseline) seed by seed: the ratio of means of queries localized "
+      "within 1 m, of queries localized and of the final coverage, with a paired percentile "
+      "bootstrap interval. Runs without DONE are listed as missing.");
   c->add_option("dir", o->sweep, "Sweep directory (has manifest.json)")->required();
   c->add_option("-o,--output", o->output,
                 "Output HTML file; the JSON and CSV tables go into the same directory")
@@ -80,6 +102,17 @@ void add_report_command(CLI::App& app) {
   c->add_option("--title", o->config.title, "Page title")->capture_default_str();
   c->add_option("--map-width", o->config.map_width_px,
                 "Width of each trajectory map [px] (default 320)");
+  auto& bootstrap = o->config.aggregate.baseline.bootstrap;
+  c->add_option("--baseline", o->baseline,
+                "Planner every other one is compared with, seed by seed, or 'none' (default "
+                "rcp, skipped when the sweep has no rcp runs)")
+      ->each([o](const std::string&) { o->baseline_given = true; });
+  c->add_option("--bootstrap-resamples", bootstrap.resamples,
+                "Bootstrap resamples of each ratio's interval (>= 100)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{100}, std::size_t{100000000}));
+  c->add_option("--bootstrap-seed", bootstrap.seed, "Seed of the bootstrap's resampling")
+      ->capture_default_str();
   c->callback([o] { run_report(*o); });
 }
 

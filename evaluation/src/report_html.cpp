@@ -178,6 +178,33 @@ void reloc_section(std::ostream& out, const SweepResults& sweep, const Environme
   out << "</figure>\n";
 }
 
+// Each planner against the baseline, seed by seed: ratio of means and its paired
+// bootstrap interval per metric; a verdict only where the interval excludes 1.
+void baseline_section(std::ostream& out, const EnvironmentAggregate& e) {
+  if (!e.baseline || e.baseline->ratios.empty()) return;
+  const BaselineComparison& c = *e.baseline;
+  const std::string id = html_id(e.env);
+  const std::string level = fixed(100.0 * c.bootstrap.confidence, 0);
+  out << "<h3>Against " << xml_escape(c.baseline) << "</h3>\n<table id=\"tab-baseline-" << id
+      << "\"><caption>Ratio of means to " << xml_escape(c.baseline)
+      << " over the seeds both ran, with its " << level
+      << " % paired percentile bootstrap interval (" << c.bootstrap.resamples << " resamples, seed "
+      << c.bootstrap.seed << "); higher / lower only where the interval excludes 1</caption>\n"
+      << "<tr><th>planner</th><th>metric</th><th>seeds</th><th>ratio</th><th>" << level
+      << " % interval</th><th>verdict</th></tr>\n";
+  for (const BaselineRatio& r : c.ratios) {
+    out << "<tr><td>" << xml_escape(r.planner) << "</td><td>" << to_string(r.metric) << "</td><td>"
+        << r.pairs << "</td>";
+    if (r.interval)
+      out << "<td>" << fixed(r.interval->ratio, 2) << "&#215;</td><td>" << fixed(r.interval->low, 2)
+          << "&#8211;" << fixed(r.interval->high, 2) << "</td>";
+    else
+      out << "<td>&#8211;</td><td>&#8211;</td>";
+    out << "<td>" << to_string(r.verdict) << "</td></tr>\n";
+  }
+  out << "</table>\n";
+}
+
 void ate_section(std::ostream& out, const SweepResults& sweep, const EnvironmentAggregate& e) {
   const std::string id = html_id(e.env);
   out << "<h3>Drift</h3>\n<figure id=\"fig-ate-" << id << "\"><div class=\"panels\">\n";
@@ -451,6 +478,7 @@ std::string report_html(const SweepResults& sweep, const SweepAggregate& aggrega
     out << "<section id=\"env-" << html_id(e.env) << "\"><h2>Environment " << xml_escape(e.env)
         << "</h2>\n";
     reloc_section(out, sweep, e);
+    baseline_section(out, e);
     ate_section(out, sweep, e);
     coverage_section(out, sweep, e);
     maps_section(out, sweep, e, maps, config);

@@ -52,6 +52,49 @@ std::string csv_text(const std::string& s) {
   return out + "\"";
 }
 
+// Every planner against the baseline: one row per (environment, planner, metric).
+std::string baseline_csv(const SweepAggregate& aggregate) {
+  std::string csv = "env,baseline,planner,metric,pairs,ratio,low,high,confidence,verdict\n";
+  for (const EnvironmentAggregate& e : aggregate.envs) {
+    if (!e.baseline) continue;
+    for (const BaselineRatio& r : e.baseline->ratios) {
+      csv += csv_text(e.env) + ',' + csv_text(e.baseline->baseline) + ',' + csv_text(r.planner) +
+             ',' + to_string(r.metric) + ',' + std::to_string(r.pairs) + ',';
+      if (r.interval)
+        csv += cell(r.interval->ratio) + ',' + cell(r.interval->low) + ',' +
+               cell(r.interval->high) + ',';
+      else
+        csv += ",,,";
+      csv += cell(e.baseline->bootstrap.confidence) + ',' + to_string(r.verdict) + '\n';
+    }
+  }
+  return csv;
+}
+
+ordered_json baseline_json(const BaselineComparison& c) {
+  ordered_json ratios = ordered_json::array();
+  for (const BaselineRatio& r : c.ratios) {
+    ordered_json rj{{"planner", r.planner},
+                    {"metric", to_string(r.metric)},
+                    {"pairs", r.pairs},
+                    {"verdict", to_string(r.verdict)}};
+    if (r.interval) {
+      rj["ratio"] = r.interval->ratio;
+      rj["low"] = r.interval->low;
+      rj["high"] = r.interval->high;
+      rj["undefined_resamples"] = r.interval->undefined_resamples;
+    }
+    ratios.push_back(std::move(rj));
+  }
+  return {{"planner", c.baseline},
+          {"method",
+           "paired percentile bootstrap of the ratio of means over the seeds both planners ran"},
+          {"resamples", c.bootstrap.resamples},
+          {"confidence", c.bootstrap.confidence},
+          {"seed", c.bootstrap.seed},
+          {"ratios", std::move(ratios)}};
+}
+
 }  // namespace
 
 std::string summary_json(const SweepResults& sweep, const SweepAggregate& aggregate) {
@@ -161,6 +204,7 @@ std::string summary_json(const SweepResults& sweep, const SweepAggregate& aggreg
     } else {
       env["localized_keyframes"] = nullptr;
     }
+    env["baseline"] = e.baseline ? baseline_json(*e.baseline) : ordered_json(nullptr);
     envs.push_back(std::move(env));
   }
   j["environments"] = std::move(envs);
@@ -271,7 +315,8 @@ std::vector<ReportFile> csv_tables(const SweepResults& sweep, const SweepAggrega
           {"ate_boxes.csv", ate_box},
           {"coverage_final.csv", cov_final},
           {"coverage_curve.csv", cov_curve},
-          {"floorplan_localization.csv", floorplan}};
+          {"floorplan_localization.csv", floorplan},
+          {"baseline_ratios.csv", baseline_csv(aggregate)}};
 }
 
 }  // namespace fpx::evaluation::report_detail

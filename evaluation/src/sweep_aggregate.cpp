@@ -218,6 +218,7 @@ SweepAggregate aggregate_sweep(const SweepResults& sweep, const AggregateConfig&
     }
     if (e.planners.empty()) continue;
     e.heat_map = heat_map(sweep, planners, complete);
+    e.baseline = compare_with_baseline(sweep, env, config.baseline);
     out.envs.push_back(std::move(e));
   }
   return out;

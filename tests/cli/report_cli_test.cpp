@@ -96,6 +96,36 @@ TEST(ReportCli, BadInputExitsTwoWithoutOutput) {
   EXPECT_FALSE(fs::exists(tmp.path() / "out")) << "no half-written output";
 }
 
+TEST(ReportCli, BaselineRatiosWithBootstrapIntervals) {
+  TempDir tmp("report_cli_baseline");
+  write_synthetic_sweep(tmp.path() / "sweep");
+  // Two seeds pair; an interval needs three, so every verdict says so.
+  ASSERT_EQ(run_fpx("report sweep -o out/report.html --bootstrap-seed 7", tmp.path()).status, 0);
+  const json s = json::parse(read_text(tmp.path() / "out/summary.json"));
+  const json& b = s.at("environments").at(0).at("baseline");
+  EXPECT_EQ(b.at("planner"), "rcp");
+  EXPECT_EQ(b.at("seed"), 7);
+  EXPECT_EQ(b.at("resamples"), 10000);
+  ASSERT_EQ(b.at("ratios").size(), 3u);
+  EXPECT_EQ(b.at("ratios").at(2).at("metric"), "final_free_area");
+  EXPECT_EQ(b.at("ratios").at(2).at("pairs"), 2);
+  EXPECT_EQ(b.at("ratios").at(2).at("verdict"), "too few seeds");
+  const std::string csv = read_text(tmp.path() / "out/baseline_ratios.csv");
+  EXPECT_NE(csv.find("maze,rcp,dafp,queries_under_1m,1,,,,0.95,too few seeds"), std::string::npos)
+      << csv;
+  EXPECT_NE(read_text(tmp.path() / "out/report.html").find("Against rcp"), std::string::npos);
+  // --baseline none: no comparison; a planner not in the sweep is an error.
+  ASSERT_EQ(run_fpx("report sweep -o none/report.html --baseline none", tmp.path()).status, 0);
+  EXPECT_TRUE(json::parse(read_text(tmp.path() / "none/summary.json"))
+                  .at("environments")
+                  .at(0)
+                  .at("baseline")
+                  .is_null());
+  expect_one_line_error(run_fpx("report sweep -o bad/report.html --baseline fuel", tmp.path()),
+                        "not a planner of the sweep (planners: rcp, dafp)", "unknown baseline");
+  EXPECT_FALSE(fs::exists(tmp.path() / "bad"));
+}
+
 /// Every <svg>...</svg> of the page parses as XML (python3's xml.etree).
 TEST(ReportCli, EverySvgIsWellFormedXml) {
   if (!have("python3")) GTEST_SKIP() << "python3 not installed";

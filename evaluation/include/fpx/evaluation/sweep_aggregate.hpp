@@ -7,12 +7,14 @@
 //    excluded, as in the seed thesis' Figure 6.7),
 //  - coverage over time (mean, std per time step),
 //  - localized keyframes (queries.csv `edges`) per query: mean over seeds,
-//  - floor-plan localization error against odometry (dafp* runs).
+//  - floor-plan localization error against odometry (dafp* runs),
+//  - every planner against the baseline planner, seed by seed (baseline_comparison.hpp).
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "fpx/evaluation/baseline_comparison.hpp"
 #include "fpx/evaluation/sample_statistics.hpp"
 #include "fpx/evaluation/sweep_results.hpp"
 
@@ -80,10 +82,12 @@ struct EnvironmentAggregate {
   std::string env;
   std::vector<PlannerAggregate> planners;  ///< manifest order, planners with listed runs
   std::optional<KeyframeHeatMap> heat_map;
+  std::optional<BaselineComparison> baseline;  ///< absent: no baseline run in the environment
 };
 
 struct AggregateConfig {
   std::size_t max_coverage_points = 400;  ///< the coverage curve is thinned to this many steps
+  BaselineConfig baseline;                ///< the planner every other one is compared with
 };
 
 struct SweepAggregate {
