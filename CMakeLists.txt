@@ -14,27 +14,29 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(FPX_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FPX_BUILD_BENCH "Build the benchmarks under bench/" ON)
 option(FPX_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer, -O1 -g1" OFF)
-option(FPX_FUZZ "Build the libFuzzer harnesses under fuzz/ (clang; ASan + UBSan, -O1 -g)" OFF)
+option(FPX_FUZZ "Also build the libFuzzer harnesses under fuzz/ (clang; implies FPX_SANITIZE)" OFF)
 set(FPX_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH
     "Shared real test data (maps, tsplib, trajectories); tests skip when absent")
 
 # Sanitizers apply to every target (third-party libraries from Debian stay uninstrumented);
-# -O1 -g come after the build type's flags and win (NDEBUG stays as in the release).
+# -O1 -g1 come after the build type's flags and win (NDEBUG stays as in the release).
+# -g1 (line tables) is all a sanitizer's stack trace needs, and builds much faster than -g.
+# One such tree serves both scripts/test.sh --sanitize and scripts/fuzz.sh: the fuzzer's
+# coverage hooks (fuzzer-no-link) cost the test suites little and save a second build.
 set(FPX_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
                         -fno-omit-frame-pointer)
+if(FPX_FUZZ OR FPX_SANITIZE)
+  # Under -fsanitize GCC's -Wmaybe-uninitialized reports false positives inside CGAL's
+  # headers (CGAL/Epic_converter.h); the release build keeps the warning.
+  add_compile_options(${FPX_SANITIZER_FLAGS} -O1 -g1
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  add_link_options(${FPX_SANITIZER_FLAGS})
+endif()
 if(FPX_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "FPX_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link ${FPX_SANITIZER_FLAGS} -O1 -g)
-  add_link_options(${FPX_SANITIZER_FLAGS})
-elseif(FPX_SANITIZE)
-  # Under -fsanitize GCC's -Wmaybe-uninitialized reports false positives inside CGAL's
-  # headers (CGAL/Epic_converter.h); the release build keeps the warning.
-  # -g1 (line tables) is all a sanitizer's stack trace needs, and builds much faster than -g.
-  add_compile_options(${FPX_SANITIZER_FLAGS} -O1 -g1
-                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-  add_link_options(${FPX_SANITIZER_FLAGS})
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # All third-party libraries come from Debian's packages.
@@ -49,7 +51,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 
+include(GNUInstallDirs)
 include(cmake/FpxModule.cmake)
+# The build tree has the install layout, so bin/fpx finds ../share/fpx/assets in both.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/fpx)
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/assets ${CMAKE_BINARY_DIR}/share/fpx/assets SYMBOLIC)
 
 add_subdirectory(geometry)
 add_subdirectory(floorplan)
@@ -59,6 +65,7 @@ add_subdirectory(explorer)
 add_subdirectory(evaluation)
 add_subdirectory(apps)
 add_subdirectory(fuzz)
+include(cmake/FpxInstall.cmake)
 
 if(FPX_BUILD_TESTS)
   enable_testing()

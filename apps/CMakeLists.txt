@@ -4,3 +4,4 @@ target_link_libraries(fpx PRIVATE fpx::geometry fpx::floorplan fpx::coverage fpx
                                   fpx::explorer fpx::evaluation CLI11::CLI11
                                   nlohmann_json::nlohmann_json)
 fpx_warnings(fpx)
+install(TARGETS fpx RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -13,14 +13,22 @@ function(fpx_module name)
   cmake_parse_arguments(M "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   if(M_SOURCES)
     add_library(fpx_${name} STATIC ${M_SOURCES})
-    target_include_directories(fpx_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+    target_include_directories(fpx_${name}
+                               PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                               PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
     target_link_libraries(fpx_${name} PUBLIC ${M_PUBLIC_DEPS} PRIVATE ${M_PRIVATE_DEPS})
     fpx_warnings(fpx_${name})
   else()
     add_library(fpx_${name} INTERFACE)
-    target_include_directories(fpx_${name} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_include_directories(fpx_${name}
+                               INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
     target_link_libraries(fpx_${name} INTERFACE ${M_PUBLIC_DEPS})
   endif()
   add_library(fpx::${name} ALIAS fpx_${name})
+  # Installed as fpx::<name> (fpxConfig.cmake), with the public headers.
+  set_target_properties(fpx_${name} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS fpx_${name} EXPORT fpxTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()

@@ -6,8 +6,6 @@ fpx_module(floorplan
                ${PCL_LIBRARIES})
 # PCL (GICP) is used by src/gicp_match.cpp only; its headers are third-party.
 target_include_directories(fpx_floorplan SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-# Built-in environments (assets/environments/*.yaml) are found through the source tree.
-target_compile_definitions(fpx_floorplan PRIVATE FPX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # GCC 12 reports -Warray-bounds false positives inside PCL's GICP templates
 # (Eigen SSE loads of 3-vectors) instantiated in this file.
 set_source_files_properties(src/gicp_match.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)

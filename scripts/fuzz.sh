@@ -10,9 +10,10 @@ usage() {
 Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
 
 Installs what is missing (scripts/setup.sh --packages-only clang-14
-libclang-rt-14-dev), configures and builds the fuzz tree (FPX_FUZZ=ON,
-clang-14; every fpx library compiled with
--fsanitize=fuzzer-no-link,address,undefined) if needed, then runs
+libclang-rt-14-dev), configures the instrumented tree that
+scripts/test.sh --sanitize also uses (build-sanitize/: FPX_FUZZ=ON, clang-14;
+every fpx library compiled with -fsanitize=fuzzer-no-link,address,undefined)
+if needed and builds the harnesses, then runs
 each libFuzzer target for SECONDS (default 60; 0 = no time limit) with
 -rss_limit_mb=2048 -timeout=10, and prints one row per target: executions,
 crashes (crashes, timeouts, out-of-memory and leaks) and executions per second.
@@ -26,7 +27,7 @@ FPX_DATA_DIR (default ../shared/data); the corpus grows there from run to run.
 Environment:
   FPX_FUZZ_RUNS=N        also stop a target after N executions (-runs=N); with
                          SECONDS=0 every target runs exactly N executions
-  FPX_FUZZ_BUILD_DIR=D   the fuzz build directory (default build-fuzz)
+  FPX_FUZZ_BUILD_DIR=D   the instrumented build directory (default build-sanitize)
   FPX_DATA_DIR=D         the shared real data (maps, TSPLIB, trajectories)
   FPX_JOBS=N             build jobs (default: the CPUs)
 
@@ -36,7 +37,7 @@ Output in the build directory:
   fuzz-artifacts/<target>/       crash-*, timeout-*, oom-*, leak-* inputs
   fuzz-logs/<target>.log         libFuzzer's output of the last run
 
-A crash input is replayed with  build-fuzz/fuzz/fuzz_<target> FILE  and, once
+A crash input is replayed with  build-sanitize/fuzz/fuzz_<target> FILE  and, once
 fixed, becomes a regression test: copy it to tests/data/fuzz_regressions/<target>/.
 EOF
 }
@@ -60,16 +61,17 @@ for arg in "$@"; do
 done
 [ ${#selected[@]} -gt 0 ] || selected=("${TARGETS[@]}")
 
-BUILD_DIR=${FPX_FUZZ_BUILD_DIR:-build-fuzz}
+source scripts/sanitize-env.sh
+BUILD_DIR=${FPX_FUZZ_BUILD_DIR:-$FPX_SANITIZE_BUILD_DIR}
 DATA_DIR=${FPX_DATA_DIR:-$(cd .. && pwd)/shared/data}
 JOBS=${FPX_JOBS:-$(nproc)}
 MAX_SEED_BYTES=65536
 
 # --- build ------------------------------------------------------------------
-./scripts/setup.sh --packages-only clang-14 libclang-rt-14-dev
+./scripts/setup.sh --packages-only "${FPX_SANITIZE_PACKAGES[@]}"
 if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DCMAKE_BUILD_TYPE=Release -DFPX_FUZZ=ON -DFPX_BUILD_TESTS=OFF -DFPX_BUILD_BENCH=OFF \
+  # shellcheck disable=SC2086  # the arguments are split on purpose
+  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release $FPX_SANITIZE_CMAKE_ARGS \
     > "$BUILD_DIR.configure.log" 2>&1 || { cat "$BUILD_DIR.configure.log"; exit 1; }
   rm -f "$BUILD_DIR.configure.log"
 fi
@@ -165,7 +167,7 @@ export TMPDIR=$scratch
 # ASan fills fresh allocations with 0xbe only to make uninitialized reads stand
 # out (it does not detect them); off for speed. Its error checks stay on.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-max_malloc_fill_size=0}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-$FPX_UBSAN_OPTIONS}
 runs_flag=()
 [ -n "${FPX_FUZZ_RUNS:-}" ] && runs_flag=("-runs=$FPX_FUZZ_RUNS")
 

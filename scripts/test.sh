@@ -13,9 +13,10 @@ Without options: installs what is missing, builds build/ (Release) and runs
 every ctest suite.
 
 --sanitize      builds build-sanitize/ instead, every fpx target compiled by
-                GCC with -fsanitize=address,undefined
+                clang-14 with -fsanitize=address,undefined
                 -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g1
-                (the Debian libraries stay uninstrumented), and runs the suites
+                (the Debian libraries stay uninstrumented; the same tree holds
+                the libFuzzer harnesses of scripts/fuzz.sh), and runs the suites
                 under AddressSanitizer, LeakSanitizer and
                 UndefinedBehaviorSanitizer: any report fails its test.
                 scripts/lsan.supp and scripts/ubsan.supp list the
@@ -61,12 +62,14 @@ if [ -n "$modules" ]; then
   ctest_args+=(-L "^(${modules//,/|})\$")
 fi
 if [ $sanitize -eq 1 ]; then
-  export FPX_BUILD_DIR=${FPX_BUILD_DIR:-build-sanitize}
-  export FPX_CMAKE_ARGS="-DFPX_SANITIZE=ON -DFPX_BUILD_BENCH=OFF ${FPX_CMAKE_ARGS:-}"
+  source scripts/sanitize-env.sh
+  ./scripts/setup.sh --packages-only "${FPX_SANITIZE_PACKAGES[@]}"
+  export FPX_BUILD_DIR=${FPX_BUILD_DIR:-$FPX_SANITIZE_BUILD_DIR}
+  export FPX_CMAKE_ARGS="$FPX_SANITIZE_CMAKE_ARGS ${FPX_CMAKE_ARGS:-}"
   # In effect already while the build lists the tests (gtest_discover_tests runs them).
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:check_initialization_order=1:strict_init_order=1}
-  export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/scripts/lsan.supp:print_suppressions=0}
-  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$PWD/scripts/ubsan.supp}
+  export LSAN_OPTIONS=${LSAN_OPTIONS:-$FPX_LSAN_OPTIONS}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-$FPX_UBSAN_OPTIONS}
 fi
 ./scripts/setup.sh
 export FPX_DATA_DIR=${FPX_DATA_DIR:-$(cd .. && pwd)/shared/data}

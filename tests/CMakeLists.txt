@@ -38,3 +38,12 @@ endif()
 add_test(NAME slurm_localhost
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_localhost_test.sh $<TARGET_FILE:fpx>)
 set_tests_properties(slurm_localhost PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 420)
+# cmake --install into a temporary prefix; examples/consumer builds against it.
+if(FPX_FUZZ OR FPX_SANITIZE)
+  string(JOIN " " FPX_CONSUMER_FLAGS ${FPX_SANITIZER_FLAGS})
+endif()
+add_test(NAME install_consumer
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_C_COMPILER}
+                 "${FPX_CONSUMER_FLAGS}")
+set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 900)

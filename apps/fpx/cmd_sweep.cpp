@@ -19,7 +19,9 @@
 #include "fpx/evaluation/sweep_runner.hpp"
 #include "fpx/evaluation/sweep_slurm.hpp"
 #include "fpx/explorer/explore.hpp"
+#include "fpx/floorplan/assets.hpp"
 #include "fpx/floorplan/environment.hpp"
+#include "fpx/geometry/path_checks.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "progress_bar.hpp"
 
@@ -51,12 +53,13 @@ struct TaskOptions {
   std::size_t index = 0;
 };
 
-// The assets folder the built-in environments and planner presets come from
-// (FPX_ASSETS_DIR, else the source tree's assets/): where the maze lives.
+// The assets folder the built-in environments and planner presets come from.
 fs::path assets_dir() {
-  const auto maze = floorplan::builtin_environment_path("maze");
-  if (!maze) throw geometry::InputError("assets", "the built-in environments are not found");
-  return fs::path(*maze).parent_path().parent_path();
+  const fs::path dir = floorplan::assets_dir();
+  if (!geometry::is_dir(dir / "environments"))
+    throw geometry::InputError(dir.string(), "the built-in environments are not found here "
+                                             "(FPX_ASSETS_DIR names another assets folder)");
+  return dir;
 }
 
 fs::path absolute_dir(const std::string& text) {

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "fpx/explorer/explore.hpp"
+#include "fpx/floorplan/assets.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/path_checks.hpp"
 
@@ -148,13 +149,11 @@ PlannerConfig read_planner_preset(const std::string& path) {
 
 PlannerConfig load_planner_preset(const std::string& name_or_path) {
   if (geometry::path_exists(name_or_path)) return read_planner_preset(name_or_path);
-  const char* env = std::getenv("FPX_ASSETS_DIR");
-  const std::filesystem::path assets =
-      env ? std::filesystem::path(env) : std::filesystem::path(FPX_SOURCE_DIR) / "assets";
-  const auto path = assets / "planners" / (name_or_path + ".yaml");
+  const auto dir = floorplan::assets_dir() / "planners";
+  const auto path = dir / (name_or_path + ".yaml");
   if (!geometry::path_exists(path))
-    throw InputError(name_or_path,
-                     "no such preset file nor built-in planner (see assets/planners/)");
+    throw InputError(name_or_path, "no such preset file nor built-in planner (in " +
+                                       dir.string() + ")");
   return read_planner_preset(path.string());
 }
 

@@ -12,21 +12,13 @@
 #include "environment_fields.hpp"
 #include "fpx/floorplan/ros_map.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/floorplan/assets.hpp"
 #include "fpx/geometry/path_checks.hpp"
 #include "fpx/geometry/validate.hpp"
 
 namespace fpx::floorplan {
 
 using geometry::InputError;
-
-namespace {
-
-std::filesystem::path assets_dir() {
-  if (const char* env = std::getenv("FPX_ASSETS_DIR"); env && *env) return env;
-  return std::filesystem::path(FPX_SOURCE_DIR) / "assets";
-}
-
-}  // namespace
 
 bool is_environment_yaml(const std::string& yaml_path) {
   try {

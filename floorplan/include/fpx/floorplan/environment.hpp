@@ -62,8 +62,7 @@ Environment read_environment(const std::string& yaml_path);
 bool is_environment_yaml(const std::string& yaml_path);
 
 /// The path of a built-in environment name ("maze", "warehouse") under the
-/// assets folder, or nullopt. The assets folder is FPX_ASSETS_DIR when set,
-/// else the source tree's assets/ baked in at build time.
+/// assets folder (assets.hpp), or nullopt.
 std::optional<std::string> builtin_environment_path(const std::string& name);
 
 /// The flight bounds and start of `environment`, with defaults filled in from `plan`.
