@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 usage() {
   cat <<'EOF'
-Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
+Usage: scripts/fuzz.sh [--no-build] [SECONDS] [TARGET...]
 
 Installs what is missing (scripts/setup.sh --packages-only clang-14
 libclang-rt-14-dev), configures the instrumented tree that
@@ -18,6 +18,9 @@ each libFuzzer target for SECONDS (default 60; 0 = no time limit) with
 -rss_limit_mb=2048 -timeout=10, and prints one row per target: executions,
 crashes (crashes, timeouts, out-of-memory and leaks) and executions per second.
 Exits 1 when any target crashed. With TARGET names only those run.
+--no-build runs the harnesses as built (no configure, no build step): for a
+second fuzz.sh beside a first one, or beside a build of other targets, in the
+same tree (two builds must never run in one tree at once).
 
 Each target feeds one reader (fuzz/<target>_fuzz.cpp). Its seed corpus is
 assembled into the build directory from the assets, fuzz/seeds/, the committed
@@ -46,9 +49,11 @@ TARGETS=(ros_map image houseexpo dxf geojson plan_json environment planner_prese
          mesh_ply mesh_obj tum kitti euroc tsplib tsplib_tour sweep_manifest)
 SECONDS_PER_TARGET=60
 selected=()
+build=1
 for arg in "$@"; do
   case "$arg" in
     -h | --help) usage; exit 0 ;;
+    --no-build) build=0 ;;
     '' | *[!0-9]*)
       if [[ " ${TARGETS[*]} " == *" $arg "* ]]; then
         selected+=("$arg")
@@ -68,14 +73,21 @@ JOBS=${FPX_JOBS:-$(nproc)}
 MAX_SEED_BYTES=65536
 
 # --- build ------------------------------------------------------------------
-./scripts/setup.sh --packages-only "${FPX_SANITIZE_PACKAGES[@]}"
-if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-  # shellcheck disable=SC2086  # the arguments are split on purpose
-  cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release $FPX_SANITIZE_CMAKE_ARGS \
-    > "$BUILD_DIR.configure.log" 2>&1 || { cat "$BUILD_DIR.configure.log"; exit 1; }
-  rm -f "$BUILD_DIR.configure.log"
-fi
-cmake --build "$BUILD_DIR" -j "$JOBS" --target $(printf 'fuzz_%s ' "${selected[@]}")
+build_harnesses() {
+  ./scripts/setup.sh --packages-only "${FPX_SANITIZE_PACKAGES[@]}"
+  if [ ! -f "$BUILD_DIR/build.ninja" ]; then
+    # shellcheck disable=SC2086  # the arguments are split on purpose
+    cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release $FPX_SANITIZE_CMAKE_ARGS \
+      > "$BUILD_DIR.configure.log" 2>&1 || { cat "$BUILD_DIR.configure.log"; exit 1; }
+    rm -f "$BUILD_DIR.configure.log"
+  fi
+  cmake --build "$BUILD_DIR" -j "$JOBS" --target $(printf 'fuzz_%s ' "${selected[@]}")
+}
+[ $build -eq 0 ] || build_harnesses
+for target in "${selected[@]}"; do
+  [ -x "$BUILD_DIR/fuzz/fuzz_$target" ] ||
+    { echo "fpx fuzz: $BUILD_DIR/fuzz/fuzz_$target is not built" >&2; exit 2; }
+done
 
 # --- seed corpora -----------------------------------------------------------
 # Copies FILE into the corpus DIR under a name made from its path (no size cap

@@ -21,8 +21,8 @@
 #include "fpx/explorer/explore.hpp"
 #include "fpx/floorplan/assets.hpp"
 #include "fpx/floorplan/environment.hpp"
-#include "fpx/geometry/path_checks.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/path_checks.hpp"
 #include "progress_bar.hpp"
 
 namespace fpx::cli {
@@ -57,8 +57,9 @@ struct TaskOptions {
 fs::path assets_dir() {
   const fs::path dir = floorplan::assets_dir();
   if (!geometry::is_dir(dir / "environments"))
-    throw geometry::InputError(dir.string(), "the built-in environments are not found here "
-                                             "(FPX_ASSETS_DIR names another assets folder)");
+    throw geometry::InputError(dir.string(),
+                               "the built-in environments are not found here "
+                               "(FPX_ASSETS_DIR names another assets folder)");
   return dir;
 }
 

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
     const fpx::floorplan::Plan plan = fpx::floorplan::import_plan(argv[1]);
     const fpx::floorplan::PlanSummary summary = fpx::floorplan::summarize(plan);
     fpx::coverage::RouteConfig config;  // 90-degree, 5 m sensor
-    const auto start = fpx::coverage::resolve_route_start(plan, std::nullopt, config.robot_radius_m);
+    const auto start =
+        fpx::coverage::resolve_route_start(plan, std::nullopt, config.robot_radius_m);
     if (!start.point) {
       std::fprintf(stderr, "plan_route: %s\n", start.problem.c_str());
       return 1;
