@@ -78,7 +78,9 @@ TEST(PairedBootstrap, SameSeedSameInterval) {
   ASSERT_TRUE(a && b && c);
   EXPECT_EQ(a->low, b->low);
   EXPECT_EQ(a->high, b->high);
-  EXPECT_NE(a->low, c->low);
+  // Another seed draws other resamples: the same interval within Monte Carlo error.
+  EXPECT_NEAR(a->low, c->low, 0.02);
+  EXPECT_NEAR(a->high, c->high, 0.02);
 }
 
 TEST(PairedBootstrap, PairingNarrowsTheIntervalOfCorrelatedSeeds) {
