@@ -29,8 +29,11 @@ std::vector<LandmarkMeasurement> measure_landmarks(std::span<const ObservedLandm
   const Eigen::Matrix3d R_B_C = T_B_C.rotation_matrix();
   for (const ObservedLandmark& o : observed) {
     const bool outlier = geometry::uniform01(rng) < config.outlier_probability;
-    const Eigen::Vector3d n(geometry::normal01(rng), geometry::normal01(rng),
-                            geometry::normal01(rng));
+    // One draw per statement (argument order is unspecified); z, y, x as GCC drew them.
+    const double n_z = geometry::normal01(rng);
+    const double n_y = geometry::normal01(rng);
+    const double n_x = geometry::normal01(rng);
+    const Eigen::Vector3d n(n_x, n_y, n_z);
     if (config.noise == MeasurementNoise::kIsotropic) {
       const double sigma = config.measurement_sigma_0 + config.measurement_sigma_per_m * o.distance;
       const double s = outlier ? config.outlier_sigma : sigma;

@@ -139,9 +139,12 @@ OdometryStep OdometrySimulator::step(std::int64_t tick, const geometry::SE3& T_W
     bias_ +=
         dr.gyro_bias_walk_rad_per_s_sqrt_s * std::sqrt(config_.dt) * geometry::normal01(rngs_.bias);
   n_yaw += bias_ * config_.dt;
-  const Eigen::Vector3d n_p(sxy * geometry::normal01(rngs_.drift),
-                            sxy * geometry::normal01(rngs_.drift),
-                            sz * geometry::normal01(rngs_.drift));
+  // One draw per statement: the order of a call's arguments is unspecified (clang
+  // and GCC differ). z, y, x is the order GCC gave the former constructor call.
+  const double n_z = sz * geometry::normal01(rngs_.drift);
+  const double n_y = sxy * geometry::normal01(rngs_.drift);
+  const double n_x = sxy * geometry::normal01(rngs_.drift);
+  const Eigen::Vector3d n_p(n_x, n_y, n_z);
   const Eigen::Matrix3d R_yaw = rot_z(yaw_of(T_O_B_.rotation_matrix()));
   T_O_B_ = geometry::SE3(Eigen::Quaterniond(rot_z(n_yaw)) * T_O_B_.rotation,
                          T_O_B_.translation + R_yaw * n_p);

@@ -176,11 +176,13 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
     if (static_cast<int>(nodes_.size()) >= config_.max_nodes) break;
     ++stats_.expansions;
     // Semilocal sample: uniform in a box of half-width r around the agent.
+    // One draw per statement (argument order is unspecified); z, y, x as GCC drew them.
+    const double u_z = geometry::uniform01(rng_);
+    const double u_y = geometry::uniform01(rng_);
+    const double u_x = geometry::uniform01(rng_);
     const Eigen::Vector3d sample(
-        agent.position.x() + r * (2.0 * geometry::uniform01(rng_) - 1.0),
-        agent.position.y() + r * (2.0 * geometry::uniform01(rng_) - 1.0),
-        config_.min_height_m +
-            (config_.max_height_m - config_.min_height_m) * geometry::uniform01(rng_));
+        agent.position.x() + r * (2.0 * u_x - 1.0), agent.position.y() + r * (2.0 * u_y - 1.0),
+        config_.min_height_m + (config_.max_height_m - config_.min_height_m) * u_z);
     // Nearest node, then step at most extension_range towards the sample.
     int nearest = 0;
     double best = std::numeric_limits<double>::infinity();
