@@ -30,6 +30,9 @@ FPX_DATA_DIR (default ../shared/data); the corpus grows there from run to run.
 Environment:
   FPX_FUZZ_RUNS=N        also stop a target after N executions (-runs=N); with
                          SECONDS=0 every target runs exactly N executions
+  FPX_FUZZ_MAX_LEN=N     longest input libFuzzer makes (-max_len=N; default: the
+                         longest seed). 4096 keeps ros_map fast: longer inputs are
+                         mostly YAML that yaml-cpp's scanner takes tens of ms on
   FPX_FUZZ_BUILD_DIR=D   the instrumented build directory (default build-sanitize)
   FPX_DATA_DIR=D         the shared real data (maps, TSPLIB, trajectories)
   FPX_JOBS=N             build jobs (default: the CPUs)
@@ -182,6 +185,7 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-max_malloc_fill_size=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-$FPX_UBSAN_OPTIONS}
 runs_flag=()
 [ -n "${FPX_FUZZ_RUNS:-}" ] && runs_flag=("-runs=$FPX_FUZZ_RUNS")
+[ -n "${FPX_FUZZ_MAX_LEN:-}" ] && runs_flag+=("-max_len=$FPX_FUZZ_MAX_LEN")
 
 rows=()
 failed=0
