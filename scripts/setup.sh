@@ -41,7 +41,11 @@ fi
 
 BUILD_DIR=${FPX_BUILD_DIR:-build}
 JOBS=${FPX_JOBS:-$(nproc)}
-cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release ${FPX_CMAKE_ARGS:-} > "$BUILD_DIR.configure.log" 2>&1 \
+# FPX_DATA_DIR (the shared real data) reaches the tests through the CMake cache.
+data_arg=()
+[ -n "${FPX_DATA_DIR:-}" ] && data_arg=("-DFPX_DATA_DIR=$FPX_DATA_DIR")
+cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release ${data_arg[@]+"${data_arg[@]}"} \
+  ${FPX_CMAKE_ARGS:-} > "$BUILD_DIR.configure.log" 2>&1 \
   || { cat "$BUILD_DIR.configure.log"; exit 1; }
 rm -f "$BUILD_DIR.configure.log"
 # FPX_BUILD_TARGETS: only these targets (scripts/test.sh --modules).

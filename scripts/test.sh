@@ -71,7 +71,8 @@ if [ $sanitize -eq 1 ]; then
   export LSAN_OPTIONS=${LSAN_OPTIONS:-$FPX_LSAN_OPTIONS}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-$FPX_UBSAN_OPTIONS}
 fi
-./scripts/setup.sh
+# Before the build: the tests take the data directory from the CMake cache.
 export FPX_DATA_DIR=${FPX_DATA_DIR:-$(cd .. && pwd)/shared/data}
+./scripts/setup.sh
 ctest --test-dir "${FPX_BUILD_DIR:-build}" --output-on-failure -j "${FPX_JOBS:-$(nproc)}" \
   ${ctest_args[@]+"${ctest_args[@]}"}
