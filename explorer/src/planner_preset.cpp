@@ -152,8 +152,8 @@ PlannerConfig load_planner_preset(const std::string& name_or_path) {
   const auto dir = floorplan::assets_dir() / "planners";
   const auto path = dir / (name_or_path + ".yaml");
   if (!geometry::path_exists(path))
-    throw InputError(name_or_path, "no such preset file nor built-in planner (in " +
-                                       dir.string() + ")");
+    throw InputError(name_or_path,
+                     "no such preset file nor built-in planner (in " + dir.string() + ")");
   return read_planner_preset(path.string());
 }
 

@@ -10,9 +10,9 @@
 #include <set>
 
 #include "environment_fields.hpp"
+#include "fpx/floorplan/assets.hpp"
 #include "fpx/floorplan/ros_map.hpp"
 #include "fpx/geometry/input_error.hpp"
-#include "fpx/floorplan/assets.hpp"
 #include "fpx/geometry/path_checks.hpp"
 #include "fpx/geometry/validate.hpp"
 
