@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "fpx/explorer/frontier_route.hpp"
+#include "fpx/explorer/planner_validate.hpp"
 #include "fpx/explorer/pose_graph.hpp"
 #include "fpx/geometry/portable_random.hpp"
 
@@ -33,12 +34,11 @@ Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
   if (config.cost == CostKind::kTourDistance && !tour_)
     throw std::invalid_argument("planner " + config.name +
                                 ": a tour cost needs the floor-plan tour");
-  if (!(config.extension_range_m > 0.0) || !(config.sampling_radius_m > 0.0) ||
-      config.expansions_per_s < 0 || config.max_nodes < 2 || !(config.v_max > 0.0) ||
-      !(config.yaw_rate_max > 0.0) || !(config.max_slope_rad > 0.0) ||
-      config.max_slope_rad > std::numbers::pi / 2.0)
-    throw std::invalid_argument("planner " + config.name +
-                                ": ranges, budget, speeds and the slope must be > 0");
+  try {
+    validate(config);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("planner " + config.name + ": " + e.what());
+  }
 }
 
 double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {

@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <stdexcept>
 
 #include "fpx/explorer/explore.hpp"
+#include "fpx/explorer/planner_validate.hpp"
 #include "fpx/floorplan/assets.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/path_checks.hpp"
@@ -140,10 +142,11 @@ PlannerConfig read_planner_preset(const std::string& path) {
       c.reference == ReferenceKind::kTruePose && !oracle)
     throw InputError(path, "cost '" + doc["cost"].as<std::string>() +
                                "' reads the true pose: the preset must say 'oracle: true'");
-  if (!(c.max_slope_rad > 0.0) || c.max_slope_rad > std::numbers::pi / 2.0)
-    throw InputError(path, "max_slope_deg must lie in (0, 90]");
-  if (c.min_height_m >= c.max_height_m)
-    throw InputError(path, "min_height_m must be below max_height_m");
+  try {
+    validate(c);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, e.what());
+  }
   return c;
 }
 

@@ -4,16 +4,13 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fpx/explorer/planner_validate.hpp"
+
 namespace fpx::explorer {
 
 ViewGainEvaluator::ViewGainEvaluator(const VoxelMap& map, const ViewGainConfig& config)
     : map_(&map), config_(config) {
-  if (config.yaw_sections < 1 || config.sections_per_view < 1 ||
-      config.sections_per_view > config.yaw_sections)
-    throw std::invalid_argument("gain: sections_per_view must lie in [1, yaw_sections]");
-  if (!(config.ray_spacing_rad > 0.0) || !(config.max_range_m > 0.0) ||
-      !(config.vertical_fov_rad > 0.0))
-    throw std::invalid_argument("gain: ray spacing, range and fov must be > 0");
+  validate(config);
   const double width = 2.0 * std::numbers::pi / config.yaw_sections;
   const int per_section =
       std::max(1, static_cast<int>(std::lround(width / config.ray_spacing_rad)));

@@ -286,6 +286,19 @@ TEST(PlannerPreset, BuiltInPresetsLoadAndUnknownKeysAreRejected) {
   EXPECT_DOUBLE_EQ(read_planner_preset(bad.string()).tree_min_gain_m3, 0.2);
   std::ofstream(bad) << "name: x\nmax_slope_deg: 0\n";  // nothing could climb or descend
   EXPECT_THROW(read_planner_preset(bad.string()), geometry::InputError);
+  // Values the planner cannot use are rejected by the reader, naming the key (found by
+  // fuzzing: a zero sampling radius reached the Planner constructor).
+  for (const char* line : {"sampling_radius_m: 0", "extension_range_m: -1", "gain_range_m: 0",
+                           "sections_per_view: 13", "max_nodes: 1", "expansions_per_s: -2"}) {
+    std::ofstream(bad) << "name: x\n" << line << "\n";
+    const std::string key = std::string(line).substr(0, std::string(line).find(':'));
+    try {
+      read_planner_preset(bad.string());
+      ADD_FAILURE() << "accepted " << line;
+    } catch (const geometry::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
   std::filesystem::remove(bad);
 }
 

@@ -1,0 +1,16 @@
+#pragma once
+// The one check of a planner's configuration, used by the Planner and the
+// ViewGainEvaluator constructors and by the preset reader (which names the file).
+
+#include "fpx/explorer/planner.hpp"
+#include "fpx/explorer/view_gain.hpp"
+
+namespace fpx::explorer {
+
+/// Throws std::invalid_argument naming the first field out of range, by its
+/// preset key (e.g. "sampling_radius_m must be > 0").
+void validate(const ViewGainConfig& config);
+/// The gain's fields too.
+void validate(const PlannerConfig& config);
+
+}  // namespace fpx::explorer
