@@ -52,6 +52,13 @@ std::map<std::int64_t, const RunResult*> complete_runs(const SweepResults& sweep
   return runs;
 }
 
+// The manifest lists runs of the planner in the environment (complete or not).
+bool has_listed_runs(const SweepResults& sweep, const std::string& env,
+                     const std::string& planner) {
+  return std::any_of(sweep.runs.begin(), sweep.runs.end(),
+                     [&](const RunResult& r) { return r.env == env && r.planner == planner; });
+}
+
 BaselineRatio compare(const std::map<std::int64_t, const RunResult*>& planner,
                       const std::map<std::int64_t, const RunResult*>& baseline, RatioMetric metric,
                       const BaselineConfig& config) {
@@ -122,21 +129,15 @@ std::optional<BaselineComparison> compare_with_baseline(const SweepResults& swee
                                                         const BaselineConfig& config) {
   config.validate();
   if (config.planner.empty()) return std::nullopt;
-  const bool listed = std::any_of(sweep.runs.begin(), sweep.runs.end(), [&](const RunResult& r) {
-    return r.env == env && r.planner == config.planner;
-  });
-  if (!listed) return std::nullopt;
+  if (!has_listed_runs(sweep, env, config.planner)) return std::nullopt;
   BaselineComparison out;
   out.baseline = config.planner;
   out.bootstrap = config.bootstrap;
   const auto baseline = complete_runs(sweep, env, config.planner);
   for (const std::string& p : sweep.planners) {
     if (p == config.planner) continue;
+    if (!has_listed_runs(sweep, env, p)) continue;
     const auto runs = complete_runs(sweep, env, p);
-    const bool has_runs =
-        std::any_of(sweep.runs.begin(), sweep.runs.end(),
-                    [&](const RunResult& r) { return r.env == env && r.planner == p; });
-    if (!has_runs) continue;
     for (RatioMetric m : kMetrics) {
       BaselineRatio r = compare(runs, baseline, m, config);
       r.planner = p;
