@@ -16,9 +16,12 @@
 
 namespace fpx::fuzz {
 
-/// Image readers refuse more pixels than this under fuzzing (the limit is
-/// the reader's own option; the default's 200 Mpx would exceed the RSS limit).
-inline constexpr std::uint64_t kMaxPixels = 4'000'000;
+/// Image readers refuse more pixels than this under fuzzing (the limit is the
+/// reader's own option). 512 x 512: a decode takes about a millisecond under
+/// ASan, so a target reaches 10^6 executions; tiny inputs that declare larger
+/// images still exercise the limit check, and the default's 200 Mpx would
+/// exceed the fuzzer's RSS limit.
+inline constexpr std::uint64_t kMaxPixels = 512 * 512;
 
 /// A reader returned something unusable; not caught by the harness (a crash).
 class UnusableResult : public std::logic_error {

@@ -64,6 +64,24 @@ bool png_chunks_fit(const std::string& path) {
   return true;
 }
 
+std::optional<ImageFormat> sniff_image_format(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::array<unsigned char, 8> h{};
+  in.read(reinterpret_cast<char*>(h.data()), h.size());
+  const auto got = std::size_t(in.gcount());
+  // The signatures OpenCV's decoders check, so that the one chosen is this one.
+  if (got >= 8 && std::equal(kPng, kPng + 8, h.begin())) return ImageFormat::kPng;
+  if (got >= 3 && h[0] == 'P' && h[1] >= '1' && h[1] <= '6' && std::isspace(h[2]))
+    return ImageFormat::kNetpbm;
+  if (got >= 2 && h[0] == 'B' && h[1] == 'M') return ImageFormat::kBmp;
+  if (got >= 3 && h[0] == 0xFF && h[1] == 0xD8 && h[2] == 0xFF) return ImageFormat::kJpeg;
+  if (got >= 4 && ((h[0] == 'I' && h[1] == 'I' && h[2] == 42 && h[3] == 0) ||
+                   (h[0] == 'M' && h[1] == 'M' && h[2] == 0 && h[3] == 42)))
+    return ImageFormat::kTiff;
+  return std::nullopt;
+}
+
 std::optional<ImageSize> probe_image_size(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
@@ -77,8 +95,8 @@ std::optional<ImageSize> probe_image_size(const std::string& path) {
     return ImageSize{std::uint64_t(std::abs(std::int64_t(w))),
                      std::uint64_t(std::abs(std::int64_t(h)))};
   }
-  if (got >= 2 && header[0] == 'P' &&
-      (header[1] == '2' || header[1] == '5' || header[1] == '3' || header[1] == '6')) {
+  if (got >= 3 && header[0] == 'P' && header[1] >= '1' && header[1] <= '6' &&
+      std::isspace(header[2])) {
     in.clear();
     in.seekg(2);
     const auto w = netpbm_number(in);

@@ -122,6 +122,8 @@ std::string decoder_reason(const std::string& printed) {
 OccupancyGrid load_map_image(const std::string& image_path, const MapMetadata& metadata,
                              const ImageLimits& limits) {
   if (!geometry::is_file(image_path)) throw InputError(image_path, "image file not found");
+  if (!sniff_image_format(image_path))
+    throw InputError(image_path, "not an image fpx reads (PNG, PGM/PPM/PBM, BMP, JPEG or TIFF)");
   if (const auto size = probe_image_size(image_path)) {
     if (size->width == 0 || size->height == 0)
       throw InputError(image_path, "image is empty (0 pixels)");

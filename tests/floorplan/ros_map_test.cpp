@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
+#include "fpx/floorplan/image_probe.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "test_data.hpp"
 
@@ -168,6 +170,37 @@ TEST(RosMap, OriginPlacesTheLowerLeftCorner) {
 TEST(RosMap, ResolvesImageRelativeToYaml) {
   EXPECT_EQ(resolve_image_path("/a/b/map.yaml", "img/m.pgm"), "/a/b/img/m.pgm");
   EXPECT_EQ(resolve_image_path("/a/b/map.yaml", "/abs/m.pgm"), "/abs/m.pgm");
+}
+
+// Bytes at offset 128 that spell "DICM" make OpenCV try its DICOM decoder, whose
+// library (GDCM) aborts on bad input: only the formats fpx reads reach the decoder.
+TEST(RosMap, OnlyKnownImageFormatsReachTheDecoder) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const std::string dicom = (dir / "fpx_dicom_like.pgm").string();
+  {
+    std::string bytes(128, 'x');
+    bytes += "DICM";
+    bytes += std::string(64, '\0');
+    std::ofstream(dicom, std::ios::binary) << bytes;
+  }
+  MapMetadata metadata;
+  metadata.resolution_m = 0.05;
+  try {
+    load_map_image(dicom, metadata);
+    FAIL() << "accepted a file that is no image fpx reads";
+  } catch (const geometry::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not an image fpx reads"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(dicom);
+  // A Netpbm signature needs whitespace after P1..P6 (OpenCV's check).
+  const std::string netpbm = (dir / "fpx_netpbm.pgm").string();
+  std::ofstream(netpbm, std::ios::binary) << std::string("P5\n2 1\n255\n\x00\xff", 13);
+  EXPECT_EQ(sniff_image_format(netpbm), ImageFormat::kNetpbm);
+  const OccupancyGrid grid = load_map_image(netpbm, metadata);
+  EXPECT_EQ(grid.width, 2);
+  std::ofstream(netpbm, std::ios::binary) << std::string("P5#\n2 1\n255\n\x00\xff", 14);
+  EXPECT_FALSE(sniff_image_format(netpbm));
+  std::filesystem::remove(netpbm);
 }
 
 }  // namespace
