@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -231,7 +233,34 @@ bool inside(const std::vector<Point2>& ring, const Point2& q) {  // even-odd cro
   return in;
 }
 
-double independent_free_area(const json& doc) {
+struct RasterAreas {
+  double free_m2 = 0;     // outline - (obstacles - doors)
+  double largest_m2 = 0;  // its largest 4-connected component: the reachable region
+};
+
+// Area of the largest 4-connected component of the `free` cells (breadth-first).
+std::size_t largest_component(const std::vector<std::uint8_t>& free, int size) {
+  std::vector<std::uint8_t> seen(free.size(), 0);
+  std::vector<int> queue;
+  std::size_t best = 0;
+  for (int s = 0; s < size * size; ++s) {
+    if (!free[s] || seen[s]) continue;
+    queue.assign(1, s);
+    seen[s] = 1;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const int u = queue[head], x = u % size;
+      for (const int v : {x > 0 ? u - 1 : -1, x + 1 < size ? u + 1 : -1, u - size, u + size})
+        if (v >= 0 && v < size * size && free[v] && !seen[v]) {
+          seen[v] = 1;
+          queue.push_back(v);
+        }
+    }
+    best = std::max(best, queue.size());
+  }
+  return best;
+}
+
+RasterAreas independent_free_area(const json& doc) {
   double lon_sum = 0, lat_sum = 0;
   int n = 0;
   for (const json& f : doc["features"])
@@ -274,9 +303,13 @@ double independent_free_area(const json& doc) {
       }
     }
   }
+  std::vector<std::uint8_t> free(size * size, 0);
   std::size_t free_cells = 0;
-  for (int i = 0; i < size * size; ++i) free_cells += outline[i] && !(blocked[i] && !door[i]);
-  return double(free_cells) * cell * cell;
+  for (int i = 0; i < size * size; ++i) {
+    free[i] = outline[i] && !(blocked[i] && !door[i]);
+    free_cells += free[i];
+  }
+  return {double(free_cells) * cell * cell, double(largest_component(free, size)) * cell * cell};
 }
 
 class WrldFloor : public ::testing::TestWithParam<std::string> {};
@@ -291,10 +324,15 @@ TEST_P(WrldFloor, FreeSpaceIsOutlineMinusObstaclesPlusDoors) {
   for (const auto& r : plan.other_regions) area += geometry::area(r);
   std::ifstream in(path);
   const json doc = json::parse(in);
-  const double expected = independent_free_area(doc);
-  EXPECT_NEAR(area / expected, 1.0, 0.003) << area << " vs raster " << expected;
-  // The reachable region is most of the floor: rooms are joined through their doors.
-  EXPECT_GT(geometry::area(plan.free), 0.9 * area);
+  const RasterAreas expected = independent_free_area(doc);
+  EXPECT_NEAR(area / expected.free_m2, 1.0, 0.003) << area << " vs raster " << expected.free_m2;
+  // The reachable region (rooms joined through their doors) is the raster's largest
+  // component. Not all of the free area: the files have rooms without a door feature
+  // (a balcony on floor 2, eight offices on floor 3) and strips between windows and
+  // the outline; those stay separate regions.
+  const double reachable = geometry::area(plan.free);
+  EXPECT_NEAR(reachable / expected.largest_m2, 1.0, 0.003)
+      << reachable << " vs raster " << expected.largest_m2;
   // Every room of the file is labelled and drawn.
   std::size_t rooms = 0;
   for (const json& f : doc["features"]) {
