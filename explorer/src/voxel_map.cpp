@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "fpx/geometry/atomic_write.hpp"
+#include "fpx/geometry/stderr_capture.hpp"
 
 namespace fpx::explorer {
 
@@ -223,8 +224,14 @@ std::size_t VoxelMap::scans() const { return impl_->scans; }
 std::string VoxelMap::binary() const {
   std::ostringstream out(std::ios::binary);
   // writeBinaryConst: the const overload writes the ML tree without pruning
-  // the caller's copy.
-  if (!impl_->tree.writeBinaryConst(out)) throw std::runtime_error("octomap writeBinary failed");
+  // the caller's copy. Debian's liboctomap reports its progress (" done.") on
+  // stderr: keep it off the user's terminal.
+  bool written = false;
+  {
+    const geometry::StderrCapture quiet;
+    written = impl_->tree.writeBinaryConst(out);
+  }
+  if (!written) throw std::runtime_error("octomap writeBinary failed");
   return out.str();
 }
 

@@ -17,6 +17,9 @@ TEST(ExploreCli, ShortRunWritesCoverageCurveAndSummary) {
   const CommandResult r =
       run_fpx("explore --env maze --planner rcp --duration 20s -o out", dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
+  // Nothing of a third-party library reaches stderr (OctoMap reports " done." when
+  // it writes map.bt; no progress bar: stderr is not a terminal).
+  EXPECT_EQ(r.err, "");
   std::istringstream csv(read_text(dir.path() / "out" / "coverage.csv"));
   std::string line;
   std::getline(csv, line);
