@@ -1,20 +1,14 @@
 // fpx eval reloc RUN_DIR --queries QDIR -o OUT: the re-localization metric of
 // a run's map against a query set (reloc.json, queries.csv).
 
-#include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 
 #include "commands.hpp"
-#include "fpx/evaluation/relocalization.hpp"
-#include "fpx/geometry/atomic_write.hpp"
+#include "fpx/evaluation/run_relocalization.hpp"
 #include "fpx/geometry/input_error.hpp"
-#include "fpx/geometry/path_checks.hpp"
 
 namespace fpx::cli {
 namespace {
@@ -28,61 +22,17 @@ struct RelocOptions {
   evaluation::RelocalizationConfig config;
 };
 
-// The run's environment and world seed from its summary.json (when present),
-// which must be the query set's: landmark ids only correspond within one world.
-// Returns the run's name, "<environment>/<planner>/seed-<N>" (the folder
-// name without a summary: a sweep evaluates runs before renaming them).
-std::string check_same_world(const std::filesystem::path& run, const evaluation::QuerySet& set,
-                             const std::string& queries_file) {
-  const std::filesystem::path summary = run / "summary.json";
-  std::ifstream in(summary);
-  if (!in) return run.string();  // a bare keyframes.json folder
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw geometry::InputError(summary.string(), std::string("not valid JSON: ") + e.what());
-  }
-  const std::string env = j.value("environment", std::string());
-  if (!env.empty() && env != set.environment)
-    throw geometry::InputError(queries_file, "the queries are of environment '" + set.environment +
-                                                 "', the run of '" + env + "'");
-  if (j.contains("world_seed") && j["world_seed"].get<std::uint64_t>() != set.world_seed)
-    throw geometry::InputError(queries_file,
-                               "the queries' world seed differs from the run's (landmarks differ)");
-  return env + "/" + j.value("planner", std::string("?")) + "/seed-" +
-         std::to_string(j.value("seed", std::uint64_t(0)));
-}
-
 void run_reloc(RelocOptions o) {
-  const std::filesystem::path run(o.run);
-  const std::filesystem::path queries_file = geometry::is_dir(o.queries)
-                                                 ? std::filesystem::path(o.queries) / "queries.json"
-                                                 : std::filesystem::path(o.queries);
   try {
     o.config.alignment = evaluation::parse_alignment(o.align);
   } catch (const std::invalid_argument&) {
     throw geometry::InputError("--align", "must be none, se3, sim3 or posyaw");
   }
   o.config.max_view_angle_rad = o.max_view_angle_deg * std::numbers::pi / 180.0;
-  const auto map = evaluation::read_keyframes_json((run / "keyframes.json").string());
-  const evaluation::QuerySet set = evaluation::read_queries_json(queries_file.string());
-  const std::string name = check_same_world(run, set, queries_file.string());
-  // The run's fidelity decides the matcher: words when its measurements carry them.
-  o.config.match = evaluation::detect_match(map);
-  if (evaluation::detect_match(set) != o.config.match)
-    throw geometry::InputError(queries_file.string(),
-                               "the query set and the run were simulated with different "
-                               "fidelities (appearance words in one only): regenerate the queries "
-                               "with the run's --fidelity");
-  const evaluation::RelocalizationResult r =
-      evaluation::evaluate_relocalization(map, set, o.config);
-  const std::filesystem::path out(o.output);
-  std::filesystem::create_directories(out);
-  geometry::write_file_atomically((out / "queries.csv").string(),
-                                  evaluation::format_relocalization_csv(r));
-  geometry::write_file_atomically((out / "reloc.json").string(),
-                                  evaluation::format_relocalization_json(r, o.config, name));
+  const evaluation::RunRelocalization run =
+      evaluation::evaluate_run_relocalization(o.run, o.queries, o.config);
+  evaluation::write_run_relocalization(o.output, run);
+  const evaluation::RelocalizationResult& r = run.result;
   std::printf(
       "%zu of %zu queries localized (%zu map landmarks); error mean %.2f m, median %.2f m\n",
       r.localized, r.queries.size(), r.map_landmarks, r.mean_error_m, r.median_error_m);

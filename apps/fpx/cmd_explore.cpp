@@ -7,24 +7,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "commands.hpp"
 #include "fidelity_option.hpp"
 #include "fpx/evaluation/ate.hpp"
-#include "fpx/evaluation/planar_error.hpp"
 #include "fpx/evaluation/sweep_grid.hpp"
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/explorer/explore.hpp"
-#include "fpx/explorer/run_log.hpp"
-#include "fpx/geometry/atomic_write.hpp"
+#include "fpx/explorer/run_summary.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/polygon.hpp"
 #include "import_options.hpp"
-#include "localization_json.hpp"
 #include "progress_bar.hpp"
 
 namespace fpx::cli {
@@ -81,74 +75,19 @@ void run_explore(const ExploreOptions& o) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
-  const std::filesystem::path dir(o.output);
-  explorer::write_run_logs(o.output, result.simulation);
-  std::string csv = "t_s,free_area_fraction,wall_length_fraction\n";
-  for (std::size_t k = 0; k < result.observed_fraction.size(); ++k) {
-    char line[80];
-    std::snprintf(line, sizeof line, "%zu,%.6f,%.6f\n", k, result.observed_fraction[k],
-                  result.observed_wall_fraction[k]);
-    csv += line;
-  }
-  geometry::write_file_atomically((dir / "coverage.csv").string(), csv);
-  const auto& p = result.planner;
-  nlohmann::ordered_json tree{{"planner", config.planner.name},
-                              {"expansions", p.expansions},
-                              {"nodes_added", p.nodes_added},
-                              {"rewirings", p.rewirings},
-                              {"gain_evaluations", p.gain_evaluations},
-                              {"voxels_traced", p.voxels_traced},
-                              {"segments", p.segments},
-                              {"backtracks", p.backtracks},
-                              {"global_searches", p.global_searches},
-                              {"global_routes", p.global_routes}};
-  geometry::write_file_atomically((dir / "planner.json").string(), tree.dump(2) + "\n");
+  explorer::ExplorationRunInfo info;
+  info.run = {env_name, o.seed, o.world_seed, fidelity, wall_s};
+  info.planner = config.planner.name;
+  info.oracle = explorer::is_oracle(config.planner);
+  info.aided_slam = o.floorplan_aided_slam;
+  info.free_area_m2 = geometry::area(world.plan().free);
+  explorer::write_exploration_outputs(o.output, info, result);
 
   const auto& sim = result.simulation;
   const auto ate =
       evaluation::compute_ate(sim.ground_truth, sim.estimate, {evaluation::Alignment::none});
-  std::size_t closures = 0;
-  for (const auto& e : sim.odometry_events)
-    closures += e.kind == explorer::OdometryEvent::Kind::kLoopClosure;
+  const std::size_t closures = explorer::loop_closure_count(sim);
   const double coverage = result.observed_fraction.empty() ? 0.0 : result.observed_fraction.back();
-  nlohmann::ordered_json j;
-  j["format"] = "fpx-exploration";
-  j["version"] = 1;
-  j["environment"] = env_name;
-  j["planner"] = config.planner.name;
-  j["oracle"] =
-      config.planner.cost != explorer::CostKind::kTime &&
-      config.planner.reference == explorer::ReferenceKind::kTruePose;  // reads the true pose
-  j["seed"] = o.seed;
-  j["world_seed"] = o.world_seed;
-  j["simulated_s"] = sim.stats.duration_s;
-  j["distance_m"] = sim.stats.distance_m;
-  j["free_area_fraction"] = coverage;
-  j["free_area_m2"] = geometry::area(world.plan().free);
-  j["wall_length_fraction"] =
-      result.observed_wall_fraction.empty() ? 0.0 : result.observed_wall_fraction.back();
-  j["keyframes"] = sim.keyframes.size();
-  j["loop_closures"] = closures;
-  j.update(loop_closure_json(sim.loop_closures));
-  j["diverged"] = sim.diverged;
-  j["divergence_detected"] = sim.divergence_detected;
-  j["collisions"] = sim.collisions.size();
-  j["ate_online"] = {{"rmse_m", ate.translation.rmse}, {"max_m", ate.translation.max}};
-  if (!result.floorplan_truth.empty()) {
-    // The floor-plan reference against the truth, next to the odometry it corrects.
-    const auto fp = evaluation::planar_error(result.floorplan_truth, result.floorplan_estimate);
-    const auto od = evaluation::planar_error(result.floorplan_truth, result.floorplan_odometry);
-    const auto& st = result.floorplan_stats;
-    j["localization"] = {
-        {"samples", result.floorplan_truth.size()}, {"aided_slam", o.floorplan_aided_slam},
-        {"slam_fixes", sim.floorplan_fixes},        {"updates", localization_updates_json(st)},
-        {"floorplan", planar_error_json(fp)},       {"odometry", planar_error_json(od)}};
-    evaluation::write_tum((dir / "floorplan.tum").string(), result.floorplan_estimate);
-  }
-  j["fidelity"] = explorer::fidelity_json(fidelity);
-  j["wall_time_s"] = wall_s;
-  j["real_time_factor"] = wall_s > 0.0 ? sim.stats.duration_s / wall_s : 0.0;
-  geometry::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
   std::printf(
       "%s: %.0f s simulated, %.1f m flown, coverage %.1f %%, %zu collisions, %zu loop "
       "closures, ATE %.2f m, %.0fx real time\n",

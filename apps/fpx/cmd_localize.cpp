@@ -13,11 +13,11 @@
 #include "fpx/evaluation/planar_error.hpp"
 #include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/explorer/floorplan_reference.hpp"
+#include "fpx/explorer/run_summary.hpp"
 #include "fpx/explorer/simulation.hpp"
 #include "fpx/geometry/atomic_write.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "import_options.hpp"
-#include "localization_json.hpp"
 #include "progress_bar.hpp"
 
 namespace fpx::cli {
@@ -103,9 +103,9 @@ void run_localize(const LocalizeOptions& o) {
   j["environment"] = env;
   j["samples"] = truth.size();
   j["rate_hz"] = o.rate_hz;
-  j["updates"] = localization_updates_json(st);
-  j["floorplan"] = planar_error_json(fp);
-  j["odometry"] = planar_error_json(od);
+  j["updates"] = explorer::localization_updates_json(st);
+  j["floorplan"] = explorer::planar_error_json(fp);
+  j["odometry"] = explorer::planar_error_json(od);
   evaluation::write_tum((out / "floorplan.tum").string(), floorplan_estimate);
   evaluation::write_tum((out / "odometry.tum").string(), odometry);
   geometry::write_file_atomically((out / "localization.json").string(), j.dump(2) + "\n");

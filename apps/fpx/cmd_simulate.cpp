@@ -1,24 +1,20 @@
 // fpx simulate --env ENV --trajectory PATH -o DIR: fly a given path through a
 // simulated world and write the run logs plus summary.json.
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "commands.hpp"
 #include "fidelity_option.hpp"
 #include "fpx/evaluation/ate.hpp"
 #include "fpx/explorer/flight_plan.hpp"
-#include "fpx/explorer/run_log.hpp"
+#include "fpx/explorer/run_summary.hpp"
 #include "fpx/explorer/simulation.hpp"
-#include "fpx/geometry/atomic_write.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "import_options.hpp"
 #include "progress_bar.hpp"
@@ -43,19 +39,6 @@ struct SimulateOptions {
   bool progress = false;
   std::string fidelity = explorer::to_string(explorer::default_profile());
 };
-
-double peak_rss_mb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
-
-nlohmann::ordered_json error_stats(const evaluation::AteResult& ate) {
-  return {{"rmse_m", ate.translation.rmse},
-          {"mean_m", ate.translation.mean},
-          {"max_m", ate.translation.max},
-          {"rotation_rmse_deg", ate.rotation_deg.rmse}};
-}
 
 void run_simulate(const SimulateOptions& o) {
   auto bad = [&](const std::string& what) { throw geometry::InputError(o.trajectory, what); };
@@ -98,62 +81,18 @@ void run_simulate(const SimulateOptions& o) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
-  explorer::write_run_logs(o.output, result);
+  explorer::SimulationRunInfo info;
+  info.run = {env_name, o.seed, o.world_seed, fidelity, wall_s};
+  info.trajectory = o.trajectory;
+  info.follow = config.follow;
+  info.landmarks = world.landmarks().landmarks().size();
+  explorer::write_simulation_outputs(o.output, info, result, config.dt);
 
-  // The online estimate shares the world frame with ground truth (it starts
-  // at the true pose): ATE without alignment, and with SE(3) for reference.
   const auto ate =
       evaluation::compute_ate(result.ground_truth, result.estimate, {evaluation::Alignment::none});
-  std::size_t closures = 0;
-  double diverged_at = -1.0;
-  for (const auto& e : result.odometry_events) {
-    if (e.kind == explorer::OdometryEvent::Kind::kLoopClosure) ++closures;
-    if (e.kind == explorer::OdometryEvent::Kind::kDivergence && diverged_at < 0.0)
-      diverged_at = e.time;
-  }
+  const std::size_t closures = explorer::loop_closure_count(result);
   const explorer::VoxelCounts voxels = result.map->counts();
   const auto& s = result.stats;
-  nlohmann::ordered_json j;
-  j["format"] = "fpx-simulation";
-  j["version"] = 1;
-  j["environment"] = env_name;
-  j["trajectory"] = o.trajectory;
-  j["seed"] = o.seed;
-  j["world_seed"] = o.world_seed;
-  j["follow"] = o.follow;
-  j["simulated_s"] = s.duration_s;
-  j["ticks"] = s.ticks;
-  j["distance_m"] = s.distance_m;
-  j["waypoints"] = s.waypoints;
-  j["waypoints_flown"] = s.waypoints_flown;
-  j["timed_out"] = s.timed_out;
-  j["keyframes"] = result.keyframes.size();
-  j["loop_closures"] = closures;
-  j.update(loop_closure_json(result.loop_closures));
-  j["diverged"] = result.diverged;
-  j["divergence_detected"] = result.divergence_detected;
-  if (result.diverged) j["diverged_at_s"] = diverged_at;
-  j["collisions"] = result.collisions.size();
-  j["collision_s"] = static_cast<double>(s.collision_ticks) * config.dt;
-  j["mean_tracked_landmarks"] = s.mean_tracked;
-  j["landmarks"] = world.landmarks().landmarks().size();
-  j["ate_online"] = error_stats(ate);
-  j["final_error_m"] =
-      (result.ground_truth.poses.back().translation - result.estimate.poses.back().translation)
-          .norm();
-  j["map"] = {{"resolution_m", o.map_resolution_m},
-              {"scans", s.scans},
-              {"rays", s.rays},
-              {"occupied_voxels", voxels.occupied},
-              {"free_voxels", voxels.free},
-              {"memory_mb", static_cast<double>(result.map->memory_bytes()) / 1e6}};
-  j["fidelity"] = explorer::fidelity_json(fidelity);
-  j["wall_time_s"] = wall_s;
-  j["real_time_factor"] = wall_s > 0.0 ? s.duration_s / wall_s : 0.0;
-  j["peak_rss_mb"] = peak_rss_mb();
-  geometry::write_file_atomically((std::filesystem::path(o.output) / "summary.json").string(),
-                                  j.dump(2) + "\n");
-
   std::printf("simulated %.1f s (%.1f m, %zu waypoints) in %.2f s wall: %.0fx real time\n",
               s.duration_s, s.distance_m, s.waypoints_flown, wall_s,
               wall_s > 0.0 ? s.duration_s / wall_s : 0.0);

@@ -1,9 +1,7 @@
 #pragma once
-// --fidelity NAME|FILE.yaml, shared by simulate, explore, queries and sweep,
-// and the loop-closure counts every run summary carries.
+// --fidelity NAME|FILE.yaml, shared by simulate, explore, queries and sweep.
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "fpx/explorer/fidelity.hpp"
@@ -27,14 +25,6 @@ inline explorer::FidelityConfig apply_fidelity_option(const std::string& fidelit
   explorer::FidelityConfig f = explorer::read_fidelity(fidelity);
   explorer::apply_fidelity(f, world, sim);
   return f;
-}
-
-inline nlohmann::ordered_json loop_closure_json(const explorer::LoopClosureStats& s) {
-  return {{"loop_closure_candidates", s.candidates},
-          {"loop_closures_accepted", s.accepted},
-          {"loop_closures_rejected", s.rejected},
-          {"loop_closures_rejected_by_gate", s.rejected_gate},
-          {"false_loop_closures_accepted", s.false_accepted}};
 }
 
 }  // namespace fpx::cli

@@ -1,8 +1,9 @@
 #include "fpx/explorer/explore.hpp"
 
-#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <optional>
 
@@ -29,22 +30,165 @@ class TruePose final : public ReferencePose {
   const FlightSimulator* sim_;
 };
 
+// The built-in tree planners behind the framework interface. With a
+// floor-plan reference (dafp), the reference learns the agent's pose before
+// every move it plans.
+class TreePlanner final : public ExplorationPlanner {
+ public:
+  TreePlanner(const PlannerConfig& config, std::uint64_t seed,
+              std::shared_ptr<const ReferencePose> reference,
+              std::optional<coverage::TourFollower> tour, const ObstacleMemory* obstacles,
+              std::shared_ptr<FloorPlanReference> floorplan_reference)
+      : planner_(config, seed, std::move(reference), std::move(tour), obstacles),
+        floorplan_reference_(std::move(floorplan_reference)) {}
+
+  void think(AgentView& view) override {
+    planner_.expand(view.map(), view.estimate(), planner_.config().expansions_per_s);
+  }
+  Waypoint next(AgentView& view, std::optional<double> max_segment_m) override {
+    if (floorplan_reference_) floorplan_reference_->set_pose(view.T_O_B(), view.T_W_B());
+    return planner_.next(view.map(), view.estimate(), max_segment_m);
+  }
+  bool segment_clear(AgentView& view, const Eigen::Vector3d& a, const Eigen::Vector3d& b) override {
+    return planner_.segment_clear(view.map(), a, b);
+  }
+  void apply_correction(const geometry::SE3& C) override { planner_.apply_correction(C); }
+  PlannerStats stats() const override { return planner_.stats(); }
+
+ private:
+  Planner planner_;
+  std::shared_ptr<FloorPlanReference> floorplan_reference_;
+};
+
+// Times the planner it wraps (wall clock).
+class TimedPlanner final : public ExplorationPlanner {
+ public:
+  explicit TimedPlanner(ExplorationPlanner& inner) : inner_(&inner) {}
+  void think(AgentView& view) override {
+    const auto start = Clock::now();
+    inner_->think(view);
+    timing_.think_wall_s += seconds_since(start);
+  }
+  Waypoint next(AgentView& view, std::optional<double> max_segment_m) override {
+    const auto start = Clock::now();
+    const Waypoint w = inner_->next(view, max_segment_m);
+    timing_.next_wall_s += seconds_since(start);
+    ++timing_.decisions;
+    return w;
+  }
+  bool segment_clear(AgentView& view, const Eigen::Vector3d& a, const Eigen::Vector3d& b) override {
+    return inner_->segment_clear(view, a, b);
+  }
+  void apply_correction(const geometry::SE3& C) override { inner_->apply_correction(C); }
+  PlannerStats stats() const override { return inner_->stats(); }
+  const PlannerTiming& timing() const { return timing_; }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  }
+  ExplorationPlanner* inner_;
+  PlannerTiming timing_;
+};
+
+// The floor-plan tour of dap-tsp / dafp-tsp: viewpoints that see every wall
+// with the 90 deg camera, in TSP order from the start.
+std::optional<coverage::TourFollower> floorplan_tour(const World& world) {
+  coverage::RouteConfig route_config;
+  route_config.sensor.fov_rad = std::numbers::pi / 2.0;
+  route_config.sensor.range_m = 5.0;
+  route_config.coverage_step_m = 0.0;
+  const coverage::RouteResult route =
+      coverage::plan_visibility_route(world.plan(), world.start().position.head<2>(), route_config);
+  std::vector<geometry::Point2> vertices;
+  for (const auto& v : route.viewpoints)
+    if (vertices.empty() || (vertices.back() - v.position).norm() > 1e-9)
+      vertices.push_back(v.position);
+  if (vertices.empty()) return std::nullopt;
+  return coverage::TourFollower(std::move(vertices));
+}
+
+// One run: the simulator, the observed-area bookkeeping and the loop that
+// lets `planner` think once per simulated second and the executor fly its moves.
+class Run {
+ public:
+  Run(const World& world, const ExploreConfig& config, std::uint64_t seed)
+      : config_(config),
+        sim_(world, config.simulation, seed, {world.start().position, world.start().yaw_rad}),
+        observed_(world.plan(), config.observed_cell_m) {
+    sim_.clear_start({0.6, 0.6, 0.6});
+    sim_.set_scan_observer(
+        [this](const geometry::SE3& T_W_C, const render::DepthImage& image,
+               const render::DepthCamera& camera) { observed_.add_scan(T_W_C, image, camera); });
+  }
+
+  FlightSimulator& sim() { return sim_; }
+  ExploreResult& result() { return result_; }
+  // Floor-plan-aided SLAM: a fix to add to the pose graph after this tick.
+  void set_pending_fix(const Waypoint& fix) { pending_fix_ = fix; }
+
+  ExploreResult fly(ExplorationPlanner& planner, const ExploreProgress& progress);
+
+ private:
+  const ExploreConfig& config_;
+  FlightSimulator sim_;
+  ObservedArea observed_;
+  ExploreResult result_;
+  std::optional<Waypoint> pending_fix_;
+};
+
+ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progress) {
+  TimedPlanner planner(inner);
+  AgentView view(sim_);
+  MoveExecutor executor(config_.executor);
+  geometry::SE3 T_W_O = sim_.odometry().correction();
+  const auto per_second = static_cast<std::int64_t>(std::llround(1.0 / sim_.config().dt));
+  const auto end = static_cast<std::int64_t>(std::llround(config_.duration_s / sim_.config().dt));
+  result_.observed_fraction.push_back(observed_.fraction());
+  result_.observed_wall_fraction.push_back(observed_.wall_fraction());
+  while (sim_.ticks() < end) {
+    if (sim_.ticks() % per_second == 0) planner.think(view);  // one simulated second's budget
+    // A diverged estimator (the agent knows: its tracking is lost) makes the
+    // agent hold its position for the rest of the run, as a real MAV would
+    // rather than fly on a pose it cannot trust.
+    if (sim_.idle() && !sim_.odometry().divergence_detected()) executor.step(sim_, view, planner);
+    sim_.tick();
+    if (pending_fix_) {
+      sim_.add_floorplan_fix(*pending_fix_);
+      pending_fix_.reset();
+    }
+    if (const geometry::SE3& now = sim_.odometry().correction();
+        now.translation != T_W_O.translation || now.rotation.coeffs() != T_W_O.rotation.coeffs()) {
+      planner.apply_correction(now * T_W_O.inverse());  // a loop closure moved the estimate
+      T_W_O = now;
+    }
+    if (sim_.ticks() % per_second == 0) {
+      result_.observed_fraction.push_back(observed_.fraction());
+      result_.observed_wall_fraction.push_back(observed_.wall_fraction());
+      if (progress) progress(sim_.time(), observed_.fraction());
+    }
+  }
+  result_.planner = planner.stats();
+  result_.timing = planner.timing();
+  result_.simulation = sim_.finish();
+  return std::move(result_);
+}
+
 }  // namespace
 
 ExploreResult explore(const World& world, const ExploreConfig& config, std::uint64_t seed,
+                      ExplorationPlanner& planner, const ExploreProgress& progress) {
+  Run run(world, config, seed);
+  return run.fly(planner, progress);
+}
+
+ExploreResult explore(const World& world, const ExploreConfig& config, std::uint64_t seed,
                       const ExploreProgress& progress) {
-  const floorplan::StartPose& s = world.start();
-  FlightSimulator sim(world, config.simulation, seed, {s.position, s.yaw_rad});
-  sim.clear_start({0.6, 0.6, 0.6});
-  ObservedArea observed(world.plan(), config.observed_cell_m);
-  sim.set_scan_observer(
-      [&](const geometry::SE3& T_W_C, const render::DepthImage& image,
-          const render::DepthCamera& camera) { observed.add_scan(T_W_C, image, camera); });
-  ExploreResult result;
+  Run run(world, config, seed);
+  FlightSimulator& sim = run.sim();
   std::shared_ptr<const ReferencePose> reference;
   std::shared_ptr<FloorPlanReference> floorplan_reference;
-  std::optional<Waypoint> pending_fix;  // floor-plan-aided SLAM: applied after the tick
-  std::optional<coverage::TourFollower> tour;
   if (config.planner.cost != CostKind::kTime) {
     if (config.planner.reference == ReferenceKind::kFloorPlan) {
       floorplan_reference = std::make_shared<FloorPlanReference>(world.plan());
@@ -57,8 +201,9 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
         if (floorplan_reference->add_scan(T_O_B, T_W_B_est, sim.config().mapping.camera.T_B_C,
                                           image, camera) &&
             config.simulation.odometry.floorplan_fix.enabled)
-          pending_fix = floorplan_reference->corrected(T_O_B, T_W_B_est.translation.z());
+          run.set_pending_fix(floorplan_reference->corrected(T_O_B, T_W_B_est.translation.z()));
         // Evaluation bookkeeping: the reference next to the truth.
+        ExploreResult& result = run.result();
         result.floorplan_estimate.push_back(t,
                                             floorplan_reference->corrected_pose(T_O_B, T_W_B_est));
         result.floorplan_odometry.push_back(t, T_W_B_est);
@@ -68,133 +213,18 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
       reference = std::make_shared<TruePose>(sim);
     }
   }
-  if (config.planner.cost == CostKind::kTourDistance) {
-    // The floor-plan tour (coverage issue): viewpoints that see every wall
-    // with the 90 deg camera, in TSP order from the start.
-    coverage::RouteConfig route_config;
-    route_config.sensor.fov_rad = std::numbers::pi / 2.0;
-    route_config.sensor.range_m = 5.0;
-    route_config.coverage_step_m = 0.0;
-    const coverage::RouteResult route =
-        coverage::plan_visibility_route(world.plan(), s.position.head<2>(), route_config);
-    std::vector<geometry::Point2> vertices;
-    for (const auto& v : route.viewpoints)
-      if (vertices.empty() || (vertices.back() - v.position).norm() > 1e-9)
-        vertices.push_back(v.position);
-    if (!vertices.empty()) tour.emplace(std::move(vertices));
-  }
-  // How far off the move the camera may point during a flight: the
-  // look-ahead cone when yawing while flying, else none (face the move).
-  const double planned_flight_cone =
-      config.yaw_while_flying ? config.look_ahead_half_angle_rad : 0.0;
+  std::optional<coverage::TourFollower> tour;
+  if (config.planner.cost == CostKind::kTourDistance) tour = floorplan_tour(world);
   // The planner's time cost models this executor (with enough landmarks).
   PlannerConfig planner_config = config.planner;
-  planner_config.turn_free_half_angle_rad = planned_flight_cone;
-  planner_config.straight_move_max_m =
-      config.face_the_move ? config.turn_min_distance_m : std::numeric_limits<double>::infinity();
-  Planner planner(planner_config, seed ^ 0x9E3779B97F4A7C15ULL, reference, std::move(tour),
-                  &sim.obstacles());
-  geometry::SE3 T_W_O = sim.odometry().correction();
-
-  // The executor of the planner's moves (see ExploreConfig::face_the_move).
-  enum class Phase { kPlan, kTurned, kLooking, kFlying };
-  Phase phase = Phase::kPlan;
-  Waypoint goal;
-  double heading = 0.0, look_until = 0.0;
-  const double dt = sim.config().dt;
-  const auto per_second = static_cast<std::int64_t>(std::llround(1.0 / dt));
-  const auto end = static_cast<std::int64_t>(std::llround(config.duration_s / dt));
-  result.observed_fraction.push_back(observed.fraction());
-  result.observed_wall_fraction.push_back(observed.wall_fraction());
-  while (sim.ticks() < end) {
-    if (sim.ticks() % per_second == 0) {
-      // The planning budget of one simulated second.
-      planner.expand(sim.map(), as_waypoint(sim.estimate()), config.planner.expansions_per_s);
-    }
-    // A diverged estimator (the agent knows: its tracking is lost) makes the
-    // agent hold its position for the rest of the run, as a real MAV would
-    // rather than fly on a pose it cannot trust.
-    if (sim.idle() && !sim.odometry().divergence_detected()) {
-      const Waypoint agent = as_waypoint(sim.estimate());
-      switch (phase) {
-        case Phase::kPlan: {
-          if (floorplan_reference)
-            floorplan_reference->set_pose(sim.odometry().odometry_pose(), sim.estimate());
-          // A well-tracked move may be long, short and unfaced, and may yaw on the way.
-          const bool well_tracked =
-              sim.odometry().tracked_landmarks() >= config.well_tracked_min_landmarks;
-          goal = planner.next(
-              sim.map(), agent,
-              well_tracked ? std::nullopt : std::optional(config.max_segment_few_landmarks_m));
-          const Eigen::Vector2d move = (goal.position - agent.position).head<2>();
-          const double unfaced_max_m =
-              well_tracked ? config.turn_min_distance_m : config.turn_min_distance_few_landmarks_m;
-          if (!config.face_the_move || move.norm() <= unfaced_max_m) {
-            sim.command(goal);
-            break;
-          }
-          const double move_heading = std::atan2(move.y(), move.x());
-          // This move's flight cone: none while the VIO tracks few landmarks.
-          const double flight_cone = well_tracked ? planned_flight_cone : 0.0;
-          const double cone = config.look_ahead_half_angle_rad;
-          const double off = std::remainder(agent.yaw - move_heading, 2.0 * std::numbers::pi);
-          // Fly towards the node's view yaw as far as the flight cone allows:
-          // yaw_fly = heading + clamp(wrap(yaw_goal - heading), -cone, cone).
-          const double to_view = std::remainder(goal.yaw - move_heading, 2.0 * std::numbers::pi);
-          heading = move_heading + std::clamp(to_view, -flight_cone, flight_cone);
-          if (std::abs(off) <= cone) {
-            // The camera already looks along the move: check it, then fly.
-            phase = Phase::kLooking;
-            look_until = sim.time();
-            break;
-          }
-          // Turn until the move lies on the flight cone's near edge.
-          sim.command({agent.position, move_heading + std::copysign(flight_cone, off)});
-          phase = Phase::kTurned;
-          break;
-        }
-        case Phase::kTurned: {
-          // Hover until a depth image from the turned pose is in the map: the
-          // one of this tick if images fall on it, else the next one.
-          look_until = static_cast<double>(sim.next_scan_tick()) * dt;
-          phase = Phase::kLooking;
-          break;
-        }
-        case Phase::kLooking:
-          if (sim.time() + 1e-9 < look_until) break;  // hover until a new depth image is in
-          if (planner.segment_clear(sim.map(), agent.position, goal.position)) {
-            sim.command({goal.position, heading});
-            phase = Phase::kFlying;
-          } else {
-            phase = Phase::kPlan;  // what the camera sees now blocks it: plan again
-          }
-          break;
-        case Phase::kFlying:
-          if (config.turn_to_view_yaw)
-            sim.command({agent.position, goal.yaw});  // the view the node was chosen for
-          phase = Phase::kPlan;
-          break;
-      }
-    }
-    sim.tick();
-    if (pending_fix) {
-      sim.add_floorplan_fix(*pending_fix);
-      pending_fix.reset();
-    }
-    if (const geometry::SE3& now = sim.odometry().correction();
-        now.translation != T_W_O.translation || now.rotation.coeffs() != T_W_O.rotation.coeffs()) {
-      planner.apply_correction(now * T_W_O.inverse());  // a loop closure moved the estimate
-      T_W_O = now;
-    }
-    if (sim.ticks() % per_second == 0) {
-      result.observed_fraction.push_back(observed.fraction());
-      result.observed_wall_fraction.push_back(observed.wall_fraction());
-      if (progress) progress(sim.time(), observed.fraction());
-    }
-  }
-  result.planner = planner.stats();
+  planner_config.turn_free_half_angle_rad = config.executor.flight_cone_rad();
+  planner_config.straight_move_max_m = config.executor.face_the_move
+                                           ? config.executor.turn_min_distance_m
+                                           : std::numeric_limits<double>::infinity();
+  TreePlanner planner(planner_config, seed ^ 0x9E3779B97F4A7C15ULL, reference, std::move(tour),
+                      &sim.obstacles(), floorplan_reference);
+  ExploreResult result = run.fly(planner, progress);
   if (floorplan_reference) result.floorplan_stats = floorplan_reference->stats();
-  result.simulation = sim.finish();
   return result;
 }
 

@@ -9,6 +9,7 @@
 #include "fpx/explorer/frontier_route.hpp"
 #include "fpx/explorer/planner_validate.hpp"
 #include "fpx/explorer/pose_graph.hpp"
+#include "fpx/explorer/segment_check.hpp"
 #include "fpx/geometry/portable_random.hpp"
 
 namespace fpx::explorer {
@@ -75,23 +76,7 @@ double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
 
 bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
                            const Eigen::Vector3d& b) const {
-  // The segment and two copies offset by the clearance to either side must
-  // run through known free space, and the end must keep the clearance ahead.
-  if (!map.segment_free(a, b)) return false;
-  const Eigen::Vector3d d = b - a;
-  const double length = d.norm();
-  // The side copies start one clearance along the segment: an agent that is
-  // already near a wall in its map may still move away from it.
-  if (length > config_.clearance_m) {
-    Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(d);
-    if (side.norm() < 1e-9) side = Eigen::Vector3d::UnitX();
-    side = config_.clearance_m * side.normalized();
-    const Eigen::Vector3d a_off = a + config_.clearance_m / length * d;
-    for (const Eigen::Vector3d& o : {side, Eigen::Vector3d(-side)})
-      if (!map.segment_free(a_off + o, b + o)) return false;
-  }
-  if (length > 1e-9 && !map.segment_free(b, b + config_.clearance_m / length * d)) return false;
-  return !obstacles_ || obstacles_->clear(a, b, config_.clearance_m);
+  return segment_keeps_clearance(map, obstacles_, a, b, config_.clearance_m);
 }
 
 bool Planner::edge_free(const VoxelMap& map, const Eigen::Vector3d& a,

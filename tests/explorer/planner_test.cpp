@@ -365,16 +365,16 @@ TEST_P(ExploreLookAhead, TheMoveStaysInsideTheCameraCone) {
   ExploreConfig c;
   c.planner = load_planner_preset("rcp");
   c.simulation.follow = FollowMode::kEstimate;  // as fpx explore flies
-  c.yaw_while_flying = GetParam().yaw_while_flying;
-  c.well_tracked_min_landmarks = GetParam().min_tracked;
+  c.executor.yaw_while_flying = GetParam().yaw_while_flying;
+  c.executor.well_tracked_min_landmarks = GetParam().min_tracked;
   c.duration_s = 90.0;
   const ExploreResult r = explore(world, c, 5);
   const auto& poses = r.simulation.ground_truth.poses;
   // Runs of motion above 0.2 m/s (the MAV stops between moves); moves no longer than
   // turn_min_distance_m (well tracked) are flown without turning first and are skipped.
   const double faced_from_m = GetParam().faces_short_moves
-                                  ? c.turn_min_distance_few_landmarks_m + 0.1
-                                  : c.turn_min_distance_m + 0.1;
+                                  ? c.executor.turn_min_distance_few_landmarks_m + 0.1
+                                  : c.executor.turn_min_distance_m + 0.1;
   std::size_t moving = 0, long_moving = 0, off_axis = 0, short_moving = 0;
   std::size_t i = 1;
   while (i < poses.size()) {
@@ -390,14 +390,15 @@ TEST_P(ExploreLookAhead, TheMoveStaysInsideTheCameraCone) {
     if (length > faced_from_m)
       for (std::size_t k = i; k < end; ++k) {
         ++moving;
-        short_moving += length <= c.turn_min_distance_m;
-        long_moving += length > c.turn_min_distance_m + 0.1;
+        short_moving += length <= c.executor.turn_min_distance_m;
+        long_moving += length > c.executor.turn_min_distance_m + 0.1;
         const Eigen::Vector3d d = step(k);
         const double off = std::abs(std::remainder(
             std::atan2(d.y(), d.x()) - yaw_of(poses[k].rotation_matrix()), 2.0 * std::numbers::pi));
-        EXPECT_LE(off, c.look_ahead_half_angle_rad + 0.05) << "t = " << 0.1 * double(k) << " s";
+        EXPECT_LE(off, c.executor.look_ahead_half_angle_rad + 0.05)
+            << "t = " << 0.1 * double(k) << " s";
         // (A short move already inside the cone is flown without a turn.)
-        if (length > c.turn_min_distance_m + 0.1) off_axis += off > 0.3;
+        if (length > c.executor.turn_min_distance_m + 0.1) off_axis += off > 0.3;
       }
     i = end;
   }

@@ -1,0 +1,112 @@
+// The planner framework: frontier cells against a hand-counted map, explore()
+// driving a planner of the caller's, and the FrontierCellPlanner baseline.
+
+#include "fpx/explorer/exploration_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "fpx/explorer/explore.hpp"
+#include "fpx/explorer/frontier_cell_planner.hpp"
+#include "fpx/explorer/frontier_cells.hpp"
+#include "fpx/geometry/input_error.hpp"
+
+namespace fpx::explorer {
+namespace {
+
+// A free 2 m box in an otherwise unknown map: the frontier is the box's rim.
+TEST(FrontierCells, TheRimOfAFreeBoxInUnknownSpace) {
+  VoxelMap map;  // 0.15 m voxels, centres at (k + 1/2) 0.15
+  map.mark_free({0.0, 0.0, 0.9}, {2.0, 2.0, 1.1});
+  // Centres inside [0, 2]: k = 0..12, 13 per axis; the rim of a 13 x 13 square.
+  const std::vector<Eigen::Vector3d> cells = frontier_cells(map, {1.0, 1.0, 1.0}, 5.0);
+  ASSERT_EQ(cells.size(), 13u * 4u - 4u);
+  const double lo = 0.075, hi = 12.5 * 0.15;
+  for (const Eigen::Vector3d& c : cells) {
+    const bool on_rim = std::abs(c.x() - lo) < 1e-9 || std::abs(c.x() - hi) < 1e-9 ||
+                        std::abs(c.y() - lo) < 1e-9 || std::abs(c.y() - hi) < 1e-9;
+    EXPECT_TRUE(on_rim) << c.transpose();
+    EXPECT_NEAR(c.z(), 6.5 * 0.15, 1e-9);  // the slice through z = 1.0
+  }
+  // A radius that reaches only the near corner's cells.
+  EXPECT_LT(frontier_cells(map, {0.0, 0.0, 1.0}, 0.5).size(), cells.size());
+}
+
+// The room of ExploreLookAhead: 12 x 9 m with a 6 x 3 m block in the middle.
+World ring_room() {
+  floorplan::EnvironmentPlan env;
+  env.plan.free.outer = {{{0, 0}, {12, 0}, {12, 9}, {0, 9}}};
+  env.plan.free.holes = {{{{3, 3}, {3, 6}, {9, 6}, {9, 3}}}};
+  return World(std::move(env), {}, 7);
+}
+
+// Flies a fixed list of waypoints, then hovers; records what it was asked.
+class Scripted final : public ExplorationPlanner {
+ public:
+  explicit Scripted(std::vector<Waypoint> route) : route_(std::move(route)) {}
+  void think(AgentView&) override { ++thoughts; }
+  Waypoint next(AgentView& view, std::optional<double>) override {
+    ++decisions;
+    last_time_s = view.time_s();
+    if (k_ < route_.size()) return route_[k_++];
+    return view.estimate();
+  }
+  bool segment_clear(AgentView&, const Eigen::Vector3d&, const Eigen::Vector3d&) override {
+    ++checks;  // the room is open: every move is flown
+    return true;
+  }
+  int thoughts = 0, decisions = 0, checks = 0;
+  double last_time_s = 0.0;
+
+ private:
+  std::vector<Waypoint> route_;
+  std::size_t k_ = 0;
+};
+
+TEST(ExploreWithAPlanner, TheExecutorFliesTheCallersWaypoints) {
+  const World world = ring_room();
+  ExploreConfig c;
+  c.simulation.follow = FollowMode::kEstimate;
+  c.duration_s = 60.0;
+  const Eigen::Vector3d start = world.start().position;
+  const std::vector<Waypoint> route = {{start + Eigen::Vector3d(0.0, 1.0, 0.0), 1.57},
+                                       {start + Eigen::Vector3d(1.0, 1.0, 0.0), 0.0}};
+  Scripted planner(route);
+  const ExploreResult r = explore(world, c, 3, planner);
+  EXPECT_EQ(planner.thoughts, 60);  // once per simulated second
+  EXPECT_GT(planner.decisions, 2);
+  EXPECT_GE(planner.checks, 1);  // the 1 m moves are faced and checked before the flight
+  EXPECT_EQ(r.timing.decisions, static_cast<std::size_t>(planner.decisions));
+  // The estimate ends at the last waypoint (the move is flown on it).
+  const Eigen::Vector3d end = r.simulation.estimate.poses.back().translation;
+  EXPECT_LT((end - route.back().position).norm(), 0.15) << end.transpose();
+  EXPECT_EQ(r.observed_fraction.size(), 61u);
+}
+
+TEST(FrontierCellPlanner, ExploresTheRingRoom) {
+  const World world = ring_room();
+  ExploreConfig c;
+  c.simulation.follow = FollowMode::kEstimate;
+  c.duration_s = 180.0;
+  FrontierCellPlanner planner;
+  const ExploreResult r = explore(world, c, 11, planner);
+  EXPECT_GT(r.observed_fraction.back(), 0.8);
+  EXPECT_EQ(r.simulation.collisions.size(), 0u);
+  EXPECT_GT(r.planner.segments, 10u);
+}
+
+TEST(FrontierCellPlanner, ValidateNamesTheField) {
+  FrontierCellPlannerConfig config;
+  config.standoff_m = -1.0;
+  try {
+    FrontierCellPlanner planner(config);
+    FAIL() << "accepted a negative stand-off";
+  } catch (const geometry::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("standoff_m"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace fpx::explorer
