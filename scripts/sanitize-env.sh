@@ -5,7 +5,7 @@
 FPX_SANITIZE_BUILD_DIR=${FPX_SANITIZE_BUILD_DIR:-build-sanitize}
 FPX_SANITIZE_PACKAGES=(clang-14 libclang-rt-14-dev)
 FPX_SANITIZE_CMAKE_ARGS="-DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
--DFPX_SANITIZE=ON -DFPX_FUZZ=ON -DFPX_BUILD_BENCH=OFF"
+-DFPX_SANITIZE=ON -DFPX_FUZZ=ON -DFPX_BUILD_BENCH=OFF -DFPX_BUILD_PYTHON=OFF"
 # Suppressions cover third-party code only (see the files).
 FPX_SANITIZE_SUPP_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 FPX_LSAN_OPTIONS="suppressions=$FPX_SANITIZE_SUPP_DIR/lsan.supp:print_suppressions=0"

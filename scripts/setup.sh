@@ -21,6 +21,7 @@ PACKAGES=(
   libeigen3-dev libopencv-dev libembree-dev liboctomap-dev libpcl-dev libceres-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libbenchmark-dev
+  pybind11-dev python3-pybind11 python3-dev python3-numpy  # the Python module
   slurm-wlm munge
   chromium  # the fpx report test opens report.html in headless Chromium
   ${extra[@]+"${extra[@]}"}

@@ -45,5 +45,15 @@ endif()
 add_test(NAME install_consumer
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer_test.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_C_COMPILER}
-                 "${FPX_CONSUMER_FLAGS}")
+                 "${FPX_CONSUMER_FLAGS}" "$<$<TARGET_EXISTS:fpx_python>:${Python_EXECUTABLE}>")
 set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 900)
+# The Python module's tests (unittest), one ctest per test class, with the module from
+# the build tree.
+if(TARGET fpx_python)
+  foreach(case ImportPlan RouteAndCoverage Explore SimulateAndEvaluate)
+    add_test(NAME python.${case} COMMAND ${Python_EXECUTABLE} -m unittest -v test_fpx.${case}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${case} PROPERTIES LABELS python TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FPX_DATA_DIR=${FPX_DATA_DIR};FPX_SOURCE_DIR=${CMAKE_SOURCE_DIR};FPX_BINARY=$<TARGET_FILE:fpx>")
+  endforeach()
+endif()

@@ -3,11 +3,14 @@
 # the source and build trees: the installed fpx finds its built-in environments
 # in <prefix>/share/fpx/assets without FPX_ASSETS_DIR, and examples/consumer
 # builds against it with find_package(fpx) and routes the installed maze plan.
-# usage: install_consumer_test.sh BUILD_DIR SOURCE_DIR CXX CC [FLAGS]
+# With PYTHON (the interpreter the module was built for), the installed Python
+# module is imported from <prefix>/lib/python3/dist-packages and finds the same
+# assets (the maze environment) without FPX_ASSETS_DIR.
+# usage: install_consumer_test.sh BUILD_DIR SOURCE_DIR CXX CC [FLAGS [PYTHON]]
 # FLAGS are the sanitizer flags of an instrumented build (its static libraries
 # need them at the consumer's link too).
 set -euo pipefail
-build=$1 src=$2 cxx=$3 cc=$4 flags=${5:-}
+build=$1 src=$2 cxx=$3 cc=$4 flags=${5:-} python=${6:-}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"
@@ -35,3 +38,15 @@ step build cmake --build "$tmp/consumer"
 out=$("$tmp/consumer/plan_route" "$tmp/prefix/share/fpx/assets/plans/maze.dxf")
 echo "$out"
 [[ "$out" == "free area "*" m^2, route "*" m through "*" viewpoints" ]]
+
+if [ -n "$python" ]; then
+  module_dir="$tmp/prefix/lib/python3/dist-packages"
+  ls "$module_dir"/fpx*.so > /dev/null 2>&1 || { echo "install test: the Python module is not installed"; exit 1; }
+  step python env PYTHONPATH="$module_dir" "$python" -c '
+import fpx, sys
+assert fpx.__file__.startswith(sys.argv[1]), fpx.__file__
+run = fpx.explore("maze", planner="rcp", duration_s=5.0)
+assert run["summary"]["environment"] == "maze"
+print("python module ok:", fpx.__file__)' "$module_dir"
+  cat "$tmp/python.log"
+fi

@@ -1,0 +1,214 @@
+"""The Python module fpx: import, route, coverage, explore with a built-in,
+the C++ frontier and the example Python planner, simulate, evaluation.
+
+Run by ctest (python_module) with PYTHONPATH=build/python; FPX_SOURCE_DIR is
+the source tree, FPX_DATA_DIR the shared data (its tests skip without it).
+"""
+
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+import numpy as np
+
+import fpx
+
+SOURCE = Path(os.environ.get("FPX_SOURCE_DIR", Path(__file__).resolve().parents[2]))
+DATA = Path(os.environ.get("FPX_DATA_DIR", SOURCE.parent / "shared" / "data"))
+sys.path.insert(0, str(SOURCE / "examples" / "python"))
+from frontier_planner import FrontierPlanner  # noqa: E402
+
+MAZE = str(SOURCE / "assets" / "plans" / "maze.dxf")
+
+
+def shoelace(ring):
+    x, y = ring[:, 0], ring[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+
+
+class ImportPlan(unittest.TestCase):
+    def test_free_region_arrays_match_the_summary(self):
+        plan = fpx.import_plan(MAZE)
+        free = plan.free
+        self.assertEqual(free["outer"].shape[1], 2)
+        # Outer ring counter-clockwise, holes clockwise: the signed areas add up.
+        area = shoelace(free["outer"]) + sum(shoelace(h) for h in free["holes"])
+        info = plan.info()
+        self.assertAlmostEqual(area, info["reachable_area_m2"], places=6)
+        self.assertEqual(info["format"], "dxf")
+        self.assertEqual(len(free["holes"]), info["holes"])
+        self.assertIn("<svg", plan.to_svg())
+
+    def test_plan_json_round_trip(self):
+        plan = fpx.import_plan(MAZE)
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "maze.json")
+            plan.save(path)
+            again = fpx.import_plan(path)
+        self.assertAlmostEqual(again.info()["reachable_area_m2"],
+                               plan.info()["reachable_area_m2"], places=6)
+
+    def test_bad_input_is_an_input_error_naming_the_file(self):
+        with tempfile.NamedTemporaryFile(suffix=".pgm") as f:
+            f.write(b"P5\n10 10\n255\n\x00\x01")  # truncated
+            f.flush()
+            with self.assertRaises(fpx.InputError) as e:
+                fpx.import_plan(f.name, resolution=0.05)
+            self.assertTrue(str(e.exception).startswith(f.name + ": "), str(e.exception))
+            self.assertIsInstance(e.exception, ValueError)
+
+    def test_unknown_option_lists_the_valid_ones(self):
+        with self.assertRaises(TypeError) as e:
+            fpx.import_plan(MAZE, resolutoin=0.05)
+        self.assertIn("resolution", str(e.exception))
+
+    def test_wrld_floor_with_roles(self):
+        path = DATA / "maps" / "wrld_indoor" / "westport-house-floor-2.geojson"
+        if not path.exists():
+            self.skipTest(f"shared data not found: {path}")
+        plan = fpx.import_plan(str(path))
+        info = plan.info()
+        self.assertGreater(info["reachable_area_m2"], 1500.0)
+        self.assertTrue(any("roles" in n for n in info["notes"]), info["notes"])
+        self.assertGreater(len(plan.rooms), 0)
+
+
+class RouteAndCoverage(unittest.TestCase):
+    def test_visibility_route_sees_the_walls_it_claims(self):
+        plan = fpx.import_plan(MAZE)
+        r = fpx.route(plan, fov_deg=360.0, range_m=5.0)
+        self.assertGreater(len(r["viewpoints"]), 1)
+        path = r["path"]
+        length = float(np.sum(np.linalg.norm(np.diff(path, axis=0), axis=1)))
+        self.assertAlmostEqual(length, r["length_m"], places=6)
+        # The exact coverage of the route, flown, sees what the planner estimated.
+        t = np.arange(len(path), dtype=float)
+        yaw = np.zeros(len(path))
+        cov = fpx.coverage(plan, np.column_stack([t, path, yaw]), fov_deg=360.0, range_m=5.0)
+        self.assertGreater(cov["wall_fraction"], 0.95)
+        self.assertAlmostEqual(cov["free_area_m2"], plan.info()["reachable_area_m2"], places=3)
+
+    def test_unknown_method(self):
+        with self.assertRaises(ValueError):
+            fpx.route(fpx.import_plan(MAZE), method="spiral")
+
+
+class Explore(unittest.TestCase):
+    def test_builtin_planner_matches_the_cli(self):
+        fpx_binary = os.environ.get("FPX_BINARY")
+        with tempfile.TemporaryDirectory() as d:
+            run = fpx.explore("maze", planner="rcp", duration_s=60.0, seed=3,
+                              out_dir=os.path.join(d, "py"))
+            s = run["summary"]
+            self.assertEqual(s["format"], "fpx-exploration")
+            self.assertEqual(s["planner"], "rcp")
+            curve = run["coverage"]["free_area_fraction"]
+            self.assertEqual(len(curve), 61)
+            self.assertTrue(np.all(np.diff(curve) >= 0.0))
+            self.assertAlmostEqual(curve[-1], s["free_area_fraction"], places=12)
+            on_disk = json.loads(Path(d, "py", "summary.json").read_text())
+            self.assertEqual(on_disk["free_area_fraction"], s["free_area_fraction"])
+            if fpx_binary:
+                subprocess.run([fpx_binary, "explore", "--env", "maze", "--planner", "rcp",
+                                "--duration", "60", "--seed", "3", "-o",
+                                os.path.join(d, "cli")], check=True, capture_output=True)
+                for name in ("est.tum", "gt.tum", "coverage.csv", "planner.json", "map.bt"):
+                    self.assertEqual(Path(d, "py", name).read_bytes(),
+                                     Path(d, "cli", name).read_bytes(), name)
+
+    def test_example_python_planner_explores_the_maze_in_ten_minutes(self):
+        # Seeds 1-10 cover 47.9 % on average (rcp 43.0 %); seed 1 49.8 %.
+        run = fpx.explore("maze", planner=FrontierPlanner(), duration_s=600.0, seed=1)
+        s = run["summary"]
+        self.assertEqual(s["planner"], "python-frontier")
+        self.assertGreaterEqual(s["free_area_fraction"], 0.45)
+        self.assertEqual(s["collisions"], 0)
+        self.assertGreater(run["timing"]["decisions"], 10)
+
+    def test_python_twin_flies_the_cpp_planners_run(self):
+        cpp = fpx.explore("maze", planner=fpx.FrontierCellPlanner(), duration_s=120.0, seed=2)
+        py = fpx.explore("maze", planner=FrontierPlanner(), duration_s=120.0, seed=2)
+        self.assertTrue(np.array_equal(cpp["estimate"]["position"], py["estimate"]["position"]))
+        self.assertEqual(cpp["timing"]["decisions"], py["timing"]["decisions"])
+
+    def test_a_callable_planner_and_the_view(self):
+        seen = {}
+
+        def spin(view):
+            # The view answers from the agent's own knowledge only.
+            seen["view"] = view
+            seen["t"] = view.time_s
+            states = view.map_state(np.array([view.position]))
+            seen["state"] = int(states[0])
+            ids, points = view.mapped_landmarks()
+            seen["landmarks"] = (len(ids), points.shape)
+            self.assertEqual(view.pose.shape, (4, 4))
+            return (*view.position, view.yaw + 0.5)
+
+        run = fpx.explore("maze", planner=spin, duration_s=20.0, seed=1)
+        self.assertEqual(run["summary"]["planner"], "python")
+        self.assertGreater(seen["t"], 0.0)
+        self.assertEqual(seen["state"], 1)  # the agent's own voxel is known free
+        self.assertEqual(seen["landmarks"][1], (seen["landmarks"][0], 3))
+        with self.assertRaises(RuntimeError):
+            seen["view"].position  # noqa: B018 - a view lives for one call
+        names = " ".join(dir(seen["view"])).lower()
+        self.assertNotIn("true", names)
+        self.assertNotIn("truth", names)
+
+    def test_planner_errors_reach_the_caller(self):
+        def broken(view):
+            raise KeyError("no plan")
+
+        with self.assertRaises(KeyError):
+            fpx.explore("maze", planner=broken, duration_s=5.0)
+        with self.assertRaises(ValueError):
+            fpx.explore("maze", planner=lambda v: (math.nan, 0.0, 1.0), duration_s=5.0)
+        with self.assertRaises(TypeError):
+            fpx.explore("maze", planner=42, duration_s=5.0)
+
+
+class SimulateAndEvaluate(unittest.TestCase):
+    def test_simulate_a_route_and_its_ate(self):
+        plan = fpx.import_plan(MAZE)
+        r = fpx.route(plan, fov_deg=360.0)
+        with tempfile.TemporaryDirectory() as d:
+            route_json = os.path.join(d, "route.json")
+            Path(route_json).write_text(json.dumps({"path": r["path"][:6].tolist()}))
+            sim = fpx.simulate("maze", route_json, seed=1, out_dir=os.path.join(d, "sim"))
+            s = sim["summary"]
+            self.assertEqual(s["format"], "fpx-simulation")
+            ate = fpx.eval_ate(sim["truth"], sim["estimate"], align="none")
+            self.assertEqual(ate["pairs"], len(sim["truth"]["t"]))
+            self.assertAlmostEqual(ate["translation_m"]["rmse"], s["ate_online"]["rmse_m"],
+                                   places=9)
+            # The same from the written TUM files.
+            ate_files = fpx.eval_ate(os.path.join(d, "sim", "gt.tum"),
+                                     os.path.join(d, "sim", "est.tum"), align="none")
+            self.assertAlmostEqual(ate_files["translation_m"]["rmse"],
+                                   ate["translation_m"]["rmse"], places=4)
+
+    def test_reloc_of_a_run_against_queries(self):
+        fpx_binary = os.environ.get("FPX_BINARY")
+        if not fpx_binary:
+            self.skipTest("FPX_BINARY not set (the query set comes from fpx queries)")
+        with tempfile.TemporaryDirectory() as d:
+            run_dir = os.path.join(d, "run")
+            fpx.explore("maze", planner="rcp", duration_s=120.0, seed=1, out_dir=run_dir)
+            q = os.path.join(d, "queries")
+            subprocess.run([fpx_binary, "queries", "--env", "maze", "--count", "3", "-o", q],
+                           check=True, capture_output=True)
+            r = fpx.eval_reloc(run_dir, q, out_dir=os.path.join(d, "reloc"))
+            self.assertEqual(r["queries"], 3)
+            self.assertEqual(sum(r["histogram_1m"]), r["localized"])
+            on_disk = json.loads(Path(d, "reloc", "reloc.json").read_text())
+            self.assertEqual(on_disk["localized"], r["localized"])
+
+
+if __name__ == "__main__":
+    unittest.main()
