@@ -1,0 +1,25 @@
+# Every public header compiles on its own: one translation unit per header that
+# includes it twice (the second include checks its guard), compiled against its
+# module's target only. fpx_header_check(<module>) adds fpx_<module>_header_check.
+function(fpx_header_check module)
+  file(GLOB_RECURSE headers CONFIGURE_DEPENDS
+       ${CMAKE_SOURCE_DIR}/${module}/include/fpx/${module}/*.hpp)
+  set(sources)
+  foreach(header ${headers})
+    file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/${module}/include ${header})
+    string(REPLACE "/" "_" name ${rel})
+    set(source ${CMAKE_BINARY_DIR}/header_check/${name}.cpp)
+    set(text "#include \"${rel}\"\n#include \"${rel}\"\n")
+    set(old "")
+    if(EXISTS ${source})
+      file(READ ${source} old)
+    endif()
+    if(NOT old STREQUAL text)
+      file(WRITE ${source} ${text})
+    endif()
+    list(APPEND sources ${source})
+  endforeach()
+  add_library(fpx_${module}_header_check OBJECT ${sources})
+  target_link_libraries(fpx_${module}_header_check PRIVATE fpx::${module})
+  fpx_warnings(fpx_${module}_header_check)
+endfunction()
