@@ -18,10 +18,10 @@ void check_usable(const explorer::PlannerConfig& c) {
         "sections_per_view outside [1, yaw_sections]");
   check(g.ray_spacing_rad > 0.0 && g.max_range_m > 0.0 && g.vertical_fov_rad > 0.0,
         "gain ray spacing, range or fov not positive");
-  check(c.extension_range_m > 0.0 && c.sampling_radius_m > 0.0 && c.expansions_per_s >= 0 &&
-            c.max_nodes >= 2,
+  check(c.tree.extension_range_m > 0.0 && c.tree.sampling_radius_m > 0.0 &&
+            c.tree.expansions_per_s >= 0 && c.tree.max_nodes >= 2,
         "planner ranges or budget not positive");
-  check(c.max_slope_rad > 0.0 && c.max_slope_rad <= std::numbers::pi / 2.0, "bad slope");
+  check(c.tree.max_slope_rad > 0.0 && c.tree.max_slope_rad <= std::numbers::pi / 2.0, "bad slope");
 }
 
 }  // namespace

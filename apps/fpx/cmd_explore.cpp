@@ -44,8 +44,8 @@ void run_explore(const ExploreOptions& o) {
   config.duration_s = duration_s;
   config.simulation.follow = explorer::FollowMode::kEstimate;  // the agent flies on its estimate
   if (o.floorplan_aided_slam) {
-    if (config.planner.reference != explorer::ReferenceKind::kFloorPlan ||
-        config.planner.cost == explorer::CostKind::kTime)
+    if (config.planner.cost.reference != explorer::ReferenceKind::kFloorPlan ||
+        config.planner.cost.kind == explorer::CostKind::kTime)
       throw geometry::InputError(
           o.planner, "--floorplan-aided-slam needs a floor-plan planner (dafp, dafp-tsp)");
     config.simulation.odometry.floorplan_fix.enabled = true;

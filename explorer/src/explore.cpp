@@ -43,7 +43,7 @@ class TreePlanner final : public ExplorationPlanner {
         floorplan_reference_(std::move(floorplan_reference)) {}
 
   void think(AgentView& view) override {
-    planner_.expand(view.map(), view.estimate(), planner_.config().expansions_per_s);
+    planner_.expand(view.map(), view.estimate(), planner_.config().tree.expansions_per_s);
   }
   Waypoint next(AgentView& view, std::optional<double> max_segment_m) override {
     if (floorplan_reference_) floorplan_reference_->set_pose(view.T_O_B(), view.T_W_B());
@@ -189,8 +189,8 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
   FlightSimulator& sim = run.sim();
   std::shared_ptr<const ReferencePose> reference;
   std::shared_ptr<FloorPlanReference> floorplan_reference;
-  if (config.planner.cost != CostKind::kTime) {
-    if (config.planner.reference == ReferenceKind::kFloorPlan) {
+  if (config.planner.cost.kind != CostKind::kTime) {
+    if (config.planner.cost.reference == ReferenceKind::kFloorPlan) {
       floorplan_reference = std::make_shared<FloorPlanReference>(world.plan());
       reference = floorplan_reference;
       sim.set_agent_scan_observer([&](double t, const geometry::SE3& T_W_C_est,
@@ -214,13 +214,13 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
     }
   }
   std::optional<coverage::TourFollower> tour;
-  if (config.planner.cost == CostKind::kTourDistance) tour = floorplan_tour(world);
+  if (config.planner.cost.kind == CostKind::kTourDistance) tour = floorplan_tour(world);
   // The planner's time cost models this executor (with enough landmarks).
   PlannerConfig planner_config = config.planner;
-  planner_config.turn_free_half_angle_rad = config.executor.flight_cone_rad();
-  planner_config.straight_move_max_m = config.executor.face_the_move
-                                           ? config.executor.turn_min_distance_m
-                                           : std::numeric_limits<double>::infinity();
+  planner_config.executor_model.turn_free_half_angle_rad = config.executor.flight_cone_rad();
+  planner_config.executor_model.straight_move_max_m = config.executor.face_the_move
+                                                          ? config.executor.turn_min_distance_m
+                                                          : std::numeric_limits<double>::infinity();
   TreePlanner planner(planner_config, seed ^ 0x9E3779B97F4A7C15ULL, reference, std::move(tour),
                       &sim.obstacles(), floorplan_reference);
   ExploreResult result = run.fly(planner, progress);

@@ -18,6 +18,17 @@ namespace {
 
 double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
+// Fixed rules of the planner (not tuned per preset).
+constexpr double kSlopeAllowanceM = 0.1;        // height change any edge may have [m]
+constexpr double kEscapeClearanceShare = 0.75;  // an escape step keeps this share of the clearance
+constexpr double kReverseClearanceShare = 0.5;  // a reversal keeps this share of the clearance
+constexpr double kMinEdgeM = 0.2;               // shorter samples add no node [m]
+constexpr double kMinCroppedEdgeM = 0.3;        // an edge is halved down to this [m]
+constexpr double kLegReachedM = 0.1;            // a global-route leg this near is done [m]
+constexpr double kRootMovedM = 0.5;             // a root this far from the agent drops the tree [m]
+constexpr double kReverseStepM = 0.5;           // path poses nearer than this are skipped [m]
+constexpr double kQuarterTurnRad = 0.5 * std::numbers::pi;  // a back-tracking turn [rad]
+
 }  // namespace
 
 Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
@@ -28,11 +39,12 @@ Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
       reference_(std::move(reference)),
       obstacles_(obstacles),
       tour_(std::move(tour)),
-      rotations_left_(config.back_track_turns),
-      tan_max_slope_(std::tan(config.max_slope_rad)) {
-  if ((config.cost == CostKind::kDrift || config.cost == CostKind::kTourDistance) && !reference_)
+      rotations_left_(config.back_tracker.turns),
+      tan_max_slope_(std::tan(config.tree.max_slope_rad)) {
+  if ((config.cost.kind == CostKind::kDrift || config.cost.kind == CostKind::kTourDistance) &&
+      !reference_)
     throw std::invalid_argument("planner " + config.name + ": a drift cost needs a reference pose");
-  if (config.cost == CostKind::kTourDistance && !tour_)
+  if (config.cost.kind == CostKind::kTourDistance && !tour_)
     throw std::invalid_argument("planner " + config.name +
                                 ": a tour cost needs the floor-plan tour");
   try {
@@ -52,14 +64,14 @@ double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
   // measured better than the maximum: rcp 94.6 vs 91.9 % of the maze, seeds 1-5.)
   const Eigen::Vector3d d = to.position - from.position;
   double turn = std::abs(wrap(to.yaw - from.yaw));
-  if (d.head<2>().norm() > config_.straight_move_max_m) {
+  if (d.head<2>().norm() > config_.executor_model.straight_move_max_m) {
     const double h = std::atan2(d.y(), d.x());
-    const double cone = config_.turn_free_half_angle_rad;
+    const double cone = config_.executor_model.turn_free_half_angle_rad;
     turn = std::max(0.0, std::abs(wrap(h - from.yaw)) - cone) +
            std::max(0.0, std::abs(wrap(to.yaw - h)) - cone);
   }
-  const double t = d.norm() / config_.v_max + turn / config_.yaw_rate_max;
-  if (config_.cost == CostKind::kTime || !reference_) return t;
+  const double t = d.norm() / config_.cost.v_max + turn / config_.cost.yaw_rate_max;
+  if (config_.cost.kind == CostKind::kTime || !reference_) return t;
   // c = (1 - lambda) c_time + lambda c_pose_err, c_pose_err = |x_est - x_ref| + beta theta^2,
   // with the agent's current error (accumulated edge by edge along a branch).
   // dap-tsp replaces the time term by the node's distance to the tour target,
@@ -69,14 +81,15 @@ double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
   const double theta = std::abs(wrap(executed_.empty() ? 0.0 : executed_.back().yaw - ref.yaw));
   const double position =
       executed_.empty() ? 0.0 : (executed_.back().position - ref.position).norm();
-  const double pose_error = position + config_.drift_beta * theta * theta;
-  const double time_share = config_.cost == CostKind::kTourDistance ? 0.1 : 1.0;
-  return (1.0 - config_.drift_lambda) * time_share * t + config_.drift_lambda * pose_error;
+  const double pose_error = position + config_.cost.drift_beta * theta * theta;
+  const double time_share = config_.cost.kind == CostKind::kTourDistance ? 0.1 : 1.0;
+  return (1.0 - config_.cost.drift_lambda) * time_share * t +
+         config_.cost.drift_lambda * pose_error;
 }
 
 bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
                            const Eigen::Vector3d& b) const {
-  return segment_keeps_clearance(map, obstacles_, a, b, config_.clearance_m);
+  return segment_keeps_clearance(map, obstacles_, a, b, config_.tree.clearance_m);
 }
 
 bool Planner::edge_free(const VoxelMap& map, const Eigen::Vector3d& a,
@@ -86,11 +99,11 @@ bool Planner::edge_free(const VoxelMap& map, const Eigen::Vector3d& a,
   // free_segment, so that an estimate that moved the root a little in height
   // does not drop the tree.
   const Eigen::Vector3d d = b - a;
-  return std::abs(d.z()) <= max_rise_m(d) + 0.1 && free_segment(map, a, b);
+  return std::abs(d.z()) <= max_rise_m(d) + kSlopeAllowanceM && free_segment(map, a, b);
 }
 
 bool Planner::escape_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
-  return !obstacles_ || obstacles_->clear(a, b, 0.75 * config_.clearance_m);
+  return !obstacles_ || obstacles_->clear(a, b, kEscapeClearanceShare * config_.tree.clearance_m);
 }
 
 void Planner::apply_correction(const geometry::SE3& C) {
@@ -156,9 +169,9 @@ void Planner::reset_root(const Waypoint& agent) {
 
 void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions) {
   if (nodes_.empty()) reset_root(agent);
-  const double r = config_.sampling_radius_m;
+  const double r = config_.tree.sampling_radius_m;
   for (int e = 0; e < expansions; ++e) {
-    if (static_cast<int>(nodes_.size()) >= config_.max_nodes) break;
+    if (static_cast<int>(nodes_.size()) >= config_.tree.max_nodes) break;
     ++stats_.expansions;
     // Semilocal sample: uniform in a box of half-width r around the agent.
     // One draw per statement (argument order is unspecified); z, y, x as GCC drew them.
@@ -167,7 +180,7 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
     const double u_x = geometry::uniform01(rng_);
     const Eigen::Vector3d sample(
         agent.position.x() + r * (2.0 * u_x - 1.0), agent.position.y() + r * (2.0 * u_y - 1.0),
-        config_.min_height_m + (config_.max_height_m - config_.min_height_m) * u_z);
+        config_.tree.min_height_m + (config_.tree.max_height_m - config_.tree.min_height_m) * u_z);
     // Nearest node, then step at most extension_range towards the sample.
     int nearest = 0;
     double best = std::numeric_limits<double>::infinity();
@@ -184,12 +197,12 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
     const double dz_max = max_rise_m(to - from);
     to.z() = from.z() + std::clamp(to.z() - from.z(), -dz_max, dz_max);
     const double length = (to - from).norm();
-    if (length < 0.2) continue;
-    if (length > config_.extension_range_m)
-      to = from + config_.extension_range_m / length * (to - from);
+    if (length < kMinEdgeM) continue;
+    if (length > config_.tree.extension_range_m)
+      to = from + config_.tree.extension_range_m / length * (to - from);
     // Crop to what is free, halving down to 0.3 m.
     bool ok = edge_free(map, from, to);
-    while (!ok && (to - from).norm() > 0.6) {
+    while (!ok && (to - from).norm() > 2.0 * kMinCroppedEdgeM) {
       to = from + 0.5 * (to - from);
       ok = edge_free(map, from, to);
     }
@@ -208,15 +221,15 @@ void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions)
     };
     int parent = nearest;
     std::vector<int> near;
-    if (config_.tree == TreeKind::kRrtStar) {
+    if (config_.tree.kind == TreeKind::kRrtStar) {
       std::vector<std::pair<double, int>> by_distance;
       for (int k = 0; k < id; ++k) {
         const double d = (nodes_[static_cast<std::size_t>(k)].position - to).norm();
-        if (d <= config_.rewire_range_m) by_distance.push_back({d, k});
+        if (d <= config_.tree.rewire_range_m) by_distance.push_back({d, k});
       }
       std::sort(by_distance.begin(), by_distance.end());
-      if (static_cast<int>(by_distance.size()) > config_.rewire_neighbours)
-        by_distance.resize(static_cast<std::size_t>(config_.rewire_neighbours));
+      if (static_cast<int>(by_distance.size()) > config_.tree.rewire_neighbours)
+        by_distance.resize(static_cast<std::size_t>(config_.tree.rewire_neighbours));
       double best_cost = nodes_[static_cast<std::size_t>(nearest)].path_cost + edge(nearest, id);
       for (const auto& [d, k] : by_distance) {
         near.push_back(k);
@@ -262,25 +275,25 @@ void Planner::compute_values() {
   for (std::size_t k = 0; k < n; ++k) {
     PlannerNode& q = nodes_[k];
     double cost = q.path_cost;
-    if (config_.cost == CostKind::kTourDistance && tour_ && !tour_->done())
-      cost += (1.0 - config_.drift_lambda) * tour_->distance_to_target(q.position.head<2>()) /
-              config_.v_max;
-    switch (config_.value) {
+    if (config_.cost.kind == CostKind::kTourDistance && tour_ && !tour_->done())
+      cost += (1.0 - config_.cost.drift_lambda) * tour_->distance_to_target(q.position.head<2>()) /
+              config_.cost.v_max;
+    switch (config_.value.kind) {
       case ValueKind::kGlobalNormalized:
         q.value = k > 0 && cost > 0.0 ? q.path_gain / cost : 0.0;
         break;
       case ValueKind::kLinear:
-        q.value = q.gain - config_.cost_weight * cost;
+        q.value = q.gain - config_.value.cost_weight * cost;
         break;
       case ValueKind::kExponentialDiscount:
-        q.value = q.gain * std::exp(-config_.discount_lambda * cost);
+        q.value = q.gain * std::exp(-config_.value.discount_lambda * cost);
         break;
       case ValueKind::kNearestFrontier:
-        q.value = q.gain >= config_.min_gain_m3 ? 1.0 / (1.0 + cost) : 0.0;
+        q.value = q.gain >= config_.value.min_gain_m3 ? 1.0 / (1.0 + cost) : 0.0;
         break;
     }
   }
-  if (config_.value == ValueKind::kGlobalNormalized) {
+  if (config_.value.kind == ValueKind::kGlobalNormalized) {
     // A node's value is the best normalized gain in its subtree: children
     // always have larger indices than... not after rewiring, so iterate to a
     // fixed point from the leaves (post-order by explicit traversal).
@@ -302,7 +315,7 @@ void Planner::compute_values() {
 
 int Planner::best_child() const {
   if (nodes_.empty() || nodes_[0].children.empty()) return -1;
-  if (config_.value == ValueKind::kGlobalNormalized) {
+  if (config_.value.kind == ValueKind::kGlobalNormalized) {
     // Subsequent best: the root child with the best subtree value.
     int best = -1;
     double value = -std::numeric_limits<double>::infinity();
@@ -365,7 +378,7 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent,
   while (!route_.empty()) {
     const Waypoint leg = route_.back();
     route_.pop_back();
-    if ((leg.position - agent.position).norm() < 0.1) continue;
+    if ((leg.position - agent.position).norm() < kLegReachedM) continue;
     if (!free_segment(map, agent.position, leg.position)) {
       route_.clear();
       break;
@@ -379,14 +392,14 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent,
   // grow it where they will be used (rooted at the first pose of the flight
   // instead, it was dropped on arrival, and the agent turned in place to
   // grow another: rh-nbvp once per segment, a reversal at every step).
-  if (!nodes_.empty() && (nodes_[0].position - agent.position).norm() > 0.5) nodes_.clear();
+  if (!nodes_.empty() && (nodes_[0].position - agent.position).norm() > kRootMovedM) nodes_.clear();
   if (nodes_.empty()) reset_root(agent);
   nodes_[0].position = agent.position;  // the agent is where its estimate says
   nodes_[0].yaw = agent.yaw;
   // Updater: gains near the agent changed with the last scans; costs of the
   // root's edges with the root's move.
   for (std::size_t k = 1; k < nodes_.size(); ++k)
-    if ((nodes_[k].position - agent.position).norm() <= config_.update_radius_m)
+    if ((nodes_[k].position - agent.position).norm() <= config_.tree.update_radius_m)
       evaluate_gain(map, static_cast<int>(k));
   for (int c : nodes_[0].children) {
     PlannerNode& q = nodes_[static_cast<std::size_t>(c)];
@@ -398,14 +411,14 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent,
   const bool worth = child >= 0 && nodes_[static_cast<std::size_t>(child)].value > 0.0 && [&] {
     double best_gain = 0.0;
     for (const auto& q : nodes_) best_gain = std::max(best_gain, q.gain);
-    return best_gain >= config_.tree_min_gain_m3;
+    return best_gain >= config_.value.tree_min_gain_m3;
   }();
   if (!worth ||
       !free_segment(map, agent.position, nodes_[static_cast<std::size_t>(child)].position))
     return back_track(map, agent);
-  rotations_left_ = config_.back_track_turns;
+  rotations_left_ = config_.back_tracker.turns;
   ++stats_.segments;
-  if (config_.tree != TreeKind::kRrtStar) {
+  if (config_.tree.kind != TreeKind::kRrtStar) {
     const PlannerNode target = nodes_[static_cast<std::size_t>(child)];
     reset_root({target.position, target.yaw});  // RH-NBVP rebuilds from the next pose
     return {target.position, target.yaw};
@@ -414,7 +427,7 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent,
   // that is within max_segment_m and reachable in a straight free line, and
   // keep its subtree; the rest-to-rest profile makes one long segment much
   // faster than several short ones.
-  const int step = shortcut(map, agent, child, max_segment_m.value_or(config_.max_segment_m));
+  const int step = shortcut(map, agent, child, max_segment_m.value_or(config_.tree.max_segment_m));
   const PlannerNode target = nodes_[static_cast<std::size_t>(step)];
   reroot(step);
   return {target.position, target.yaw};
@@ -426,7 +439,7 @@ int Planner::shortcut(const VoxelMap& map, const Waypoint& agent, int child,
   // subtree maxima, so follow the children that carry the same value; other
   // value computers: the best node anywhere, if it descends from `child`.
   std::vector<int> branch{child};
-  if (config_.value == ValueKind::kGlobalNormalized) {
+  if (config_.value.kind == ValueKind::kGlobalNormalized) {
     for (;;) {
       const PlannerNode& n = nodes_[static_cast<std::size_t>(branch.back())];
       const auto it = std::find_if(n.children.begin(), n.children.end(), [&](int c) {
@@ -463,19 +476,19 @@ Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
   nodes_.clear();
   if (rotations_left_ > 0) {
     --rotations_left_;
-    return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+    return {agent.position, wrap(agent.yaw + kQuarterTurnRad)};
   }
   if (!gain_ || gain_map_ != &map) {
     gain_ = std::make_unique<ViewGainEvaluator>(map, config_.gain);
     gain_map_ = &map;
   }
   executed_.pop_back();  // the current pose
-  if (config_.global_frontier) {
+  if (config_.back_tracker.global_frontier) {
     FrontierRouteConfig rc;
-    rc.clearance_m = config_.clearance_m;
-    rc.search_radius_m = config_.global_search_radius_m;
-    rc.min_gain_m3 = config_.min_gain_m3;
-    rc.leg_m = config_.extension_range_m;
+    rc.clearance_m = config_.tree.clearance_m;
+    rc.search_radius_m = config_.back_tracker.global_search_radius_m;
+    rc.min_gain_m3 = config_.value.min_gain_m3;
+    rc.leg_m = config_.tree.extension_range_m;
     FrontierRoute route =
         route_to_frontier(map, *gain_, agent, rc, obstacles_,
                           [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -495,7 +508,7 @@ Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
     };
     if (!route.waypoints.empty() && first_leg_ok()) {
       ++stats_.global_routes;
-      rotations_left_ = config_.back_track_turns;
+      rotations_left_ = config_.back_tracker.turns;
       route_.assign(route.waypoints.rbegin(), route.waypoints.rend());
       const Waypoint leg = route_.back();
       route_.pop_back();
@@ -505,21 +518,22 @@ Waypoint Planner::back_track(const VoxelMap& map, const Waypoint& agent) {
   // Back along the own path, skipping poses closer than 0.5 m; one the
   // obstacle memory says cannot be reached straight (the path was recorded
   // with an estimate that has drifted since) is dropped after a turn.
-  while (!executed_.empty() && (executed_.back().position - agent.position).norm() < 0.5)
+  while (!executed_.empty() && (executed_.back().position - agent.position).norm() < kReverseStepM)
     executed_.pop_back();
   if (executed_.empty()) {
-    rotations_left_ = config_.back_track_turns;
-    return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+    rotations_left_ = config_.back_tracker.turns;
+    return {agent.position, wrap(agent.yaw + kQuarterTurnRad)};
   }
   const Waypoint back = executed_.back();
   executed_.pop_back();
-  if (obstacles_ && !obstacles_->clear(agent.position, back.position, 0.5 * config_.clearance_m))
-    return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
-  if ((back.position - agent.position).norm() > config_.extension_range_m + 0.5) {
+  if (obstacles_ && !obstacles_->clear(agent.position, back.position,
+                                       kReverseClearanceShare * config_.tree.clearance_m))
+    return {agent.position, wrap(agent.yaw + kQuarterTurnRad)};
+  if ((back.position - agent.position).norm() > config_.tree.extension_range_m + kReverseStepM) {
     // Poses were dropped on the way: the rest of the path is not one straight
     // step away any more.
     executed_.clear();
-    return {agent.position, wrap(agent.yaw + 0.5 * std::numbers::pi)};
+    return {agent.position, wrap(agent.yaw + kQuarterTurnRad)};
   }
   reset_root(back);
   return back;

@@ -70,25 +70,25 @@ PlannerConfig read_planner_preset(const std::string& path) {
   fields["name"] = [&](const YAML::Node& n) { c.name = n.as<std::string>(); };
   fields["oracle"] = [&](const YAML::Node& n) { oracle = n.as<bool>(); };
   fields["tree"] = [&](const YAML::Node& n) {
-    c.tree =
+    c.tree.kind =
         parse_enum<TreeKind>(path, "tree", n.as<std::string>(),
                              {{"rrt", TreeKind::kRrtRebuild}, {"rrt_star", TreeKind::kRrtStar}});
   };
   fields["value"] = [&](const YAML::Node& n) {
-    c.value = parse_enum<ValueKind>(path, "value", n.as<std::string>(),
-                                    {{"global_normalized", ValueKind::kGlobalNormalized},
-                                     {"linear", ValueKind::kLinear},
-                                     {"exponential_discount", ValueKind::kExponentialDiscount},
-                                     {"nearest_frontier", ValueKind::kNearestFrontier}});
+    c.value.kind = parse_enum<ValueKind>(path, "value", n.as<std::string>(),
+                                         {{"global_normalized", ValueKind::kGlobalNormalized},
+                                          {"linear", ValueKind::kLinear},
+                                          {"exponential_discount", ValueKind::kExponentialDiscount},
+                                          {"nearest_frontier", ValueKind::kNearestFrontier}});
   };
   fields["cost"] = [&](const YAML::Node& n) {
-    c.cost = parse_enum<CostKind>(path, "cost", n.as<std::string>(),
-                                  {{"time", CostKind::kTime},
-                                   {"drift", CostKind::kDrift},
-                                   {"tour_distance", CostKind::kTourDistance}});
+    c.cost.kind = parse_enum<CostKind>(path, "cost", n.as<std::string>(),
+                                       {{"time", CostKind::kTime},
+                                        {"drift", CostKind::kDrift},
+                                        {"tour_distance", CostKind::kTourDistance}});
   };
   fields["reference"] = [&](const YAML::Node& n) {
-    c.reference = parse_enum<ReferenceKind>(
+    c.cost.reference = parse_enum<ReferenceKind>(
         path, "reference", n.as<std::string>(),
         {{"true_pose", ReferenceKind::kTruePose}, {"floor_plan", ReferenceKind::kFloorPlan}});
   };
@@ -102,27 +102,29 @@ PlannerConfig read_planner_preset(const std::string& path) {
   number("gain_range_m", c.gain.max_range_m);
   integer("yaw_sections", c.gain.yaw_sections);
   integer("sections_per_view", c.gain.sections_per_view);
-  number("extension_range_m", c.extension_range_m);
-  number("max_segment_m", c.max_segment_m);
-  number("rewire_range_m", c.rewire_range_m);
-  integer("rewire_neighbours", c.rewire_neighbours);
-  number("sampling_radius_m", c.sampling_radius_m);
-  number("clearance_m", c.clearance_m);
-  number("max_slope_deg", c.max_slope_rad, kDeg);
-  number("min_height_m", c.min_height_m);
-  number("max_height_m", c.max_height_m);
-  integer("expansions_per_s", c.expansions_per_s);
-  integer("max_nodes", c.max_nodes);
-  number("update_radius_m", c.update_radius_m);
-  number("discount_lambda", c.discount_lambda);
-  number("cost_weight", c.cost_weight);
-  number("min_gain_m3", c.min_gain_m3);
-  number("tree_min_gain_m3", c.tree_min_gain_m3);
-  fields["global_frontier"] = [&](const YAML::Node& n) { c.global_frontier = n.as<bool>(); };
-  number("global_search_radius_m", c.global_search_radius_m);
-  integer("back_track_turns", c.back_track_turns);
-  number("drift_lambda", c.drift_lambda);
-  number("drift_beta", c.drift_beta);
+  number("extension_range_m", c.tree.extension_range_m);
+  number("max_segment_m", c.tree.max_segment_m);
+  number("rewire_range_m", c.tree.rewire_range_m);
+  integer("rewire_neighbours", c.tree.rewire_neighbours);
+  number("sampling_radius_m", c.tree.sampling_radius_m);
+  number("clearance_m", c.tree.clearance_m);
+  number("max_slope_deg", c.tree.max_slope_rad, kDeg);
+  number("min_height_m", c.tree.min_height_m);
+  number("max_height_m", c.tree.max_height_m);
+  integer("expansions_per_s", c.tree.expansions_per_s);
+  integer("max_nodes", c.tree.max_nodes);
+  number("update_radius_m", c.tree.update_radius_m);
+  number("discount_lambda", c.value.discount_lambda);
+  number("cost_weight", c.value.cost_weight);
+  number("min_gain_m3", c.value.min_gain_m3);
+  number("tree_min_gain_m3", c.value.tree_min_gain_m3);
+  fields["global_frontier"] = [&](const YAML::Node& n) {
+    c.back_tracker.global_frontier = n.as<bool>();
+  };
+  number("global_search_radius_m", c.back_tracker.global_search_radius_m);
+  integer("back_track_turns", c.back_tracker.turns);
+  number("drift_lambda", c.cost.drift_lambda);
+  number("drift_beta", c.cost.drift_beta);
   for (const auto& kv : doc) {
     if (!kv.first.IsScalar()) throw InputError(path, "a key is not a plain name");
     const std::string key = kv.first.as<std::string>();
@@ -138,8 +140,8 @@ PlannerConfig read_planner_preset(const std::string& path) {
       throw InputError(path, "'" + key + "' has the wrong type");
     }
   }
-  if ((c.cost == CostKind::kDrift || c.cost == CostKind::kTourDistance) &&
-      c.reference == ReferenceKind::kTruePose && !oracle)
+  if ((c.cost.kind == CostKind::kDrift || c.cost.kind == CostKind::kTourDistance) &&
+      c.cost.reference == ReferenceKind::kTruePose && !oracle)
     throw InputError(path, "cost '" + doc["cost"].as<std::string>() +
                                "' reads the true pose: the preset must say 'oracle: true'");
   try {

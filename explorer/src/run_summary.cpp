@@ -48,7 +48,7 @@ std::size_t loop_closure_count(const SimulationResult& result) {
 }
 
 bool is_oracle(const PlannerConfig& planner) {
-  return planner.cost != CostKind::kTime && planner.reference == ReferenceKind::kTruePose;
+  return planner.cost.kind != CostKind::kTime && planner.cost.reference == ReferenceKind::kTruePose;
 }
 
 nlohmann::ordered_json planar_error_json(const evaluation::PlanarError& e) {

@@ -79,8 +79,8 @@ py::dict explore(const std::string& env, const py::object& planner, double durat
   if (py::isinstance<py::str>(planner)) {
     config.planner = explorer::load_planner_preset(planner.cast<std::string>());
     if (floorplan_aided_slam) {
-      if (config.planner.reference != explorer::ReferenceKind::kFloorPlan ||
-          config.planner.cost == explorer::CostKind::kTime)
+      if (config.planner.cost.reference != explorer::ReferenceKind::kFloorPlan ||
+          config.planner.cost.kind == explorer::CostKind::kTime)
         throw geometry::InputError(config.planner.name,
                                    "floorplan_aided_slam needs a floor-plan planner (dafp, "
                                    "dafp-tsp)");

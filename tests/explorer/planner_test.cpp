@@ -38,8 +38,8 @@ VoxelMap open_space() { return free_box(8.0); }
 double mean_path_cost(TreeKind kind) {
   const VoxelMap map = open_space();
   PlannerConfig c;
-  c.tree = kind;
-  c.max_nodes = 300;
+  c.tree.kind = kind;
+  c.tree.max_nodes = 300;
   c.gain.ray_spacing_rad = 0.5;  // cheap gains: only the tree matters here
   c.gain.max_range_m = 1.0;
   Planner planner(c, 7);
@@ -68,14 +68,14 @@ class PlannerSlope : public ::testing::TestWithParam<TreeKind> {};
 TEST_P(PlannerSlope, NoEdgeIsSteeperThanTheCameraSees) {
   const VoxelMap map = open_space();
   PlannerConfig c;
-  c.tree = GetParam();
-  c.max_nodes = 300;
+  c.tree.kind = GetParam();
+  c.tree.max_nodes = 300;
   c.gain.ray_spacing_rad = 0.5;
   c.gain.max_range_m = 1.0;
   Planner planner(c, 11);
   planner.expand(map, {{0, 0, 1.5}, 0.0}, 600);
   ASSERT_GT(planner.nodes().size(), 100u);
-  const double tan_slope = std::tan(c.max_slope_rad);
+  const double tan_slope = std::tan(c.tree.max_slope_rad);
   std::size_t climbing = 0;
   for (std::size_t k = 1; k < planner.nodes().size(); ++k) {
     const PlannerNode& n = planner.nodes()[k];
@@ -98,7 +98,7 @@ TEST(Planner, TimeCostIsTheExecutorsFlightAndTurnTime) {
   // v_max 1 m/s, yaw rate 1.57 rad/s, cone 0.52 rad, moves over 0.5 m turn first.
   PlannerConfig c;
   const Planner planner(c, 1);
-  const double w = c.yaw_rate_max, cone = c.turn_free_half_angle_rad;
+  const double w = c.cost.yaw_rate_max, cone = c.executor_model.turn_free_half_angle_rad;
   const Waypoint from{{0, 0, 1}, 0.0};
   // 2 m straight ahead, viewing ahead: flight only.
   EXPECT_NEAR(planner.edge_cost(from, {{2, 0, 1}, 0.0}), 2.0, 1e-12);
@@ -133,7 +133,7 @@ std::vector<PlannerNode> two_branches() {
 
 TEST(Planner, GlobalNormalizedValuePicksTheBranchWithTheBestRatio) {
   PlannerConfig c;
-  c.value = ValueKind::kGlobalNormalized;
+  c.value.kind = ValueKind::kGlobalNormalized;
   Planner planner(c, 1);
   planner.set_tree(two_branches());
   planner.compute_values();
@@ -146,13 +146,13 @@ TEST(Planner, GlobalNormalizedValuePicksTheBranchWithTheBestRatio) {
 
 TEST(Planner, ExponentialDiscountPrefersTheNearGainWhenLambdaIsLarge) {
   PlannerConfig c;
-  c.value = ValueKind::kExponentialDiscount;
-  c.discount_lambda = 3.0;  // b: 10 e^-6 = 0.025 < c: 4 e^-3 = 0.2
+  c.value.kind = ValueKind::kExponentialDiscount;
+  c.value.discount_lambda = 3.0;  // b: 10 e^-6 = 0.025 < c: 4 e^-3 = 0.2
   Planner planner(c, 1);
   planner.set_tree(two_branches());
   planner.compute_values();
   EXPECT_EQ(planner.best_child(), 3);
-  c.discount_lambda = 0.1;  // b: 10 e^-0.2 = 8.2 > c: 4 e^-0.1 = 3.6
+  c.value.discount_lambda = 0.1;  // b: 10 e^-0.2 = 8.2 > c: 4 e^-0.1 = 3.6
   Planner far(c, 1);
   far.set_tree(two_branches());
   far.compute_values();
@@ -217,8 +217,8 @@ class PlannerTreeMinGain : public ::testing::TestWithParam<TreeGainCase> {};
 TEST_P(PlannerTreeMinGain, ATreeOfCrumbsHandsOverToTheBackTracker) {
   const VoxelMap map = free_box(3.0);
   PlannerConfig c = load_planner_preset("rcp");
-  ASSERT_DOUBLE_EQ(c.tree_min_gain_m3, 0.05);
-  c.update_radius_m = 0.0;  // keep the given gains
+  ASSERT_DOUBLE_EQ(c.value.tree_min_gain_m3, 0.05);
+  c.tree.update_radius_m = 0.0;  // keep the given gains
   std::vector<PlannerNode> n(2);
   n[0].position = {0, 0, 1.5}, n[0].children = {1};
   n[1].position = {1, 0, 1.5}, n[1].parent = 0, n[1].edge_cost = 1.0;
@@ -252,7 +252,7 @@ TEST(Planner, TourCostPullsTowardsTheNextTourVertex) {
   n[1].parent = 0, n[1].gain = 1.0, n[1].edge_cost = 1.0, n[1].position = {-2, 0, 1};
   n[2].parent = 0, n[2].gain = 1.0, n[2].edge_cost = 1.0, n[2].position = {2, 0, 1};
   PlannerConfig c;
-  c.cost = CostKind::kTourDistance;
+  c.cost.kind = CostKind::kTourDistance;
   EXPECT_THROW(Planner(c, 1), std::invalid_argument);  // needs the reference and the tour
   Planner planner(c, 1, std::make_shared<FixedPose>(), coverage::TourFollower({{10, 0}, {10, 10}}));
   planner.set_tree(n);
@@ -264,8 +264,8 @@ TEST(Planner, TourCostPullsTowardsTheNextTourVertex) {
 TEST(PlannerPreset, BuiltInPresetsLoadAndUnknownKeysAreRejected) {
   for (const char* name : {"rcp", "aep", "rh-nbvp", "frontier", "dap", "dap-tsp"})
     EXPECT_EQ(load_planner_preset(name).name, name);
-  EXPECT_EQ(load_planner_preset("rh-nbvp").tree, TreeKind::kRrtRebuild);
-  EXPECT_EQ(load_planner_preset("dap").cost, CostKind::kDrift);
+  EXPECT_EQ(load_planner_preset("rh-nbvp").tree.kind, TreeKind::kRrtRebuild);
+  EXPECT_EQ(load_planner_preset("dap").cost.kind, CostKind::kDrift);
   const auto dir = std::filesystem::temp_directory_path();
   const auto bad = dir / "fpx_bad_preset.yaml";
   std::ofstream(bad) << "name: x\nextension_range: 1.5\n";
@@ -280,10 +280,10 @@ TEST(PlannerPreset, BuiltInPresetsLoadAndUnknownKeysAreRejected) {
   std::ofstream(bad) << "name: sneaky\ncost: drift\n";  // an oracle that does not say so
   EXPECT_THROW(read_planner_preset(bad.string()), geometry::InputError);
   std::ofstream(bad) << "name: x\nmax_slope_deg: 20\n";
-  EXPECT_NEAR(read_planner_preset(bad.string()).max_slope_rad, 20.0 * std::numbers::pi / 180.0,
+  EXPECT_NEAR(read_planner_preset(bad.string()).tree.max_slope_rad, 20.0 * std::numbers::pi / 180.0,
               1e-12);
   std::ofstream(bad) << "name: x\ntree_min_gain_m3: 0.2\n";
-  EXPECT_DOUBLE_EQ(read_planner_preset(bad.string()).tree_min_gain_m3, 0.2);
+  EXPECT_DOUBLE_EQ(read_planner_preset(bad.string()).value.tree_min_gain_m3, 0.2);
   std::ofstream(bad) << "name: x\nmax_slope_deg: 0\n";  // nothing could climb or descend
   EXPECT_THROW(read_planner_preset(bad.string()), geometry::InputError);
   // Values the planner cannot use are rejected by the reader, naming the key (found by

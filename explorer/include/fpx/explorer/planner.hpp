@@ -46,14 +46,11 @@ enum class ReferenceKind : std::uint8_t {
   kFloorPlan,  ///< dafp, dafp-tsp: the estimate corrected by floor-plan localization
 };
 
-struct PlannerConfig {
-  std::string name = "rcp";  ///< preset name, for logs
-  TreeKind tree = TreeKind::kRrtStar;
-  ValueKind value = ValueKind::kGlobalNormalized;
-  CostKind cost = CostKind::kTime;
-  ReferenceKind reference = ReferenceKind::kTruePose;  ///< for kDrift / kTourDistance
-  ViewGainConfig gain;                                 ///< naive or frontier, yaw-optimized
-  double extension_range_m = 1.5;                      ///< max edge length [m]
+/// Trajectory generator, tree and updater (mav_active_3d_planning's
+/// trajectory_generator and updater).
+struct TreeConfig {
+  TreeKind kind = TreeKind::kRrtStar;  ///< preset key `tree`
+  double extension_range_m = 1.5;      ///< max edge length [m]
   /// RRT*: the executed segment may skip ahead along the chosen branch to a
   /// node this far away when the straight line there is free [m].
   double max_segment_m = 4.0;
@@ -67,21 +64,18 @@ struct PlannerConfig {
   /// from a shelf the remembered, drifted points put elsewhere (warehouse,
   /// dap-tsp seed 1) [rad].
   double max_slope_rad = 0.52;
-  double min_height_m = 0.5;  ///< node height limits [m]
-  double max_height_m = 2.5;  ///< [m]
-  int expansions_per_s = 20;  ///< planning budget: tree expansions per simulated second [1/s]
-  int max_nodes = 400;        ///< tree size cap (oldest far nodes are not kept beyond it) [-]
-  /// Back tracker: when nothing near is worth a move, fly a path through the
-  /// own map to the nearest view that still sees unknown space (AEP's global
-  /// step) before reversing along the flown path. RH-NBVP has no such step.
-  bool global_frontier = true;
-  /// Back tracker: quarter turns in place (new views) before the global step
-  /// or the reversal [-].
-  int back_track_turns = 2;
-  double global_search_radius_m = 60.0;  ///< the global step's search window around the agent [m]
+  double min_height_m = 0.5;     ///< node height limits [m]
+  double max_height_m = 2.5;     ///< [m]
+  int expansions_per_s = 20;     ///< planning budget: tree expansions per simulated second [1/s]
+  int max_nodes = 400;           ///< tree size cap (oldest far nodes are not kept beyond it) [-]
   double update_radius_m = 5.0;  ///< the updater recomputes gains within this of the agent [m]
-  double discount_lambda = 0.5;  ///< kExponentialDiscount: lambda [1/s]
-  double cost_weight = 0.1;      ///< kLinear: weight of the cost [m^3/s]
+};
+
+/// Value computer and the gain thresholds that decide what is worth a move.
+struct ValueConfig {
+  ValueKind kind = ValueKind::kGlobalNormalized;  ///< preset key `value`
+  double discount_lambda = 0.5;                   ///< kExponentialDiscount: lambda [1/s]
+  double cost_weight = 0.1;                       ///< kLinear: weight of the cost [m^3/s]
   /// A view is worth visiting above this gain: the global step's goal, the
   /// nearest-frontier value's frontier nodes [m^3] (frontier gains are a few voxels).
   double min_gain_m3 = 0.005;
@@ -93,16 +87,49 @@ struct PlannerConfig {
   /// 291 m^2 wing unseen (79.6 %). 0.05 (15 voxels of 0.15 m): rcp maze
   /// seeds 1-10 from 89.2 to 92.0 % [m^3].
   double tree_min_gain_m3 = 0.05;
+};
+
+/// Cost computer: the time a move takes, plus the drift terms.
+struct CostConfig {
+  CostKind kind = CostKind::kTime;                     ///< preset key `cost`
+  ReferenceKind reference = ReferenceKind::kTruePose;  ///< for kDrift / kTourDistance
   double drift_lambda = 0.5;   ///< kDrift: weight of the pose-error cost [-]
   double drift_beta = 1.0;     ///< kDrift: weight of theta^2 in c_pose_err [m/rad^2]
   double v_max = 1.0;          ///< for the time cost [m/s]
   double yaw_rate_max = 1.57;  ///< for the time cost [rad/s]
-  /// The time cost's model of the executor (explore() sets both from its
-  /// ExploreConfig): a move longer than straight_move_max_m turns in place
-  /// only for the part of a heading change beyond turn_free_half_angle_rad,
-  /// before and after the flight; a shorter one is a single segment.
+};
+
+/// Back tracker: what the planner does when nothing near is worth a move.
+struct BackTrackerConfig {
+  /// Fly a path through the own map to the nearest view that still sees
+  /// unknown space (AEP's global step) before reversing along the flown path.
+  /// RH-NBVP has no such step.
+  bool global_frontier = true;
+  /// Quarter turns in place (new views) before the global step or the
+  /// reversal (preset key `back_track_turns`) [-].
+  int turns = 2;
+  double global_search_radius_m = 60.0;  ///< the global step's search window around the agent [m]
+};
+
+/// The time cost's model of the executor (explore() sets both from its
+/// MoveExecutorConfig): a move longer than straight_move_max_m turns in place
+/// only for the part of a heading change beyond turn_free_half_angle_rad,
+/// before and after the flight; a shorter one is a single segment.
+struct ExecutorModel {
   double turn_free_half_angle_rad = 0.52;  ///< [rad]
   double straight_move_max_m = 0.5;        ///< [m]
+};
+
+/// A planner, one config per component. validate() (planner_validate.hpp)
+/// names a bad field by its preset key.
+struct PlannerConfig {
+  std::string name = "rcp";  ///< preset name, for logs
+  TreeConfig tree;
+  ViewGainConfig gain;  ///< gain evaluator: naive or frontier, yaw-optimized
+  ValueConfig value;
+  CostConfig cost;
+  BackTrackerConfig back_tracker;
+  ExecutorModel executor_model;
 };
 
 /// The reference pose of drift-aware costs: the true pose (oracle dap) or,

@@ -10,7 +10,11 @@ namespace fpx::explorer {
 /// Throws std::invalid_argument naming the first field out of range, by its
 /// preset key (e.g. "sampling_radius_m must be > 0").
 void validate(const ViewGainConfig& config);
-/// The gain's fields too.
+void validate(const TreeConfig& config);
+void validate(const ValueConfig& config);
+void validate(const CostConfig& config);
+void validate(const BackTrackerConfig& config);
+/// Every component's.
 void validate(const PlannerConfig& config);
 
 }  // namespace fpx::explorer
