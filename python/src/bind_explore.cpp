@@ -179,6 +179,8 @@ void bind_explore(py::module_& m) {
              explorer::FrontierCellPlannerConfig c;
              for (const auto& [key, value] : kwargs) {
                const std::string k = py::str(key);
+               if (!py::isinstance<py::float_>(value) && !py::isinstance<py::int_>(value))
+                 throw py::type_error("FrontierCellPlanner(): option '" + k + "' must be a number");
                if (k == "radius_m")
                  c.radius_m = value.cast<double>();
                else if (k == "clearance_m")

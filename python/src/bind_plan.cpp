@@ -41,11 +41,24 @@ py::dict plan_info(const floorplan::Plan& plan) {
   return d;
 }
 
+void set_import_option(floorplan::ImportSettings& s, const std::string& k, py::handle value);
+
 floorplan::Plan import_plan(const std::string& path, const py::kwargs& options) {
   floorplan::ImportSettings s;
   s.input = path;
   for (const auto& [key, value] : options) {
     const std::string k = py::str(key);
+    try {
+      set_import_option(s, k, value);
+    } catch (const py::cast_error&) {
+      throw py::type_error("import_plan(): option '" + k + "' has the wrong type");
+    }
+  }
+  return s.import();
+}
+
+void set_import_option(floorplan::ImportSettings& s, const std::string& k, py::handle value) {
+  {
     if (k == "format")
       s.format = value.cast<std::string>();
     else if (k == "resolution")
@@ -93,7 +106,6 @@ floorplan::Plan import_plan(const std::string& path, const py::kwargs& options) 
           "mode, unknown, occupied_min, simplify, min_passage_width, max_pixels, layers, units, "
           "dxf_layers, dangling_wall_thickness, min_region_width, roles, level");
   }
-  return s.import();
 }
 
 py::dict route(const floorplan::Plan& plan, const std::string& method, double range_m,

@@ -66,6 +66,9 @@ class ImportPlan(unittest.TestCase):
         with self.assertRaises(TypeError) as e:
             fpx.import_plan(MAZE, resolutoin=0.05)
         self.assertIn("resolution", str(e.exception))
+        with self.assertRaises(TypeError) as e:
+            fpx.import_plan(MAZE, resolution="fine")
+        self.assertIn("'resolution' has the wrong type", str(e.exception))
 
     def test_wrld_floor_with_roles(self):
         path = DATA / "maps" / "wrld_indoor" / "westport-house-floor-2.geojson"
