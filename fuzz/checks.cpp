@@ -82,7 +82,7 @@ void check_usable(const geometry::TriangleMesh& mesh) {
   for (const auto s : mesh.surface) check(s <= 3, "bad surface kind");
 }
 
-void check_usable(const evaluation::Trajectory& trajectory) {
+void check_usable(const geometry::Trajectory& trajectory) {
   check(trajectory.stamps.size() == trajectory.poses.size(), "stamps and poses differ in number");
   for (std::size_t i = 0; i < trajectory.size(); ++i) {
     check(std::isfinite(trajectory.stamps[i]), "non-finite stamp");

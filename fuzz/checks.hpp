@@ -1,10 +1,10 @@
 #pragma once
 // Usability checks of what the readers return; each throws UnusableResult.
 
-#include "fpx/evaluation/trajectory.hpp"
 #include "fpx/floorplan/occupancy_grid.hpp"
 #include "fpx/floorplan/plan.hpp"
 #include "fpx/floorplan/vector_input.hpp"
+#include "fpx/geometry/trajectory.hpp"
 #include "fpx/geometry/triangle_mesh.hpp"
 
 namespace fpx::fuzz {
@@ -18,6 +18,6 @@ void check_usable(const floorplan::Plan& plan);
 /// Finite vertices, in-range indices, one texture and surface per triangle.
 void check_usable(const geometry::TriangleMesh& mesh);
 /// Strictly increasing finite stamps, finite translations, unit quaternions.
-void check_usable(const evaluation::Trajectory& trajectory);
+void check_usable(const geometry::Trajectory& trajectory);
 
 }  // namespace fpx::fuzz

@@ -12,8 +12,8 @@
 #include "fpx/evaluation/association.hpp"
 #include "fpx/evaluation/ate.hpp"
 #include "fpx/evaluation/rpe.hpp"
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 #include "fpx/geometry/umeyama.hpp"
 
 namespace fpx::cli {
@@ -67,14 +67,14 @@ void add_common_options(CLI::App& c, EvalOptions& o, const char* default_align) 
 }
 
 // Reads both files and returns the associated pairs.
-evaluation::SynchronizedPair load(const EvalOptions& o, evaluation::Trajectory& est_full) {
-  const auto gt_format = evaluation::parse_trajectory_format(o.format);
+evaluation::SynchronizedPair load(const EvalOptions& o, geometry::Trajectory& est_full) {
+  const auto gt_format = geometry::parse_trajectory_format(o.format);
   const auto est_format =
-      evaluation::parse_trajectory_format(o.est_format.empty() ? o.format : o.est_format);
-  const evaluation::Trajectory gt = evaluation::read_trajectory(o.gt, gt_format);
-  est_full = evaluation::read_trajectory(o.est, est_format);
-  const bool gt_kitti = gt_format == evaluation::TrajectoryFormat::kitti;
-  const bool est_kitti = est_format == evaluation::TrajectoryFormat::kitti;
+      geometry::parse_trajectory_format(o.est_format.empty() ? o.format : o.est_format);
+  const geometry::Trajectory gt = geometry::read_trajectory(o.gt, gt_format);
+  est_full = geometry::read_trajectory(o.est, est_format);
+  const bool gt_kitti = gt_format == geometry::TrajectoryFormat::kitti;
+  const bool est_kitti = est_format == geometry::TrajectoryFormat::kitti;
   if (gt_kitti != est_kitti)
     throw geometry::InputError(o.est,
                                "KITTI files have no timestamps; both trajectories must be KITTI");
@@ -141,10 +141,10 @@ void print_result(const char* title, const EvalOptions& o, std::size_t pairs, do
   row("sse", t.sse, r.sse);
 }
 
-void save_aligned(const EvalOptions& o, const evaluation::Trajectory& est_full,
+void save_aligned(const EvalOptions& o, const geometry::Trajectory& est_full,
                   const geometry::Sim3& s) {
   if (!o.save_aligned.empty())
-    evaluation::write_tum(o.save_aligned, evaluation::transform(est_full, s));
+    geometry::write_tum(o.save_aligned, evaluation::transform(est_full, s));
 }
 
 void add_ate(CLI::App& eval) {
@@ -155,7 +155,7 @@ void add_ate(CLI::App& eval) {
       "orientations");
   add_common_options(*c, *o, "se3");
   c->callback([o] {
-    evaluation::Trajectory est_full;
+    geometry::Trajectory est_full;
     const auto sync = load(*o, est_full);
     const auto r = as_input_error(*o, sync.a.size(), [&] {
       return evaluation::compute_ate(sync.a, sync.b,
@@ -181,7 +181,7 @@ void add_rpe(CLI::App& eval) {
       ->check(CLI::IsMember({"frames", "m"}))
       ->capture_default_str();
   c->callback([o, delta, unit] {
-    evaluation::Trajectory est_full;
+    geometry::Trajectory est_full;
     const auto sync = load(*o, est_full);
     const auto r = as_input_error(*o, sync.a.size(), [&] {
       return evaluation::compute_rpe(

@@ -11,12 +11,12 @@
 
 #include "commands.hpp"
 #include "fpx/evaluation/planar_error.hpp"
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/explorer/floorplan_reference.hpp"
 #include "fpx/explorer/run_summary.hpp"
 #include "fpx/explorer/simulation.hpp"
 #include "fpx/geometry/atomic_write.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 #include "import_options.hpp"
 #include "progress_bar.hpp"
 
@@ -52,9 +52,9 @@ void run_localize(const LocalizeOptions& o) {
     env = summary["environment"].get<std::string>();
   }
   const std::uint64_t world_seed = summary.value("world_seed", std::uint64_t{0});
-  const evaluation::Trajectory gt = evaluation::read_tum((run / "gt.tum").string());
-  const evaluation::Trajectory est = evaluation::read_tum((run / "est.tum").string());
-  const evaluation::Trajectory odom = evaluation::read_tum((run / "odom.tum").string());
+  const geometry::Trajectory gt = geometry::read_tum((run / "gt.tum").string());
+  const geometry::Trajectory est = geometry::read_tum((run / "est.tum").string());
+  const geometry::Trajectory odom = geometry::read_tum((run / "odom.tum").string());
   for (const auto& [name, t] : {std::pair{"est.tum", &est}, std::pair{"odom.tum", &odom}}) {
     const std::string file = (run / name).string();
     if (t->size() != gt.size())
@@ -74,7 +74,7 @@ void run_localize(const LocalizeOptions& o) {
   const geometry::SE3 T_B_C = mapping.camera.T_B_C;
   explorer::FloorPlanReference reference(plan);
 
-  evaluation::Trajectory truth, floorplan_estimate, odometry;
+  geometry::Trajectory truth, floorplan_estimate, odometry;
   ProgressBar bar("localize");
   double next_t = gt.stamps.front();
   for (std::size_t k = 0; k < gt.size(); ++k) {
@@ -106,8 +106,8 @@ void run_localize(const LocalizeOptions& o) {
   j["updates"] = explorer::localization_updates_json(st);
   j["floorplan"] = explorer::planar_error_json(fp);
   j["odometry"] = explorer::planar_error_json(od);
-  evaluation::write_tum((out / "floorplan.tum").string(), floorplan_estimate);
-  evaluation::write_tum((out / "odometry.tum").string(), odometry);
+  geometry::write_tum((out / "floorplan.tum").string(), floorplan_estimate);
+  geometry::write_tum((out / "odometry.tum").string(), odometry);
   geometry::write_file_atomically((out / "localization.json").string(), j.dump(2) + "\n");
   std::printf("floor plan: median %.3f m, rmse %.3f m, max %.3f m, yaw median %.2f deg\n",
               fp.translation.median, fp.translation.rmse, fp.translation.max, fp.yaw_deg.median);

@@ -4,8 +4,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/floorplan/plan_svg.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 #include "import_options.hpp"
 
 namespace fpx::cli {
@@ -30,7 +30,7 @@ void add_plot_command(CLI::App& app) {
                                                "#9467bd", "#ff7f0e", "#8c564b"};
     for (std::size_t k = 0; k < trajectories->size(); ++k) {
       const std::string& file = (*trajectories)[k];
-      const evaluation::Trajectory t = evaluation::read_tum(file);
+      const geometry::Trajectory t = geometry::read_tum(file);
       floorplan::SvgPolyline path;
       path.colour = kColours[k % std::size(kColours)];
       path.label = std::filesystem::path(file).filename().string();

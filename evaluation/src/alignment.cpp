@@ -30,7 +30,7 @@ const char* to_string(Alignment alignment) {
   return "?";
 }
 
-geometry::Sim3 estimate_alignment(const Trajectory& gt, const Trajectory& est,
+geometry::Sim3 estimate_alignment(const geometry::Trajectory& gt, const geometry::Trajectory& est,
                                   Alignment alignment) {
   if (gt.size() != est.size())
     throw std::invalid_argument("alignment needs associated trajectories of equal length");
@@ -52,8 +52,8 @@ geometry::Sim3 estimate_alignment(const Eigen::Matrix3Xd& source, const Eigen::M
   return geometry::Sim3::identity();
 }
 
-Trajectory transform(const Trajectory& trajectory, const geometry::Sim3& s) {
-  Trajectory out;
+geometry::Trajectory transform(const geometry::Trajectory& trajectory, const geometry::Sim3& s) {
+  geometry::Trajectory out;
   out.stamps = trajectory.stamps;
   out.poses.reserve(trajectory.size());
   for (const auto& pose : trajectory.poses) out.poses.push_back(s * pose);

@@ -8,7 +8,7 @@
 
 namespace fpx::evaluation {
 
-Association associate_by_time(const Trajectory& a, const Trajectory& b,
+Association associate_by_time(const geometry::Trajectory& a, const geometry::Trajectory& b,
                               const TimeAssociationConfig& config) {
   if (!(config.max_dt > 0.0) || !std::isfinite(config.max_dt) || !std::isfinite(config.offset))
     throw std::invalid_argument("association: max_dt must be a positive finite number of seconds");
@@ -59,7 +59,7 @@ Association associate_by_time(const Trajectory& a, const Trajectory& b,
   return matches;
 }
 
-Association associate_by_index(const Trajectory& a, const Trajectory& b) {
+Association associate_by_index(const geometry::Trajectory& a, const geometry::Trajectory& b) {
   if (a.size() != b.size())
     throw std::invalid_argument("index association needs trajectories of equal length, got " +
                                 std::to_string(a.size()) + " and " + std::to_string(b.size()) +
@@ -69,7 +69,7 @@ Association associate_by_index(const Trajectory& a, const Trajectory& b) {
   return matches;
 }
 
-SynchronizedPair synchronize(const Trajectory& a, const Trajectory& b,
+SynchronizedPair synchronize(const geometry::Trajectory& a, const geometry::Trajectory& b,
                              const Association& association) {
   SynchronizedPair out;
   for (const auto& [ia, ib] : association) {

@@ -5,7 +5,8 @@
 
 namespace fpx::evaluation {
 
-AteResult compute_ate(const Trajectory& gt, const Trajectory& est, const AteConfig& config) {
+AteResult compute_ate(const geometry::Trajectory& gt, const geometry::Trajectory& est,
+                      const AteConfig& config) {
   if (gt.size() != est.size())
     throw std::invalid_argument("ATE needs associated trajectories of equal length");
   if (gt.empty()) throw std::invalid_argument("ATE of empty trajectories");

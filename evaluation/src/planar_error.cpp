@@ -16,7 +16,7 @@ double yaw(const geometry::SE3& T) {
 
 }  // namespace
 
-PlanarError planar_error(const Trajectory& truth, const Trajectory& estimate) {
+PlanarError planar_error(const geometry::Trajectory& truth, const geometry::Trajectory& estimate) {
   if (truth.size() != estimate.size() || truth.empty())
     throw std::invalid_argument("planar error: the trajectories must have the same, non-zero size");
   std::vector<double> t(truth.size()), r(truth.size());

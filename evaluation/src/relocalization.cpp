@@ -10,8 +10,8 @@
 #include <random>
 
 #include "fpx/evaluation/statistics.hpp"
-#include "fpx/evaluation/word_matching.hpp"
 #include "fpx/geometry/umeyama.hpp"
+#include "fpx/geometry/word_matching.hpp"
 
 namespace fpx::evaluation {
 namespace {
@@ -206,7 +206,7 @@ std::vector<std::uint32_t> words_of(const KeyframeRecord& k) {
 struct WordMap {
   const LandmarkMap& landmarks;
   const std::vector<KeyframeRecord>& keyframes;
-  WordIndex index;
+  geometry::WordIndex index;
   WordMap(const LandmarkMap& l, const std::vector<KeyframeRecord>& k) : landmarks(l), keyframes(k) {
     for (std::size_t i = 0; i < k.size(); ++i) index.add(std::uint32_t(i), words_of(k[i]));
   }
@@ -232,7 +232,7 @@ std::optional<WordFit> fit_by_words(const WordMap& map, const KeyframeRecord& kf
   std::optional<WordFit> best;
   for (std::size_t c = 0; c < std::min(ranked.size(), config.word_candidates); ++c) {
     const KeyframeRecord& m = map.keyframes[ranked[c].first];
-    const auto pairs = match_unique_words(words_of(m), words);
+    const auto pairs = geometry::match_unique_words(words_of(m), words);
     if (pairs.size() < config.min_matches) continue;
     Eigen::Matrix3Xd p_M(3, Eigen::Index(pairs.size())), p_B(3, Eigen::Index(pairs.size()));
     for (std::size_t i = 0; i < pairs.size(); ++i) {

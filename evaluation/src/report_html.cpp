@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "fpx/evaluation/svg_charts.hpp"
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/geometry/svg.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 #include "report_parts.hpp"
 
 namespace fpx::evaluation::report_detail {
@@ -73,7 +73,7 @@ const RunResult* map_run(const SweepResults& sweep, const std::string& env,
   return best;
 }
 
-std::vector<geometry::Point2> thinned_xy(const Trajectory& t, std::size_t max_points) {
+std::vector<geometry::Point2> thinned_xy(const geometry::Trajectory& t, std::size_t max_points) {
   std::vector<geometry::Point2> out;
   const std::size_t step = std::max<std::size_t>(1, (t.size() + max_points - 1) / max_points);
   for (std::size_t k = 0; k < t.size(); k += step) out.push_back(t.poses[k].translation.head<2>());
@@ -344,10 +344,10 @@ void maps_section(std::ostream& out, const SweepResults& sweep, const Environmen
       m.free = plan->second.free;
       m.obstacles = plan->second.obstacles;
     }
-    m.paths.push_back({thinned_xy(read_tum(r->gt_tum.string()), config.max_map_points), "#1f77b4",
-                       false, "truth (gt.tum)"});
+    m.paths.push_back({thinned_xy(geometry::read_tum(r->gt_tum.string()), config.max_map_points),
+                       "#1f77b4", false, "truth (gt.tum)"});
     if (!r->est_tum.empty())
-      m.paths.push_back({thinned_xy(read_tum(r->est_tum.string()), config.max_map_points),
+      m.paths.push_back({thinned_xy(geometry::read_tum(r->est_tum.string()), config.max_map_points),
                          "#d62728", true, "estimate (est.tum)"});
     out << trajectory_map_svg(m);
   }

@@ -16,7 +16,7 @@ std::string shortest(double v) {
 
 }  // namespace
 
-std::vector<std::pair<std::size_t, std::size_t>> rpe_pairs(const Trajectory& trajectory,
+std::vector<std::pair<std::size_t, std::size_t>> rpe_pairs(const geometry::Trajectory& trajectory,
                                                            double delta, DeltaUnit unit) {
   std::vector<std::size_t> ids;
   if (unit == DeltaUnit::frames) {
@@ -44,12 +44,13 @@ std::vector<std::pair<std::size_t, std::size_t>> rpe_pairs(const Trajectory& tra
   return pairs;
 }
 
-RpeResult compute_rpe(const Trajectory& gt, const Trajectory& est, const RpeConfig& config) {
+RpeResult compute_rpe(const geometry::Trajectory& gt, const geometry::Trajectory& est,
+                      const RpeConfig& config) {
   if (gt.size() != est.size())
     throw std::invalid_argument("RPE needs associated trajectories of equal length");
   RpeResult r;
   r.alignment = estimate_alignment(gt, est, config.alignment);
-  const Trajectory aligned = transform(est, r.alignment);
+  const geometry::Trajectory aligned = transform(est, r.alignment);
   r.ids = rpe_pairs(aligned, config.delta, config.unit);
   if (r.ids.empty())
     throw std::invalid_argument("RPE delta " + shortest(config.delta) +

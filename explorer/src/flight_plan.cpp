@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/explorer/pose_graph.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 
 namespace fpx::explorer {
 
@@ -39,7 +39,7 @@ std::vector<Waypoint> read_route_json(const std::string& path, const FlightPlanC
 }
 
 std::vector<Waypoint> read_tum_plan(const std::string& path, const FlightPlanConfig& config) {
-  const evaluation::Trajectory t = evaluation::read_tum(path);
+  const geometry::Trajectory t = geometry::read_tum(path);
   if (t.empty()) throw geometry::InputError(path, "no pose in the trajectory");
   std::vector<Eigen::Vector3d> positions;
   for (const auto& pose : t.poses) positions.push_back(pose.translation);

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fpx/evaluation/word_matching.hpp"
+#include "fpx/geometry/word_matching.hpp"
 
 namespace fpx::explorer {
 
@@ -40,7 +40,7 @@ void shared_measurements(const Keyframe& a, const Keyframe& b, Eigen::Matrix3Xd&
                          std::vector<std::uint8_t>* same_landmark) {
   const auto pairs = match == LoopMatch::kLandmarkId
                          ? same_ids(a, b)
-                         : evaluation::match_unique_words(words_of(a), words_of(b));
+                         : geometry::match_unique_words(words_of(a), words_of(b));
   p_a.resize(3, Eigen::Index(pairs.size()));
   p_b.resize(3, Eigen::Index(pairs.size()));
   if (same_landmark) same_landmark->clear();

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/geometry/atomic_write.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 
 namespace fpx::explorer {
 
@@ -127,9 +127,9 @@ std::string format_events_jsonl(const std::vector<OdometryEvent>& odometry,
 void write_run_logs(const std::string& dir, const SimulationResult& result) {
   std::filesystem::create_directories(dir);
   const std::filesystem::path d(dir);
-  evaluation::write_tum((d / "gt.tum").string(), result.ground_truth);
-  evaluation::write_tum((d / "est.tum").string(), result.estimate);
-  evaluation::write_tum((d / "odom.tum").string(), result.odometry);
+  geometry::write_tum((d / "gt.tum").string(), result.ground_truth);
+  geometry::write_tum((d / "est.tum").string(), result.estimate);
+  geometry::write_tum((d / "odom.tum").string(), result.odometry);
   geometry::write_file_atomically((d / "keyframes.json").string(),
                                   format_keyframes_json(result.keyframes));
   geometry::write_file_atomically((d / "events.jsonl").string(),

@@ -6,9 +6,9 @@
 #include <filesystem>
 
 #include "fpx/evaluation/ate.hpp"
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/explorer/run_log.hpp"
 #include "fpx/geometry/atomic_write.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 
 namespace fpx::explorer {
 
@@ -207,7 +207,7 @@ void write_exploration_outputs(const std::string& dir, const ExplorationRunInfo&
   geometry::write_file_atomically((d / "planner.json").string(),
                                   format_planner_json(info.planner, result.planner));
   if (!result.floorplan_truth.empty())
-    evaluation::write_tum((d / "floorplan.tum").string(), result.floorplan_estimate);
+    geometry::write_tum((d / "floorplan.tum").string(), result.floorplan_estimate);
   geometry::write_file_atomically((d / "summary.json").string(),
                                   format_exploration_summary(info, result));
 }

@@ -7,8 +7,8 @@
 #include "fpx/evaluation/association.hpp"
 #include "fpx/evaluation/ate.hpp"
 #include "fpx/evaluation/run_relocalization.hpp"
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 #include "fpx/geometry/umeyama.hpp"
 
 namespace fpx::python {
@@ -16,8 +16,8 @@ namespace fpx::python {
 namespace {
 
 // A file (TUM) or a dict {"t", "position", "quaternion" (x, y, z, w)}.
-evaluation::Trajectory trajectory_from(const py::object& o, const char* what) {
-  if (py::isinstance<py::str>(o)) return evaluation::read_tum(o.cast<std::string>());
+geometry::Trajectory trajectory_from(const py::object& o, const char* what) {
+  if (py::isinstance<py::str>(o)) return geometry::read_tum(o.cast<std::string>());
   if (!py::isinstance<py::dict>(o))
     throw py::type_error(std::string(what) +
                          " must be a TUM file or a dict with t, position, quaternion");
@@ -33,7 +33,7 @@ evaluation::Trajectory trajectory_from(const py::object& o, const char* what) {
   const auto tt = t.unchecked<1>();
   const auto pp = p.unchecked<2>();
   const auto qq = q.unchecked<2>();
-  evaluation::Trajectory out;
+  geometry::Trajectory out;
   for (py::ssize_t i = 0; i < n; ++i) {
     const Eigen::Quaterniond rotation(qq(i, 3), qq(i, 0), qq(i, 1), qq(i, 2));
     if (!(rotation.norm() > 1e-9) || (i > 0 && !(tt(i) > tt(i - 1))))
@@ -58,8 +58,8 @@ py::dict stats_dict(const evaluation::ErrorStatistics& s) {
 
 py::dict eval_ate(const py::object& gt_in, const py::object& est_in, const std::string& align,
                   double max_dt, double offset) {
-  const evaluation::Trajectory gt = trajectory_from(gt_in, "gt");
-  const evaluation::Trajectory est = trajectory_from(est_in, "est");
+  const geometry::Trajectory gt = trajectory_from(gt_in, "gt");
+  const geometry::Trajectory est = trajectory_from(est_in, "est");
   evaluation::Alignment alignment;
   try {
     alignment = evaluation::parse_alignment(align);
@@ -137,13 +137,13 @@ void bind_eval(py::module_& m) {
   m.def(
       "read_trajectory",
       [](const std::string& path, const std::string& format) {
-        evaluation::TrajectoryFormat f;
+        geometry::TrajectoryFormat f;
         try {
-          f = evaluation::parse_trajectory_format(format);
+          f = geometry::parse_trajectory_format(format);
         } catch (const std::invalid_argument&) {
           throw py::value_error("read_trajectory(): format must be tum, kitti or euroc");
         }
-        return trajectory_dict(evaluation::read_trajectory(path, f));
+        return trajectory_dict(geometry::read_trajectory(path, f));
       },
       py::arg("path"), py::arg("format") = "tum",
       "Reads a TUM, KITTI or EuRoC trajectory: {t, position (N x 3), quaternion (N x 4, x y z "

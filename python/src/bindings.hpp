@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "fpx/evaluation/trajectory.hpp"
 #include "fpx/geometry/polygon.hpp"
+#include "fpx/geometry/trajectory.hpp"
 
 namespace fpx::python {
 
@@ -28,6 +28,6 @@ py::array_t<double> points_array(const std::vector<geometry::Point2>& points);
 py::dict polygon_dict(const geometry::PolygonWithHoles& polygon);
 
 /// The trajectory as {"t": N, "position": N x 3, "quaternion": N x 4 (x, y, z, w)}.
-py::dict trajectory_dict(const evaluation::Trajectory& trajectory);
+py::dict trajectory_dict(const geometry::Trajectory& trajectory);
 
 }  // namespace fpx::python

@@ -24,7 +24,7 @@ py::dict polygon_dict(const geometry::PolygonWithHoles& polygon) {
   return d;
 }
 
-py::dict trajectory_dict(const evaluation::Trajectory& trajectory) {
+py::dict trajectory_dict(const geometry::Trajectory& trajectory) {
   const auto n = static_cast<py::ssize_t>(trajectory.size());
   py::array_t<double> t(n), p({n, py::ssize_t{3}}), q({n, py::ssize_t{4}});
   auto tt = t.mutable_unchecked<1>();

@@ -8,7 +8,7 @@
 
 #include "fpx/evaluation/association.hpp"
 #include "fpx/evaluation/ate.hpp"
-#include "fpx/evaluation/trajectory_io.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 #include "test_data.hpp"
 
 namespace fpx::evaluation {
@@ -44,9 +44,10 @@ TEST_P(AteReference, MatchesPublishedValues) {
   FPX_REQUIRE_DATA("trajectories");
   const Expected& e = GetParam();
   const auto dir = fpx::test::data_dir() / "trajectories";
-  const Trajectory gt = read_tum((dir / "freiburg1_xyz-groundtruth.txt").string());
-  const Trajectory est =
-      read_tum((dir / ("freiburg1_xyz-" + std::string(e.estimate) + ".txt")).string());
+  const geometry::Trajectory gt =
+      geometry::read_tum((dir / "freiburg1_xyz-groundtruth.txt").string());
+  const geometry::Trajectory est =
+      geometry::read_tum((dir / ("freiburg1_xyz-" + std::string(e.estimate) + ".txt")).string());
   const Association matches = associate_by_time(gt, est, {.max_dt = 0.02, .offset = 0.0});
   const SynchronizedPair sync = synchronize(gt, est, matches);
   const AteResult r = compute_ate(sync.a, sync.b, {.alignment = e.alignment});

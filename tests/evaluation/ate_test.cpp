@@ -13,8 +13,8 @@
 namespace fpx::evaluation {
 namespace {
 
-Trajectory helix(std::size_t n) {
-  Trajectory t;
+geometry::Trajectory helix(std::size_t n) {
+  geometry::Trajectory t;
   for (std::size_t i = 0; i < n; ++i) {
     const double s = 0.1 * static_cast<double>(i);
     const Eigen::Quaterniond q(Eigen::AngleAxisd(s, Eigen::Vector3d::UnitZ()) *
@@ -25,11 +25,11 @@ Trajectory helix(std::size_t n) {
 }
 
 TEST(Ate, Sim3AlignmentUndoesAKnownSimilarity) {
-  const Trajectory gt = helix(100);
+  const geometry::Trajectory gt = helix(100);
   const geometry::Sim3 s(
       0.5, Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d(1, 1, 0).normalized())),
       Eigen::Vector3d(3.0, -1.0, 2.0));
-  const Trajectory est = transform(gt, s);
+  const geometry::Trajectory est = transform(gt, s);
 
   const AteResult sim = compute_ate(gt, est, {.alignment = Alignment::sim3});
   EXPECT_NEAR(sim.alignment.scale, 2.0, 1e-12);
@@ -47,7 +47,7 @@ TEST(Ate, Sim3AlignmentUndoesAKnownSimilarity) {
 }
 
 TEST(Ate, PosYawRecoversAYawOffsetButNotATilt) {
-  const Trajectory gt = helix(80);
+  const geometry::Trajectory gt = helix(80);
   const geometry::Sim3 yaw(1.0,
                            Eigen::Quaterniond(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ())),
                            Eigen::Vector3d(1.0, 2.0, 3.0));
@@ -56,7 +56,7 @@ TEST(Ate, PosYawRecoversAYawOffsetButNotATilt) {
   const geometry::Sim3 tilt(1.0,
                             Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX())),
                             Eigen::Vector3d::Zero());
-  const Trajectory tilted = transform(gt, tilt);
+  const geometry::Trajectory tilted = transform(gt, tilt);
   const double posyaw = compute_ate(gt, tilted, {.alignment = Alignment::posyaw}).translation.rmse;
   const double se3 = compute_ate(gt, tilted, {.alignment = Alignment::se3}).translation.rmse;
   EXPECT_GT(posyaw, 1e-3);
@@ -67,8 +67,8 @@ TEST(Ate, Se3AlignmentIsOptimalUnderNoise) {
   // The rmse after SE3 alignment cannot be improved by perturbing the alignment.
   std::mt19937_64 rng(21);
   std::normal_distribution<double> noise(0.0, 0.02);
-  const Trajectory gt = helix(60);
-  Trajectory est = gt;
+  const geometry::Trajectory gt = helix(60);
+  geometry::Trajectory est = gt;
   for (auto& p : est.poses) p.translation += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
   const AteResult r = compute_ate(gt, est, {.alignment = Alignment::se3});
   for (int k = 0; k < 6; ++k) {
@@ -81,9 +81,9 @@ TEST(Ate, Se3AlignmentIsOptimalUnderNoise) {
 }
 
 TEST(Ate, BadInputIsRejected) {
-  const Trajectory gt = helix(10);
+  const geometry::Trajectory gt = helix(10);
   EXPECT_THROW(compute_ate(gt, helix(9)), std::invalid_argument);
-  EXPECT_THROW(compute_ate(Trajectory{}, Trajectory{}), std::invalid_argument);
+  EXPECT_THROW(compute_ate(geometry::Trajectory{}, geometry::Trajectory{}), std::invalid_argument);
   EXPECT_THROW(compute_ate(helix(2), helix(2), {.alignment = Alignment::se3}),
                geometry::DegenerateAlignment);
   EXPECT_EQ(compute_ate(helix(2), helix(2), {.alignment = Alignment::none}).pairs, 2u);

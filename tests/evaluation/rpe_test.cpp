@@ -20,7 +20,7 @@ constexpr double kDrift = 0.002;  // [rad] per frame
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct Drifting {
-  Trajectory gt, est;
+  geometry::Trajectory gt, est;
 };
 
 Drifting drifting(std::size_t n) {
@@ -73,7 +73,7 @@ TEST(Rpe, RigidAlignmentDoesNotChangeItScaleDoes) {
                         Eigen::Vector3d(1.0, 0.0, 0.0));
   const geometry::SE3 d(Eigen::Quaterniond(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY())),
                         Eigen::Vector3d(0.0, 0.02, 0.0));
-  Trajectory gt, est;
+  geometry::Trajectory gt, est;
   geometry::SE3 q, p;
   for (int i = 0; i < 50; ++i) {
     gt.push_back(i, q);
@@ -88,7 +88,7 @@ TEST(Rpe, RigidAlignmentDoesNotChangeItScaleDoes) {
   EXPECT_NEAR(se3.rotation_deg.rmse, none.rotation_deg.rmse, 1e-9);
   // A pure scale error, est = 2 gt: each 1 m step is off by 1 m without
   // alignment and not at all once sim3 rescales it.
-  Trajectory scaled = gt;
+  geometry::Trajectory scaled = gt;
   for (auto& pose : scaled.poses) pose.translation *= 2.0;
   EXPECT_NEAR(compute_rpe(gt, scaled, {.delta = 1}).translation.max, 1.0, 1e-12);
   EXPECT_NEAR(compute_rpe(gt, scaled, {.delta = 1}).translation.min, 1.0, 1e-12);

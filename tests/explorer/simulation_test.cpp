@@ -9,9 +9,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/explorer/flight_plan.hpp"
 #include "fpx/explorer/run_log.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 
 namespace fpx::explorer {
 namespace {
@@ -81,8 +81,8 @@ TEST(Simulation, TruthModeFliesThePathAndLogsReadAsTum) {
   // The logs round-trip through the TUM reader.
   const fs::path dir = fs::temp_directory_path() / "fpx_sim_tum";
   write_run_logs(dir.string(), r);
-  const evaluation::Trajectory gt = evaluation::read_tum((dir / "gt.tum").string());
-  const evaluation::Trajectory est = evaluation::read_tum((dir / "est.tum").string());
+  const geometry::Trajectory gt = geometry::read_tum((dir / "gt.tum").string());
+  const geometry::Trajectory est = geometry::read_tum((dir / "est.tum").string());
   ASSERT_EQ(gt.size(), r.ground_truth.size());
   ASSERT_EQ(est.size(), gt.size());
   EXPECT_NEAR(gt.stamps[10], 1.0, 1e-12);  // 10 Hz log

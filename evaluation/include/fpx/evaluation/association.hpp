@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "fpx/evaluation/trajectory.hpp"
+#include "fpx/geometry/trajectory.hpp"
 
 namespace fpx::evaluation {
 
@@ -20,19 +20,19 @@ struct TimeAssociationConfig {
 /// TUM associate.py: every pair with |t_a - (t_b + offset)| < max_dt is a
 /// candidate; candidates are taken greedily by increasing difference (ties by
 /// t_a, then t_b), each pose used at most once; the result is sorted by t_a.
-Association associate_by_time(const Trajectory& a, const Trajectory& b,
+Association associate_by_time(const geometry::Trajectory& a, const geometry::Trajectory& b,
                               const TimeAssociationConfig& config = {});
 
 /// Pairs pose i with pose i (KITTI). Throws std::invalid_argument when the
 /// trajectories differ in length.
-Association associate_by_index(const Trajectory& a, const Trajectory& b);
+Association associate_by_index(const geometry::Trajectory& a, const geometry::Trajectory& b);
 
 /// The two sub-trajectories of associated poses, equal in length.
 struct SynchronizedPair {
-  Trajectory a;
-  Trajectory b;
+  geometry::Trajectory a;
+  geometry::Trajectory b;
 };
-SynchronizedPair synchronize(const Trajectory& a, const Trajectory& b,
+SynchronizedPair synchronize(const geometry::Trajectory& a, const geometry::Trajectory& b,
                              const Association& association);
 
 }  // namespace fpx::evaluation

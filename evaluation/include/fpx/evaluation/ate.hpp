@@ -7,8 +7,8 @@
 
 #include "fpx/evaluation/alignment.hpp"
 #include "fpx/evaluation/statistics.hpp"
-#include "fpx/evaluation/trajectory.hpp"
 #include "fpx/geometry/sim3.hpp"
+#include "fpx/geometry/trajectory.hpp"
 
 namespace fpx::evaluation {
 
@@ -28,6 +28,7 @@ struct AteResult {
 /// `gt` and `est` are already associated (equal length, pose i with pose i).
 /// Throws std::invalid_argument when empty or of different length, and
 /// geometry::DegenerateAlignment when the alignment is not determined.
-AteResult compute_ate(const Trajectory& gt, const Trajectory& est, const AteConfig& config = {});
+AteResult compute_ate(const geometry::Trajectory& gt, const geometry::Trajectory& est,
+                      const AteConfig& config = {});
 
 }  // namespace fpx::evaluation

@@ -4,7 +4,7 @@
 // the world frame of the plan.
 
 #include "fpx/evaluation/statistics.hpp"
-#include "fpx/evaluation/trajectory.hpp"
+#include "fpx/geometry/trajectory.hpp"
 
 namespace fpx::evaluation {
 
@@ -15,6 +15,6 @@ struct PlanarError {
 
 /// Pose k of `estimate` is compared with pose k of `truth`; throws
 /// std::invalid_argument when the sizes differ or they are empty.
-PlanarError planar_error(const Trajectory& truth, const Trajectory& estimate);
+PlanarError planar_error(const geometry::Trajectory& truth, const geometry::Trajectory& estimate);
 
 }  // namespace fpx::evaluation

@@ -9,8 +9,8 @@
 
 #include "fpx/evaluation/alignment.hpp"
 #include "fpx/evaluation/statistics.hpp"
-#include "fpx/evaluation/trajectory.hpp"
 #include "fpx/geometry/sim3.hpp"
+#include "fpx/geometry/trajectory.hpp"
 
 namespace fpx::evaluation {
 
@@ -40,12 +40,13 @@ struct RpeResult {
 /// all pairs). For metres, the path is accumulated from pose 0 and an index is
 /// taken (and the path reset) each time it reaches `delta`, so the first pair
 /// starts at the first such index, not at 0, exactly as evo does.
-std::vector<std::pair<std::size_t, std::size_t>> rpe_pairs(const Trajectory& trajectory,
+std::vector<std::pair<std::size_t, std::size_t>> rpe_pairs(const geometry::Trajectory& trajectory,
                                                            double delta, DeltaUnit unit);
 
 /// `gt` and `est` are already associated (equal length). Throws
 /// std::invalid_argument for a bad delta, unequal lengths or when no pair fits,
 /// geometry::DegenerateAlignment when the alignment is not determined.
-RpeResult compute_rpe(const Trajectory& gt, const Trajectory& est, const RpeConfig& config = {});
+RpeResult compute_rpe(const geometry::Trajectory& gt, const geometry::Trajectory& est,
+                      const RpeConfig& config = {});
 
 }  // namespace fpx::evaluation

@@ -43,7 +43,7 @@ struct ExploreResult {
   /// Floor-plan reference (dafp, dafp-tsp): its pose at every depth image
   /// (x, y, yaw corrected; z, roll, pitch of the estimate), and the true and
   /// estimated poses of the same instants (evaluation only).
-  evaluation::Trajectory floorplan_estimate, floorplan_truth, floorplan_odometry;
+  geometry::Trajectory floorplan_estimate, floorplan_truth, floorplan_odometry;
   FloorPlanReferenceStats floorplan_stats;
 };
 

@@ -11,12 +11,12 @@
 #include <memory>
 #include <vector>
 
-#include "fpx/evaluation/trajectory.hpp"
 #include "fpx/explorer/kinematics.hpp"
 #include "fpx/explorer/obstacle_memory.hpp"
 #include "fpx/explorer/odometry.hpp"
 #include "fpx/explorer/voxel_map.hpp"
 #include "fpx/explorer/world.hpp"
+#include "fpx/geometry/trajectory.hpp"
 #include "fpx/render/depth_camera.hpp"
 
 namespace fpx::explorer {
@@ -93,10 +93,10 @@ struct SimulationStats {
 };
 
 struct SimulationResult {
-  evaluation::Trajectory ground_truth;  ///< true body poses at the log rate (evaluation only)
-  evaluation::Trajectory estimate;      ///< online SLAM estimate at the same stamps
+  geometry::Trajectory ground_truth;  ///< true body poses at the log rate (evaluation only)
+  geometry::Trajectory estimate;      ///< online SLAM estimate at the same stamps
   /// Raw VIO pose T_O_B at the same stamps (continuous: no loop-closure jumps).
-  evaluation::Trajectory odometry;
+  geometry::Trajectory odometry;
   std::vector<std::uint16_t> tracked;  ///< landmarks observed, at the same stamps [-]
   std::vector<Keyframe> keyframes;     ///< with their final (optimized) estimates
   std::vector<OdometryEvent> odometry_events;

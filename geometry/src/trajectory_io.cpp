@@ -1,13 +1,13 @@
 // Opening trajectory files and picking the parser.
 
-#include "fpx/evaluation/trajectory_io.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 
 #include <fstream>
 #include <stdexcept>
 
 #include "fpx/geometry/input_error.hpp"
 
-namespace fpx::evaluation {
+namespace fpx::geometry {
 
 TrajectoryFormat parse_trajectory_format(std::string_view name) {
   if (name == "tum") return TrajectoryFormat::tum;
@@ -19,7 +19,7 @@ TrajectoryFormat parse_trajectory_format(std::string_view name) {
 
 Trajectory read_trajectory(const std::string& path, TrajectoryFormat format) {
   std::ifstream in(path);
-  if (!in) throw geometry::InputError(path, "cannot open the trajectory file");
+  if (!in) throw InputError(path, "cannot open the trajectory file");
   Trajectory trajectory;
   switch (format) {
     case TrajectoryFormat::tum:
@@ -32,8 +32,8 @@ Trajectory read_trajectory(const std::string& path, TrajectoryFormat format) {
       trajectory = parse_euroc(in, path);
       break;
   }
-  if (in.bad()) throw geometry::InputError(path, "read error");
-  if (trajectory.empty()) throw geometry::InputError(path, "the file contains no poses");
+  if (in.bad()) throw InputError(path, "read error");
+  if (trajectory.empty()) throw InputError(path, "the file contains no poses");
   return trajectory;
 }
 
@@ -47,4 +47,4 @@ Trajectory read_euroc(const std::string& path) {
   return read_trajectory(path, TrajectoryFormat::euroc);
 }
 
-}  // namespace fpx::evaluation
+}  // namespace fpx::geometry

@@ -1,6 +1,6 @@
-#include "fpx/evaluation/trajectory.hpp"
+#include "fpx/geometry/trajectory.hpp"
 
-namespace fpx::evaluation {
+namespace fpx::geometry {
 
 Eigen::Matrix3Xd Trajectory::positions() const {
   Eigen::Matrix3Xd p(3, static_cast<Eigen::Index>(poses.size()));
@@ -9,4 +9,4 @@ Eigen::Matrix3Xd Trajectory::positions() const {
   return p;
 }
 
-}  // namespace fpx::evaluation
+}  // namespace fpx::geometry

@@ -1,8 +1,8 @@
-#include "fpx/evaluation/word_matching.hpp"
+#include "fpx/geometry/word_matching.hpp"
 
 #include <algorithm>
 
-namespace fpx::evaluation {
+namespace fpx::geometry {
 
 namespace {
 
@@ -54,4 +54,4 @@ void WordIndex::add(std::uint32_t view, std::span<const std::uint32_t> words) {
   for (const std::uint32_t w : distinct(words)) views_of_word_[w].push_back(view);
 }
 
-}  // namespace fpx::evaluation
+}  // namespace fpx::geometry

@@ -3,11 +3,11 @@
 
 #include <istream>
 
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 #include "line_parsing.hpp"
 
-namespace fpx::evaluation {
+namespace fpx::geometry {
 
 Trajectory parse_euroc(std::istream& in, const std::string& name) {
   Trajectory trajectory;
@@ -23,7 +23,7 @@ Trajectory parse_euroc(std::istream& in, const std::string& name) {
     }
     first_content_line = false;
     if (fields.size() < 8)
-      throw geometry::InputError(
+      throw InputError(
           name, detail::at_line(line_number) +
                     "expected at least 8 comma-separated numbers (t[ns], px, py, pz, qw, qx, qy, "
                     "qz), got " +
@@ -33,9 +33,9 @@ Trajectory parse_euroc(std::istream& in, const std::string& name) {
     const double stamp = v[0] / 1e9;  // ns -> s, as evo does
     const Eigen::Quaterniond q = detail::quaternion(v[4], v[5], v[6], v[7], name, line_number);
     detail::check_stamp_order(trajectory, stamp, name, line_number);
-    trajectory.push_back(stamp, geometry::SE3(q, Eigen::Vector3d(v[1], v[2], v[3])));
+    trajectory.push_back(stamp, SE3(q, Eigen::Vector3d(v[1], v[2], v[3])));
   }
   return trajectory;
 }
 
-}  // namespace fpx::evaluation
+}  // namespace fpx::geometry

@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "fpx/evaluation/trajectory.hpp"
+#include "fpx/geometry/trajectory.hpp"
 
-namespace fpx::evaluation::detail {
+namespace fpx::geometry::detail {
 
 /// True for a line that is empty, all blanks, or a '#' comment.
 bool is_blank_or_comment(std::string_view line);
@@ -37,4 +37,4 @@ void check_stamp_order(const Trajectory& trajectory, double stamp, const std::st
 /// "line N: " prefix.
 std::string at_line(std::size_t line_number);
 
-}  // namespace fpx::evaluation::detail
+}  // namespace fpx::geometry::detail

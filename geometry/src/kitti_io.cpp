@@ -3,11 +3,11 @@
 
 #include <istream>
 
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 #include "line_parsing.hpp"
 
-namespace fpx::evaluation {
+namespace fpx::geometry {
 namespace {
 
 // Largest |R^T R - I| entry and |det R - 1| accepted for a rotation block read
@@ -23,10 +23,9 @@ Trajectory parse_kitti(std::istream& in, const std::string& name) {
     if (detail::is_blank_or_comment(line)) continue;
     const auto fields = detail::split_blanks(line);
     if (fields.size() != 12)
-      throw geometry::InputError(name,
-                                 detail::at_line(line_number) +
-                                     "expected 12 numbers (3x4 pose matrix, row-major), got " +
-                                     std::to_string(fields.size()) + " fields");
+      throw InputError(name, detail::at_line(line_number) +
+                                 "expected 12 numbers (3x4 pose matrix, row-major), got " +
+                                 std::to_string(fields.size()) + " fields");
     Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
     for (int k = 0; k < 12; ++k)
       m(k / 4, k % 4) = detail::parse_number(fields[k], name, line_number);
@@ -34,11 +33,11 @@ Trajectory parse_kitti(std::istream& in, const std::string& name) {
     const double orthogonality =
         (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     if (orthogonality > kRotationTolerance || std::abs(r.determinant() - 1.0) > kRotationTolerance)
-      throw geometry::InputError(
-          name, detail::at_line(line_number) + "the 3x3 block is not a rotation matrix");
-    trajectory.push_back(static_cast<double>(trajectory.size()), geometry::SE3::from_matrix(m));
+      throw InputError(name,
+                       detail::at_line(line_number) + "the 3x3 block is not a rotation matrix");
+    trajectory.push_back(static_cast<double>(trajectory.size()), SE3::from_matrix(m));
   }
   return trajectory;
 }
 
-}  // namespace fpx::evaluation
+}  // namespace fpx::geometry

@@ -8,15 +8,15 @@
 
 #include "fpx/geometry/se3.hpp"
 
-namespace fpx::evaluation {
+namespace fpx::geometry {
 
 struct Trajectory {
-  std::vector<double> stamps;        ///< [s]; readers guarantee strictly increasing
-  std::vector<geometry::SE3> poses;  ///< body-to-world poses, one per stamp
+  std::vector<double> stamps;  ///< [s]; readers guarantee strictly increasing
+  std::vector<SE3> poses;      ///< body-to-world poses, one per stamp
 
   std::size_t size() const { return poses.size(); }
   bool empty() const { return poses.empty(); }
-  void push_back(double stamp, const geometry::SE3& pose) {
+  void push_back(double stamp, const SE3& pose) {
     stamps.push_back(stamp);
     poses.push_back(pose);
   }
@@ -24,4 +24,4 @@ struct Trajectory {
   Eigen::Matrix3Xd positions() const;
 };
 
-}  // namespace fpx::evaluation
+}  // namespace fpx::geometry

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace fpx::evaluation {
+namespace fpx::geometry {
 
 /// (i, j) index pairs: words[a][i] == words[b][j], unique in both, ordered by word.
 std::vector<std::pair<std::size_t, std::size_t>> match_unique_words(
@@ -56,4 +56,4 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> WordIndex::ranked(
   return out;
 }
 
-}  // namespace fpx::evaluation
+}  // namespace fpx::geometry

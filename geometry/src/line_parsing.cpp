@@ -6,7 +6,7 @@
 
 #include "fpx/geometry/input_error.hpp"
 
-namespace fpx::evaluation::detail {
+namespace fpx::geometry::detail {
 namespace {
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v'; }
@@ -72,30 +72,28 @@ double parse_number(std::string_view field, const std::string& file, std::size_t
   double v = 0.0;
   const auto res = std::from_chars(digits.data(), digits.data() + digits.size(), v);
   if (digits.empty() || res.ec != std::errc() || res.ptr != digits.data() + digits.size())
-    throw geometry::InputError(
-        file, at_line(line_number) + "'" + std::string(field) + "' is not a number");
+    throw InputError(file, at_line(line_number) + "'" + std::string(field) + "' is not a number");
   if (!std::isfinite(v))
-    throw geometry::InputError(
-        file, at_line(line_number) + "'" + std::string(field) + "' is not a finite number");
+    throw InputError(file,
+                     at_line(line_number) + "'" + std::string(field) + "' is not a finite number");
   return v;
 }
 
 Eigen::Quaterniond quaternion(double w, double x, double y, double z, const std::string& file,
                               std::size_t line_number) {
   const Eigen::Quaterniond q(w, x, y, z);
-  if (!(q.norm() > 1e-9))
-    throw geometry::InputError(file, at_line(line_number) + "quaternion has zero norm");
+  if (!(q.norm() > 1e-9)) throw InputError(file, at_line(line_number) + "quaternion has zero norm");
   if (!std::isfinite(q.norm()))
-    throw geometry::InputError(file, at_line(line_number) + "quaternion norm overflows");
+    throw InputError(file, at_line(line_number) + "quaternion norm overflows");
   return q;
 }
 
 void check_stamp_order(const Trajectory& trajectory, double stamp, const std::string& file,
                        std::size_t line_number) {
   if (!trajectory.empty() && !(stamp > trajectory.stamps.back()))
-    throw geometry::InputError(file, at_line(line_number) + "timestamp " + shortest(stamp) +
-                                         " is not after the previous one (" +
-                                         shortest(trajectory.stamps.back()) + ")");
+    throw InputError(file, at_line(line_number) + "timestamp " + shortest(stamp) +
+                               " is not after the previous one (" +
+                               shortest(trajectory.stamps.back()) + ")");
 }
 
-}  // namespace fpx::evaluation::detail
+}  // namespace fpx::geometry::detail

@@ -4,12 +4,12 @@
 #include <istream>
 #include <sstream>
 
-#include "fpx/evaluation/trajectory_io.hpp"
 #include "fpx/geometry/atomic_write.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/trajectory_io.hpp"
 #include "line_parsing.hpp"
 
-namespace fpx::evaluation {
+namespace fpx::geometry {
 namespace {
 
 void append_number(std::string& out, double v) {
@@ -27,14 +27,14 @@ Trajectory parse_tum(std::istream& in, const std::string& name) {
     if (detail::is_blank_or_comment(line)) continue;
     const auto fields = detail::split_blanks(line);
     if (fields.size() != 8)
-      throw geometry::InputError(name, detail::at_line(line_number) +
-                                           "expected 8 numbers (t tx ty tz qx qy qz qw), got " +
-                                           std::to_string(fields.size()) + " fields");
+      throw InputError(name, detail::at_line(line_number) +
+                                 "expected 8 numbers (t tx ty tz qx qy qz qw), got " +
+                                 std::to_string(fields.size()) + " fields");
     double v[8];
     for (int k = 0; k < 8; ++k) v[k] = detail::parse_number(fields[k], name, line_number);
     const Eigen::Quaterniond q = detail::quaternion(v[7], v[4], v[5], v[6], name, line_number);
     detail::check_stamp_order(trajectory, v[0], name, line_number);
-    trajectory.push_back(v[0], geometry::SE3(q, Eigen::Vector3d(v[1], v[2], v[3])));
+    trajectory.push_back(v[0], SE3(q, Eigen::Vector3d(v[1], v[2], v[3])));
   }
   return trajectory;
 }
@@ -62,7 +62,7 @@ std::string format_tum(const Trajectory& trajectory) {
 }
 
 void write_tum(const std::string& path, const Trajectory& trajectory) {
-  geometry::write_file_atomically(path, format_tum(trajectory));
+  write_file_atomically(path, format_tum(trajectory));
 }
 
-}  // namespace fpx::evaluation
+}  // namespace fpx::geometry

@@ -5,15 +5,15 @@
 //  - EuRoC: groundtruth CSV "timestamp[ns], px, py, pz, qw, qx, qy, qz, ..." with a
 //           '#' header; columns after the quaternion (velocity, biases) are ignored.
 // Blank lines are skipped everywhere. Malformed content throws
-// fpx::geometry::InputError(file, "line N: ...").
+// fpx::InputError(file, "line N: ...").
 
 #include <iosfwd>
 #include <string>
 #include <string_view>
 
-#include "fpx/evaluation/trajectory.hpp"
+#include "fpx/geometry/trajectory.hpp"
 
-namespace fpx::evaluation {
+namespace fpx::geometry {
 
 enum class TrajectoryFormat { tum, kitti, euroc };
 
@@ -36,4 +36,4 @@ std::string format_tum(const Trajectory& trajectory);
 /// Writes format_tum(trajectory) atomically.
 void write_tum(const std::string& path, const Trajectory& trajectory);
 
-}  // namespace fpx::evaluation
+}  // namespace fpx::geometry
