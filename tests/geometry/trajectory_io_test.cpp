@@ -1,4 +1,4 @@
-// geometry::Trajectory readers: valid files of each format, the TUM writer round trip,
+// Trajectory readers: valid files of each format, the TUM writer round trip,
 // and malformed input reported as InputError with the line number.
 
 #include "fpx/geometry/trajectory_io.hpp"
@@ -12,7 +12,7 @@
 
 #include "fpx/geometry/input_error.hpp"
 
-namespace fpx::evaluation {
+namespace fpx::geometry {
 namespace {
 
 // Expects an InputError naming `name` whose message contains `needle`.
@@ -27,13 +27,13 @@ void expect_input_error(F&& f, const std::string& name, const std::string& needl
   }
 }
 
-geometry::Trajectory tum(const std::string& text) {
+Trajectory tum(const std::string& text) {
   std::istringstream in(text);
-  return geometry::parse_tum(in, "est.txt");
+  return parse_tum(in, "est.txt");
 }
 
 TEST(TumReader, ParsesCommentsBlankLinesAndQuaternionOrder) {
-  const geometry::Trajectory t =
+  const Trajectory t =
       tum("# timestamp tx ty tz qx qy qz qw\n"
           "\n"
           "1.5 1 2 3 0 0 0 1\n"
@@ -47,7 +47,7 @@ TEST(TumReader, ParsesCommentsBlankLinesAndQuaternionOrder) {
 }
 
 TEST(TumReader, NormalizesQuaternions) {
-  const geometry::Trajectory t = tum("0 0 0 0 0 0 0 2\n");
+  const Trajectory t = tum("0 0 0 0 0 0 0 2\n");
   EXPECT_NEAR(t.poses[0].rotation.norm(), 1.0, 1e-15);
 }
 
@@ -64,11 +64,11 @@ TEST(TumReader, MalformedLinesNameTheLine) {
 }
 
 TEST(TumWriter, RoundTripsExactly) {
-  geometry::Trajectory t;
+  Trajectory t;
   t.push_back(1305031102.160407, geometry::SE3(Eigen::Quaterniond(0.3, -0.2, 0.9, 0.1),
                                                Eigen::Vector3d(0.1, -2.0, 1e-7)));
   t.push_back(1305031102.194330, geometry::SE3());
-  const geometry::Trajectory back = tum(geometry::format_tum(t));
+  const Trajectory back = tum(format_tum(t));
   ASSERT_EQ(back.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(back.stamps[i], t.stamps[i]);
@@ -76,11 +76,11 @@ TEST(TumWriter, RoundTripsExactly) {
     EXPECT_NEAR((back.poses[i].rotation.coeffs() - t.poses[i].rotation.coeffs()).norm(), 0.0,
                 1e-15);
   }
-  EXPECT_NE(geometry::format_tum(t).find("1305031102.160407 0.1 -2 1e-07 "), std::string::npos);
+  EXPECT_NE(format_tum(t).find("1305031102.160407 0.1 -2 1e-07 "), std::string::npos);
 
   const auto path = std::filesystem::temp_directory_path() / "fpx_tum_writer_test.txt";
-  geometry::write_tum(path.string(), t);
-  EXPECT_EQ(geometry::read_tum(path.string()).size(), 2u);
+  write_tum(path.string(), t);
+  EXPECT_EQ(read_tum(path.string()).size(), 2u);
   std::filesystem::remove(path);
 }
 
@@ -91,7 +91,7 @@ TEST(KittiReader, ReadsRowMajorPosesWithIndexTime) {
   text.precision(17);
   text << c << " " << -s << " 0 1.5 " << s << " " << c << " 0 -2 0 0 1 3\n";
   std::istringstream in(text.str());
-  const geometry::Trajectory t = geometry::parse_kitti(in, "poses.txt");
+  const Trajectory t = parse_kitti(in, "poses.txt");
   ASSERT_EQ(t.size(), 2u);
   EXPECT_EQ(t.stamps[0], 0.0);
   EXPECT_EQ(t.stamps[1], 1.0);
@@ -103,7 +103,7 @@ TEST(KittiReader, ReadsRowMajorPosesWithIndexTime) {
 TEST(KittiReader, MalformedLines) {
   const auto kitti = [](const std::string& text) {
     std::istringstream in(text);
-    return geometry::parse_kitti(in, "poses.txt");
+    return parse_kitti(in, "poses.txt");
   };
   expect_input_error([&] { kitti("1 0 0 0 0 1 0 0 0 0 1\n"); }, "poses.txt",
                      "line 1: expected 12 numbers");
@@ -121,7 +121,7 @@ TEST(EurocReader, ReadsNanosecondsAndWxyzQuaternions) {
       "-0.027876\n"
       "1403636579763555584, 4.688177, -1.786770, 0.787350, 0.534640, -0.152990, -0.826976, "
       "-0.082863, -0.029272\n");
-  const geometry::Trajectory t = geometry::parse_euroc(in, "data.csv");
+  const Trajectory t = parse_euroc(in, "data.csv");
   ASSERT_EQ(t.size(), 2u);
   EXPECT_DOUBLE_EQ(t.stamps[0], 1403636579.758555392);
   EXPECT_EQ(t.poses[1].translation, Eigen::Vector3d(4.688177, -1.786770, 0.787350));
@@ -133,7 +133,7 @@ TEST(EurocReader, ReadsNanosecondsAndWxyzQuaternions) {
 TEST(EurocReader, MalformedLines) {
   const auto euroc = [](const std::string& text) {
     std::istringstream in(text);
-    return geometry::parse_euroc(in, "data.csv");
+    return parse_euroc(in, "data.csv");
   };
   EXPECT_EQ(euroc("timestamp,x,y,z,qw,qx,qy,qz\n1,0,0,0,1,0,0,0\n").size(), 1u);
   expect_input_error([&] { euroc("#h\n1,0,0,0,1,0,0\n"); }, "data.csv",
@@ -145,15 +145,15 @@ TEST(EurocReader, MalformedLines) {
 }
 
 TEST(ReadTrajectory, MissingAndEmptyFiles) {
-  expect_input_error([] { geometry::read_tum("/nonexistent/fpx/traj.txt"); },
-                     "/nonexistent/fpx/traj.txt", "cannot open");
+  expect_input_error([] { read_tum("/nonexistent/fpx/traj.txt"); }, "/nonexistent/fpx/traj.txt",
+                     "cannot open");
   const auto path = (std::filesystem::temp_directory_path() / "fpx_empty_traj.txt").string();
   std::ofstream(path) << "# only a comment\n";
-  expect_input_error([&] { geometry::read_tum(path); }, path, "no poses");
+  expect_input_error([&] { read_tum(path); }, path, "no poses");
   std::filesystem::remove(path);
-  EXPECT_EQ(geometry::parse_trajectory_format("kitti"), geometry::TrajectoryFormat::kitti);
-  EXPECT_THROW(geometry::parse_trajectory_format("bag"), std::invalid_argument);
+  EXPECT_EQ(parse_trajectory_format("kitti"), TrajectoryFormat::kitti);
+  EXPECT_THROW(parse_trajectory_format("bag"), std::invalid_argument);
 }
 
 }  // namespace
-}  // namespace fpx::evaluation
+}  // namespace fpx::geometry
