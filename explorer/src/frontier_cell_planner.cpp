@@ -130,11 +130,7 @@ bool FrontierCellPlanner::segment_clear(AgentView& view, const Eigen::Vector3d& 
 }
 
 void FrontierCellPlanner::apply_correction(const geometry::SE3& C) {
-  const Eigen::Matrix3d R = C.rotation_matrix();
-  for (Waypoint& w : queued_) {
-    w.position = C * w.position;
-    w.yaw += std::atan2(R(1, 0), R(0, 0));
-  }
+  explorer::apply_correction(C, queued_);
 }
 
 }  // namespace fpx::explorer

@@ -64,14 +64,12 @@ bool png_chunks_fit(const std::string& path) {
   return true;
 }
 
-std::optional<ImageFormat> sniff_image_format(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::array<unsigned char, 8> h{};
-  in.read(reinterpret_cast<char*>(h.data()), h.size());
-  const auto got = std::size_t(in.gcount());
-  // The signatures OpenCV's decoders check, so that the one chosen is this one.
-  if (got >= 8 && std::equal(kPng, kPng + 8, h.begin())) return ImageFormat::kPng;
+namespace {
+
+// The format from the first bytes of a file: the signatures OpenCV's decoders
+// check, so that the decoder OpenCV chooses is the one named.
+std::optional<ImageFormat> format_of(const unsigned char* h, std::size_t got) {
+  if (got >= 8 && std::equal(kPng, kPng + 8, h)) return ImageFormat::kPng;
   if (got >= 3 && h[0] == 'P' && h[1] >= '1' && h[1] <= '6' && std::isspace(h[2]))
     return ImageFormat::kNetpbm;
   if (got >= 2 && h[0] == 'B' && h[1] == 'M') return ImageFormat::kBmp;
@@ -82,21 +80,31 @@ std::optional<ImageFormat> sniff_image_format(const std::string& path) {
   return std::nullopt;
 }
 
+}  // namespace
+
+std::optional<ImageFormat> sniff_image_format(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::array<unsigned char, 8> header{};
+  in.read(reinterpret_cast<char*>(header.data()), header.size());
+  return format_of(header.data(), std::size_t(in.gcount()));
+}
+
 std::optional<ImageSize> probe_image_size(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   std::array<unsigned char, 26> header{};
   in.read(reinterpret_cast<char*>(header.data()), header.size());
   const auto got = std::size_t(in.gcount());
-  if (got >= 24 && std::equal(kPng, kPng + 8, header.begin()))
+  const auto format = format_of(header.data(), got);
+  if (format == ImageFormat::kPng && got >= 24)
     return ImageSize{big_endian32(&header[16]), big_endian32(&header[20])};
-  if (got >= 26 && header[0] == 'B' && header[1] == 'M') {
+  if (format == ImageFormat::kBmp && got >= 26) {
     const std::int32_t w = little_endian32(&header[18]), h = little_endian32(&header[22]);
     return ImageSize{std::uint64_t(std::abs(std::int64_t(w))),
                      std::uint64_t(std::abs(std::int64_t(h)))};
   }
-  if (got >= 3 && header[0] == 'P' && header[1] >= '1' && header[1] <= '6' &&
-      std::isspace(header[2])) {
+  if (format == ImageFormat::kNetpbm) {
     in.clear();
     in.seekg(2);
     const auto w = netpbm_number(in);

@@ -132,11 +132,7 @@ bool PythonPlanner::segment_clear(explorer::AgentView& view, const Eigen::Vector
 }
 
 void PythonPlanner::apply_correction(const geometry::SE3& C) {
-  for (explorer::Waypoint& w : queued_) {
-    w.position = C * w.position;
-    const Eigen::Matrix3d R = C.rotation_matrix();
-    w.yaw += std::atan2(R(1, 0), R(0, 0));
-  }
+  explorer::apply_correction(C, queued_);
   if (!apply_correction_.is_none()) apply_correction_(matrix(C));
 }
 

@@ -13,6 +13,7 @@
 #include "fpx/explorer/kinematics.hpp"
 #include "fpx/explorer/obstacle_memory.hpp"
 #include "fpx/explorer/planner.hpp"
+#include "fpx/explorer/pose_graph.hpp"
 #include "fpx/explorer/voxel_map.hpp"
 #include "fpx/geometry/se3.hpp"
 
@@ -56,6 +57,17 @@ class AgentView {
  private:
   FlightSimulator* sim_;
 };
+
+/// Moves waypoints planned in the estimated frame with the estimate when a
+/// loop closure corrects it (T_W_B_est' = C T_W_B_est): p' = C p, yaw' = yaw + yaw(C).
+template <typename Waypoints>
+void apply_correction(const geometry::SE3& C, Waypoints& waypoints) {
+  const double dyaw = yaw_of(C.rotation_matrix());
+  for (Waypoint& w : waypoints) {
+    w.position = C * w.position;
+    w.yaw += dyaw;
+  }
+}
 
 /// An exploration planner as explore() drives it. Every waypoint is in the
 /// agent's estimated frame.
