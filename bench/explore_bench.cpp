@@ -6,7 +6,7 @@
 #include <sys/resource.h>
 
 #include "fpx/explorer/explore.hpp"
-#include "fpx/explorer/fidelity.hpp"
+#include "fpx/explorer/sim/fidelity.hpp"
 
 namespace {
 

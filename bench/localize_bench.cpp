@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "fpx/coverage/route.hpp"
-#include "fpx/explorer/simulation.hpp"
+#include "fpx/explorer/sim/simulation.hpp"
 #include "fpx/floorplan/plan_localizer.hpp"
 
 namespace {

@@ -10,8 +10,8 @@
 #include <numbers>
 
 #include "fpx/coverage/route.hpp"
-#include "fpx/explorer/flight_plan.hpp"
-#include "fpx/explorer/simulation.hpp"
+#include "fpx/explorer/sim/flight_plan.hpp"
+#include "fpx/explorer/sim/simulation.hpp"
 
 namespace {
 

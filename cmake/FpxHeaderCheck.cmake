@@ -1,12 +1,12 @@
 # Every public header compiles on its own: one translation unit per header that
 # includes it twice (the second include checks its guard), compiled against its
-# module's target only. fpx_header_check(<module>) adds fpx_<module>_header_check.
-function(fpx_header_check module)
-  file(GLOB_RECURSE headers CONFIGURE_DEPENDS
-       ${CMAKE_SOURCE_DIR}/${module}/include/fpx/${module}/*.hpp)
+# module's target only. fpx_header_check(<module> <folder>) adds
+# fpx_<module>_header_check for the headers in <folder>/include.
+function(fpx_header_check module folder)
+  file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${folder}/include/*.hpp)
   set(sources)
   foreach(header ${headers})
-    file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/${module}/include ${header})
+    file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR}/${folder}/include ${header})
     string(REPLACE "/" "_" name ${rel})
     set(source ${CMAKE_BINARY_DIR}/header_check/${name}.cpp)
     set(text "#include \"${rel}\"\n#include \"${rel}\"\n")

@@ -1,7 +1,7 @@
 // Fuzzes explorer::read_fidelity: a fidelity YAML; what it accepts must pass validate().
 #include <stdexcept>
 
-#include "fpx/explorer/fidelity.hpp"
+#include "fpx/explorer/sim/fidelity.hpp"
 #include "targets.hpp"
 
 namespace fpx::fuzz {

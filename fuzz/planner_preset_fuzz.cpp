@@ -3,7 +3,7 @@
 #include <numbers>
 
 #include "fpx/explorer/explore.hpp"
-#include "fpx/explorer/view_gain.hpp"
+#include "fpx/explorer/mapping/view_gain.hpp"
 #include "targets.hpp"
 
 namespace fpx::fuzz {

@@ -1,7 +1,7 @@
 // Fuzzes evaluation::parse_manifest (a sweep manifest.json); what it accepts reads back.
 #include <optional>
 
-#include "fpx/evaluation/sweep_manifest.hpp"
+#include "fpx/evaluation/experiments/sweep_manifest.hpp"
 #include "targets.hpp"
 
 namespace fpx::fuzz {

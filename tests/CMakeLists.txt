@@ -38,6 +38,12 @@ endif()
 add_test(NAME slurm_localhost
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_localhost_test.sh $<TARGET_FILE:fpx>)
 set_tests_properties(slurm_localhost PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 420)
+# The module graph has no upward include (cmake/check_layers.cmake draws it).
+add_test(NAME module_layers
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -P ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake)
+set_tests_properties(module_layers PROPERTIES LABELS layout)
+
 # cmake --install into a temporary prefix; examples/consumer builds against it.
 if(FPX_FUZZ OR FPX_SANITIZE)
   string(JOIN " " FPX_CONSUMER_FLAGS ${FPX_SANITIZER_FLAGS})

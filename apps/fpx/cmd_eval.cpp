@@ -9,9 +9,9 @@
 #include <string>
 
 #include "commands.hpp"
-#include "fpx/evaluation/association.hpp"
-#include "fpx/evaluation/ate.hpp"
-#include "fpx/evaluation/rpe.hpp"
+#include "fpx/evaluation/metrics/association.hpp"
+#include "fpx/evaluation/metrics/ate.hpp"
+#include "fpx/evaluation/metrics/rpe.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/trajectory_io.hpp"
 #include "fpx/geometry/umeyama.hpp"

@@ -12,8 +12,8 @@
 
 #include "commands.hpp"
 #include "fidelity_option.hpp"
-#include "fpx/evaluation/ate.hpp"
-#include "fpx/evaluation/sweep_grid.hpp"
+#include "fpx/evaluation/experiments/sweep_grid.hpp"
+#include "fpx/evaluation/metrics/ate.hpp"
 #include "fpx/explorer/explore.hpp"
 #include "fpx/explorer/run_summary.hpp"
 #include "fpx/geometry/input_error.hpp"

@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "fpx/evaluation/planar_error.hpp"
-#include "fpx/explorer/floorplan_reference.hpp"
+#include "fpx/evaluation/metrics/planar_error.hpp"
+#include "fpx/explorer/planning/floorplan_reference.hpp"
 #include "fpx/explorer/run_summary.hpp"
-#include "fpx/explorer/simulation.hpp"
+#include "fpx/explorer/sim/simulation.hpp"
 #include "fpx/geometry/atomic_write.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/trajectory_io.hpp"

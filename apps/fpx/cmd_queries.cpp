@@ -12,8 +12,8 @@
 
 #include "commands.hpp"
 #include "fidelity_option.hpp"
-#include "fpx/explorer/queries.hpp"
-#include "fpx/explorer/run_log.hpp"
+#include "fpx/explorer/sim/queries.hpp"
+#include "fpx/explorer/sim/run_log.hpp"
 #include "fpx/floorplan/plan_svg.hpp"
 #include "fpx/geometry/atomic_write.hpp"
 #include "fpx/geometry/input_error.hpp"

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "fpx/evaluation/report.hpp"
+#include "fpx/evaluation/report/report.hpp"
 #include "fpx/floorplan/import.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/path_checks.hpp"

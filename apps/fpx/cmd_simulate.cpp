@@ -11,10 +11,10 @@
 
 #include "commands.hpp"
 #include "fidelity_option.hpp"
-#include "fpx/evaluation/ate.hpp"
-#include "fpx/explorer/flight_plan.hpp"
+#include "fpx/evaluation/metrics/ate.hpp"
 #include "fpx/explorer/run_summary.hpp"
-#include "fpx/explorer/simulation.hpp"
+#include "fpx/explorer/sim/flight_plan.hpp"
+#include "fpx/explorer/sim/simulation.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "import_options.hpp"
 #include "progress_bar.hpp"

@@ -15,9 +15,9 @@
 
 #include "commands.hpp"
 #include "fidelity_option.hpp"
-#include "fpx/evaluation/sweep_grid.hpp"
-#include "fpx/evaluation/sweep_runner.hpp"
-#include "fpx/evaluation/sweep_slurm.hpp"
+#include "fpx/evaluation/experiments/sweep_grid.hpp"
+#include "fpx/evaluation/experiments/sweep_runner.hpp"
+#include "fpx/evaluation/experiments/sweep_slurm.hpp"
 #include "fpx/explorer/explore.hpp"
 #include "fpx/floorplan/assets.hpp"
 #include "fpx/floorplan/environment.hpp"

@@ -4,7 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "fpx/explorer/fidelity.hpp"
+#include "fpx/explorer/sim/fidelity.hpp"
 
 namespace fpx::cli {
 

@@ -8,8 +8,8 @@
 #include <optional>
 
 #include "fpx/coverage/route.hpp"
-#include "fpx/explorer/observed_area.hpp"
-#include "fpx/explorer/pose_graph.hpp"
+#include "fpx/explorer/sim/observed_area.hpp"
+#include "fpx/explorer/sim/pose_graph.hpp"
 
 namespace fpx::explorer {
 

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "fpx/evaluation/ate.hpp"
-#include "fpx/explorer/run_log.hpp"
+#include "fpx/evaluation/metrics/ate.hpp"
+#include "fpx/explorer/sim/run_log.hpp"
 #include "fpx/geometry/atomic_write.hpp"
 #include "fpx/geometry/trajectory_io.hpp"
 

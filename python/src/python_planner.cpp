@@ -5,7 +5,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "fpx/explorer/voxel_map.hpp"
+#include "fpx/explorer/mapping/voxel_map.hpp"
 #include "fpx/geometry/se3.hpp"
 
 namespace fpx::python {

@@ -15,7 +15,7 @@
 #include <optional>
 
 #include "bindings.hpp"
-#include "fpx/explorer/exploration_planner.hpp"
+#include "fpx/explorer/planning/exploration_planner.hpp"
 
 namespace fpx::python {
 

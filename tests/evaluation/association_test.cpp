@@ -1,7 +1,7 @@
 // TUM-style greedy timestamp association and index association on hand-made
 // stamps whose correct pairing is worked out by hand in the comments.
 
-#include "fpx/evaluation/association.hpp"
+#include "fpx/evaluation/metrics/association.hpp"
 
 #include <gtest/gtest.h>
 

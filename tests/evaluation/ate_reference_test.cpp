@@ -6,8 +6,8 @@
 #include <ostream>
 #include <string>
 
-#include "fpx/evaluation/association.hpp"
-#include "fpx/evaluation/ate.hpp"
+#include "fpx/evaluation/metrics/association.hpp"
+#include "fpx/evaluation/metrics/ate.hpp"
 #include "fpx/geometry/trajectory_io.hpp"
 #include "test_data.hpp"
 

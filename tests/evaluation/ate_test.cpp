@@ -1,6 +1,6 @@
 // ATE on synthetic trajectories with known answers.
 
-#include "fpx/evaluation/ate.hpp"
+#include "fpx/evaluation/metrics/ate.hpp"
 
 #include <gtest/gtest.h>
 

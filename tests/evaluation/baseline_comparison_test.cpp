@@ -1,13 +1,13 @@
 // Planners against a baseline over paired seeds, on sweep results built in
 // memory: the numbers each ratio is made of are written out below.
 
-#include "fpx/evaluation/baseline_comparison.hpp"
+#include "fpx/evaluation/experiments/baseline_comparison.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include "evaluation/synthetic_sweep.hpp"
-#include "fpx/evaluation/sweep_aggregate.hpp"
+#include "fpx/evaluation/experiments/sweep_aggregate.hpp"
 
 namespace fpx::evaluation {
 namespace {

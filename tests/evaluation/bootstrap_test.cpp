@@ -2,7 +2,7 @@
 // 5^5 = 3125 equally likely resamples can be listed, so the percentile interval
 // the Monte Carlo estimates has an exact value to be compared with.
 
-#include "fpx/evaluation/bootstrap.hpp"
+#include "fpx/evaluation/metrics/bootstrap.hpp"
 
 #include <gtest/gtest.h>
 

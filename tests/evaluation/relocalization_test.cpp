@@ -1,4 +1,4 @@
-#include "fpx/evaluation/relocalization.hpp"
+#include "fpx/evaluation/metrics/relocalization.hpp"
 
 #include <gtest/gtest.h>
 

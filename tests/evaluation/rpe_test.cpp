@@ -6,7 +6,7 @@
 // E = G^-k (G D)^k = D^k = (Rx(k delta), (k eps, 0, 0)): the translation error is
 // exactly k eps and the rotation error k delta.
 
-#include "fpx/evaluation/rpe.hpp"
+#include "fpx/evaluation/metrics/rpe.hpp"
 
 #include <gtest/gtest.h>
 

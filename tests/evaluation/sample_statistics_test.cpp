@@ -1,7 +1,7 @@
 // Sample statistics over seeds against values worked out by hand and
 // Student's t tables (e.g. scipy.stats.t.ppf).
 
-#include "fpx/evaluation/sample_statistics.hpp"
+#include "fpx/evaluation/metrics/sample_statistics.hpp"
 
 #include <gtest/gtest.h>
 

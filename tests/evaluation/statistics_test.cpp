@@ -1,6 +1,6 @@
 // Error statistics on lists whose numpy values are worked out by hand.
 
-#include "fpx/evaluation/statistics.hpp"
+#include "fpx/evaluation/metrics/statistics.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,9 +7,9 @@
 #include <cmath>
 
 #include "evaluation/synthetic_sweep.hpp"
-#include "fpx/evaluation/report.hpp"
-#include "fpx/evaluation/svg_charts.hpp"
-#include "fpx/evaluation/sweep_aggregate.hpp"
+#include "fpx/evaluation/experiments/sweep_aggregate.hpp"
+#include "fpx/evaluation/report/report.hpp"
+#include "fpx/evaluation/report/svg_charts.hpp"
 #include "fpx/geometry/input_error.hpp"
 
 namespace fpx::evaluation {

@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "fpx/evaluation/sweep_grid.hpp"
-#include "fpx/evaluation/sweep_manifest.hpp"
-#include "fpx/evaluation/sweep_runs.hpp"
-#include "fpx/evaluation/sweep_slurm.hpp"
+#include "fpx/evaluation/experiments/sweep_grid.hpp"
+#include "fpx/evaluation/experiments/sweep_manifest.hpp"
+#include "fpx/evaluation/experiments/sweep_runs.hpp"
+#include "fpx/evaluation/experiments/sweep_slurm.hpp"
 #include "fpx/geometry/input_error.hpp"
 
 namespace fpx::evaluation {

@@ -9,8 +9,8 @@
 #include <tuple>
 
 #include "box_world.hpp"
-#include "fpx/explorer/keyframes.hpp"
-#include "fpx/explorer/loop_closure.hpp"
+#include "fpx/explorer/sim/keyframes.hpp"
+#include "fpx/explorer/sim/loop_closure.hpp"
 
 namespace fpx::explorer {
 namespace {

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "fpx/explorer/landmarks_observation.hpp"
+#include "fpx/explorer/sim/landmarks_observation.hpp"
 #include "fpx/geometry/triangle_mesh.hpp"
 
 namespace fpx::test {

@@ -1,7 +1,7 @@
 // The planner framework: frontier cells against a hand-counted map, explore()
 // driving a planner of the caller's, and the FrontierCellPlanner baseline.
 
-#include "fpx/explorer/exploration_planner.hpp"
+#include "fpx/explorer/planning/exploration_planner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "fpx/explorer/explore.hpp"
-#include "fpx/explorer/frontier_cell_planner.hpp"
-#include "fpx/explorer/frontier_cells.hpp"
+#include "fpx/explorer/mapping/frontier_cells.hpp"
+#include "fpx/explorer/planning/frontier_cell_planner.hpp"
 #include "fpx/geometry/input_error.hpp"
 
 namespace fpx::explorer {

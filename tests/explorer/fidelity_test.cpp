@@ -2,7 +2,7 @@
 // equations (statistics over many draws), the observed divergence detector,
 // the fidelity YAML adapter, and `ideal` leaving today's simulation as it was.
 
-#include "fpx/explorer/fidelity.hpp"
+#include "fpx/explorer/sim/fidelity.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +12,8 @@
 #include <numbers>
 
 #include "box_world.hpp"
-#include "fpx/explorer/kinematics.hpp"
-#include "fpx/explorer/odometry.hpp"
+#include "fpx/explorer/sim/kinematics.hpp"
+#include "fpx/explorer/sim/odometry.hpp"
 #include "fpx/geometry/input_error.hpp"
 
 namespace fpx::explorer {

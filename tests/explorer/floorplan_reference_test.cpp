@@ -1,12 +1,12 @@
-#include "fpx/explorer/floorplan_reference.hpp"
+#include "fpx/explorer/planning/floorplan_reference.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "fpx/explorer/pose_graph.hpp"
-#include "fpx/explorer/world.hpp"
+#include "fpx/explorer/sim/pose_graph.hpp"
+#include "fpx/explorer/sim/world.hpp"
 #include "fpx/floorplan/import.hpp"
 #include "fpx/render/depth_camera.hpp"
 

@@ -1,4 +1,4 @@
-#include "fpx/explorer/kinematics.hpp"
+#include "fpx/explorer/sim/kinematics.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "fpx/explorer/landmarks.hpp"
+#include "fpx/explorer/sim/landmarks.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <set>
 
 #include "box_world.hpp"
-#include "fpx/explorer/landmarks_observation.hpp"
+#include "fpx/explorer/sim/landmarks_observation.hpp"
 
 namespace fpx::explorer {
 namespace {

@@ -1,4 +1,4 @@
-#include "fpx/explorer/loop_closure.hpp"
+#include "fpx/explorer/sim/loop_closure.hpp"
 
 #include <gtest/gtest.h>
 

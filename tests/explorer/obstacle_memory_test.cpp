@@ -3,7 +3,7 @@
 // frontier step on a synthetic room with one open side, with and without
 // the obstacle memory.
 
-#include "fpx/explorer/obstacle_memory.hpp"
+#include "fpx/explorer/mapping/obstacle_memory.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <numbers>
 #include <random>
 
-#include "fpx/explorer/frontier_route.hpp"
+#include "fpx/explorer/planning/frontier_route.hpp"
 
 namespace fpx::explorer {
 namespace {

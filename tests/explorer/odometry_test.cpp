@@ -1,4 +1,4 @@
-#include "fpx/explorer/odometry.hpp"
+#include "fpx/explorer/sim/odometry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <numbers>
 
 #include "box_world.hpp"
-#include "fpx/explorer/kinematics.hpp"
-#include "fpx/explorer/pose_graph.hpp"
+#include "fpx/explorer/sim/kinematics.hpp"
+#include "fpx/explorer/sim/pose_graph.hpp"
 
 namespace fpx::explorer {
 namespace {

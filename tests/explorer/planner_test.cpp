@@ -1,7 +1,7 @@
 // Planner modules on synthetic maps: RRT* rewiring lowers path costs, the
 // value computers pick the known best branch, presets reject unknown keys.
 
-#include "fpx/explorer/planner.hpp"
+#include "fpx/explorer/planning/planner.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,8 +15,8 @@
 #include <string>
 
 #include "fpx/explorer/explore.hpp"
-#include "fpx/explorer/landmarks_observation.hpp"
-#include "fpx/explorer/observed_area.hpp"
+#include "fpx/explorer/sim/landmarks_observation.hpp"
+#include "fpx/explorer/sim/observed_area.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/render/depth_camera.hpp"
 

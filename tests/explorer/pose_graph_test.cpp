@@ -1,4 +1,4 @@
-#include "fpx/explorer/pose_graph.hpp"
+#include "fpx/explorer/sim/pose_graph.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "fpx/explorer/queries.hpp"
+#include "fpx/explorer/sim/queries.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "fpx/explorer/run_log.hpp"
+#include "fpx/explorer/sim/run_log.hpp"
 #include "fpx/geometry/polygon.hpp"
 
 namespace fpx::explorer {

@@ -1,7 +1,7 @@
 // The given-path simulation: determinism of the run logs, following modes,
 // collisions against the true world, and the flight-plan readers.
 
-#include "fpx/explorer/simulation.hpp"
+#include "fpx/explorer/sim/simulation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "fpx/explorer/flight_plan.hpp"
-#include "fpx/explorer/run_log.hpp"
+#include "fpx/explorer/sim/flight_plan.hpp"
+#include "fpx/explorer/sim/run_log.hpp"
 #include "fpx/geometry/trajectory_io.hpp"
 
 namespace fpx::explorer {

@@ -1,7 +1,7 @@
 // View gain against a hand count on a hand-built map, against an independent
 // brute-force ray march, and the yaw choice in a half-explored room.
 
-#include "fpx/explorer/view_gain.hpp"
+#include "fpx/explorer/mapping/view_gain.hpp"
 
 #include <gtest/gtest.h>
 

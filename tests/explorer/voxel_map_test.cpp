@@ -3,7 +3,7 @@
 // free and the space behind the walls unknown; the .bt file must open with
 // octomap's own reader and hold the same tree.
 
-#include "fpx/explorer/voxel_map.hpp"
+#include "fpx/explorer/mapping/voxel_map.hpp"
 
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>

@@ -2,7 +2,7 @@
 // landmark observation in the built-in maze, and the true world (as built,
 // furnished) beside the plan the agent is given.
 
-#include "fpx/explorer/world.hpp"
+#include "fpx/explorer/sim/world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <random>
 
 #include "box_world.hpp"
-#include "fpx/explorer/scene_line_of_sight.hpp"
+#include "fpx/explorer/sim/scene_line_of_sight.hpp"
 #include "fpx/floorplan/extrude.hpp"
 #include "fpx/geometry/validate.hpp"
 

@@ -8,11 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "fpx/explorer/exploration_planner.hpp"
-#include "fpx/explorer/floorplan_reference.hpp"
-#include "fpx/explorer/move_executor.hpp"
-#include "fpx/explorer/planner.hpp"
-#include "fpx/explorer/simulation.hpp"
+#include "fpx/explorer/planning/exploration_planner.hpp"
+#include "fpx/explorer/planning/floorplan_reference.hpp"
+#include "fpx/explorer/planning/move_executor.hpp"
+#include "fpx/explorer/planning/planner.hpp"
+#include "fpx/explorer/planning/planner_preset.hpp"
+#include "fpx/explorer/sim/simulation.hpp"
 
 namespace fpx::explorer {
 
@@ -57,11 +58,5 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
 /// the agent through AgentView only. The result's planner stats are its own.
 ExploreResult explore(const World& world, const ExploreConfig& config, std::uint64_t seed,
                       ExplorationPlanner& planner, const ExploreProgress& progress = {});
-
-/// Reads a planner preset YAML (keys of PlannerConfig, enums by name, angles
-/// in _deg); unknown keys are errors that list the valid ones (InputError).
-PlannerConfig read_planner_preset(const std::string& path);
-/// A built-in preset name (assets/planners/<name>.yaml) or a YAML path.
-PlannerConfig load_planner_preset(const std::string& name_or_path);
 
 }  // namespace fpx::explorer

@@ -11,12 +11,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "fpx/evaluation/planar_error.hpp"
+#include "fpx/evaluation/metrics/planar_error.hpp"
 #include "fpx/explorer/explore.hpp"
-#include "fpx/explorer/fidelity.hpp"
-#include "fpx/explorer/floorplan_reference.hpp"
-#include "fpx/explorer/loop_closure.hpp"
-#include "fpx/explorer/simulation.hpp"
+#include "fpx/explorer/planning/floorplan_reference.hpp"
+#include "fpx/explorer/sim/fidelity.hpp"
+#include "fpx/explorer/sim/loop_closure.hpp"
+#include "fpx/explorer/sim/simulation.hpp"
 
 namespace fpx::explorer {
 

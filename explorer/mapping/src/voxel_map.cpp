@@ -1,0 +1,242 @@
+#include "fpx/explorer/mapping/voxel_map.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "fpx/geometry/atomic_write.hpp"
+#include "fpx/geometry/stderr_capture.hpp"
+
+namespace fpx::explorer {
+
+struct VoxelMap::Impl {
+  explicit Impl(double resolution) : tree(resolution) {}
+  octomap::OcTree tree;
+  octomap::Pointcloud scratch;
+  mutable octomap::KeyRay ray;  // scratch for the const queries (single-threaded use)
+  std::size_t scans = 0;
+  // Dense mirror: VoxelState per key in [lo, lo + dims).
+  octomap::OcTreeKey lo;
+  int nx = 0, ny = 0, nz = 0;
+  std::vector<std::uint8_t> dense;
+
+  std::uint8_t* cell(const octomap::OcTreeKey& k) {
+    const int x = int(k[0]) - int(lo[0]), y = int(k[1]) - int(lo[1]), z = int(k[2]) - int(lo[2]);
+    if (dense.empty() || x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) return nullptr;
+    return &dense[(static_cast<std::size_t>(z) * ny + y) * nx + x];
+  }
+  // The state of a key: the mirror when it covers the key, else the octree.
+  VoxelState state(const octomap::OcTreeKey& k) const {
+    const std::uint8_t* c = const_cast<Impl*>(this)->cell(k);
+    if (c != nullptr) return static_cast<VoxelState>(*c);
+    const octomap::OcTreeNode* n = tree.search(k);
+    if (n == nullptr) return VoxelState::kUnknown;
+    return tree.isNodeOccupied(n) ? VoxelState::kOccupied : VoxelState::kFree;
+  }
+  void update(const octomap::OcTreeKey& k, bool occupied) {
+    const octomap::OcTreeNode* n = tree.updateNode(k, occupied, false);
+    if (std::uint8_t* c = cell(k))
+      *c = static_cast<std::uint8_t>(tree.isNodeOccupied(n) ? VoxelState::kOccupied
+                                                            : VoxelState::kFree);
+  }
+};
+
+namespace {
+
+std::uint64_t pack(const octomap::OcTreeKey& k) {
+  return (std::uint64_t{k[0]} << 32) | (std::uint64_t{k[1]} << 16) | std::uint64_t{k[2]};
+}
+
+octomap::point3d point(const Eigen::Vector3d& p) {
+  return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
+}
+
+}  // namespace
+
+VoxelMap::VoxelMap(const VoxelMapConfig& config) : config_(config) {
+  auto probability = [](double p) { return p > 0.0 && p < 1.0; };
+  if (!(config.resolution_m > 0.0)) throw std::invalid_argument("voxel resolution must be > 0");
+  if (!(config.max_range_m > 0.0)) throw std::invalid_argument("voxel max range must be > 0");
+  if (!probability(config.prob_hit) || !probability(config.prob_miss) ||
+      !probability(config.clamping_min) || !probability(config.clamping_max) ||
+      !probability(config.occupancy_threshold))
+    throw std::invalid_argument("voxel map probabilities must lie in (0, 1)");
+  impl_ = std::make_unique<Impl>(config.resolution_m);
+  auto& tree = impl_->tree;
+  if (config.dense_bounds && !config.dense_bounds->isEmpty()) {
+    octomap::OcTreeKey a, b;
+    const auto& box = *config.dense_bounds;
+    if (tree.coordToKeyChecked(box.min().x(), box.min().y(), box.min().z(), a) &&
+        tree.coordToKeyChecked(box.max().x(), box.max().y(), box.max().z(), b)) {
+      impl_->lo = a;
+      impl_->nx = int(b[0]) - int(a[0]) + 1;
+      impl_->ny = int(b[1]) - int(a[1]) + 1;
+      impl_->nz = int(b[2]) - int(a[2]) + 1;
+      const std::size_t cells = static_cast<std::size_t>(impl_->nx) * impl_->ny * impl_->nz;
+      if (cells > 400'000'000) throw std::invalid_argument("voxel map: dense bounds too large");
+      impl_->dense.assign(cells, static_cast<std::uint8_t>(VoxelState::kUnknown));
+    }
+  }
+  tree.setProbHit(config.prob_hit);
+  tree.setProbMiss(config.prob_miss);
+  tree.setClampingThresMin(config.clamping_min);
+  tree.setClampingThresMax(config.clamping_max);
+  tree.setOccupancyThres(config.occupancy_threshold);
+}
+
+VoxelMap::~VoxelMap() = default;
+VoxelMap::VoxelMap(VoxelMap&&) noexcept = default;
+VoxelMap& VoxelMap::operator=(VoxelMap&&) noexcept = default;
+
+void VoxelMap::insert(const Eigen::Vector3d& origin_W, std::span<const Eigen::Vector3f> points_W) {
+  octomap::Pointcloud& cloud = impl_->scratch;
+  cloud.clear();
+  cloud.reserve(points_W.size());
+  for (const auto& p : points_W) cloud.push_back(p.x(), p.y(), p.z());
+  const octomap::point3d origin(static_cast<float>(origin_W.x()), static_cast<float>(origin_W.y()),
+                                static_cast<float>(origin_W.z()));
+  // What insertPointCloud does, with the mirror kept in step: the same
+  // update sets in the same order.
+  octomap::KeySet free_cells, occupied_cells;
+  if (config_.discretize)
+    impl_->tree.computeDiscreteUpdate(cloud, origin, free_cells, occupied_cells,
+                                      config_.max_range_m);
+  else
+    impl_->tree.computeUpdate(cloud, origin, free_cells, occupied_cells, config_.max_range_m);
+  for (const auto& k : free_cells) impl_->update(k, false);
+  for (const auto& k : occupied_cells) impl_->update(k, true);
+  ++impl_->scans;
+}
+
+void VoxelMap::mark_free(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  auto& tree = impl_->tree;
+  const double r = config_.resolution_m;
+  for (double x = std::floor(lo.x() / r) * r + 0.5 * r; x <= hi.x(); x += r)
+    for (double y = std::floor(lo.y() / r) * r + 0.5 * r; y <= hi.y(); y += r)
+      for (double z = std::floor(lo.z() / r) * r + 0.5 * r; z <= hi.z(); z += r) {
+        if (x < lo.x() || y < lo.y() || z < lo.z()) continue;
+        octomap::OcTreeKey key;
+        if (!tree.coordToKeyChecked(x, y, z, key)) continue;
+        tree.updateNode(key, static_cast<float>(tree.getClampingThresMinLog() - 1.0), false);
+        if (std::uint8_t* c = impl_->cell(key)) *c = static_cast<std::uint8_t>(VoxelState::kFree);
+      }
+}
+
+VoxelState VoxelMap::state(const Eigen::Vector3d& p_W) const {
+  octomap::OcTreeKey key;
+  if (!impl_->tree.coordToKeyChecked(p_W.x(), p_W.y(), p_W.z(), key)) return VoxelState::kUnknown;
+  return impl_->state(key);
+}
+
+double VoxelMap::probability(const Eigen::Vector3d& p_W) const {
+  const octomap::OcTreeNode* node = impl_->tree.search(p_W.x(), p_W.y(), p_W.z());
+  return node == nullptr ? -1.0 : node->getOccupancy();
+}
+
+VoxelCounts VoxelMap::counts() const {
+  VoxelCounts c;
+  const auto& tree = impl_->tree;
+  const double leaf = config_.resolution_m * config_.resolution_m * config_.resolution_m;
+  // Pruned inner nodes stand for 8^(max_depth - depth) leaves.
+  const unsigned max_depth = tree.getTreeDepth();
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const std::size_t n = std::size_t{1} << (3 * (max_depth - it.getDepth()));
+    if (tree.isNodeOccupied(*it)) {
+      c.occupied += n;
+    } else {
+      c.free += n;
+    }
+  }
+  c.occupied_volume_m3 = static_cast<double>(c.occupied) * leaf;
+  c.free_volume_m3 = static_cast<double>(c.free) * leaf;
+  return c;
+}
+
+std::size_t VoxelMap::trace_unknown(const Eigen::Vector3d& origin, const Eigen::Vector3d& end,
+                                    bool frontier_only, std::vector<std::uint64_t>& out) const {
+  const auto& tree = impl_->tree;
+  auto& ray = impl_->ray;
+  if (!tree.computeRayKeys(point(origin), point(end), ray)) return 0;
+  std::size_t visited = 0;
+  const Impl& m = *impl_;
+  // computeRayKeys excludes the end voxel; walk it too.
+  octomap::OcTreeKey end_key;
+  const bool has_end = tree.coordToKeyChecked(point(end), end_key);
+  auto visit = [&](const octomap::OcTreeKey& k) {
+    ++visited;
+    const VoxelState s = m.state(k);
+    if (s == VoxelState::kOccupied) return false;  // the view is blocked here
+    if (s == VoxelState::kFree) return true;
+    if (!frontier_only) {
+      out.push_back(pack(k));
+      return true;
+    }
+    for (int axis = 0; axis < 3; ++axis)
+      for (int step : {-1, 1}) {
+        octomap::OcTreeKey q = k;
+        q[axis] = static_cast<octomap::key_type>(q[axis] + step);
+        if (m.state(q) == VoxelState::kOccupied) {
+          out.push_back(pack(k));
+          return true;
+        }
+      }
+    return true;
+  };
+  bool first = true;
+  for (const auto& k : ray) {
+    if (first) {  // the origin's voxel
+      first = false;
+      continue;
+    }
+    if (!visit(k)) return visited;
+  }
+  if (has_end && !first) visit(end_key);
+  return visited;
+}
+
+bool VoxelMap::segment_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+  const auto& tree = impl_->tree;
+  auto& ray = impl_->ray;
+  auto free = [&](const octomap::OcTreeKey& k) { return impl_->state(k) == VoxelState::kFree; };
+  octomap::OcTreeKey a, b;
+  if (!tree.coordToKeyChecked(point(from), a) || !tree.coordToKeyChecked(point(to), b))
+    return false;
+  if (!free(a) || !free(b)) return false;
+  if (!tree.computeRayKeys(point(from), point(to), ray)) return false;
+  for (const auto& k : ray)
+    if (!free(k)) return false;
+  return true;
+}
+
+Eigen::Vector3d VoxelMap::key_centre(std::uint64_t packed) const {
+  const auto& tree = impl_->tree;
+  const auto k0 = static_cast<octomap::key_type>(packed >> 32);
+  const auto k1 = static_cast<octomap::key_type>((packed >> 16) & 0xFFFF);
+  const auto k2 = static_cast<octomap::key_type>(packed & 0xFFFF);
+  return {tree.keyToCoord(k0), tree.keyToCoord(k1), tree.keyToCoord(k2)};
+}
+
+std::size_t VoxelMap::memory_bytes() const { return impl_->tree.memoryUsage(); }
+std::size_t VoxelMap::scans() const { return impl_->scans; }
+
+std::string VoxelMap::binary() const {
+  std::ostringstream out(std::ios::binary);
+  // writeBinaryConst: the const overload writes the ML tree without pruning
+  // the caller's copy. Debian's liboctomap reports its progress (" done.") on
+  // stderr: keep it off the user's terminal.
+  bool written = false;
+  {
+    const geometry::StderrCapture quiet;
+    written = impl_->tree.writeBinaryConst(out);
+  }
+  if (!written) throw std::runtime_error("octomap writeBinary failed");
+  return out.str();
+}
+
+void VoxelMap::write_binary(const std::string& path) const {
+  geometry::write_file_atomically(path, binary());
+}
+
+}  // namespace fpx::explorer

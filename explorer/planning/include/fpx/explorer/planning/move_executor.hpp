@@ -1,0 +1,80 @@
+#pragma once
+// The executor of a planner's moves: it asks the planner for the next
+// waypoint when the MAV is idle, turns to face a long move, waits for a depth
+// image along it, checks the move again against what it now sees, flies it
+// (yawing towards the node's view as far as the camera still sees ahead) and
+// turns to the node's view yaw.
+
+#include <cstddef>
+
+#include "fpx/explorer/planning/exploration_planner.hpp"
+#include "fpx/explorer/sim/kinematics.hpp"
+
+namespace fpx::explorer {
+
+class FlightSimulator;
+
+struct MoveExecutorConfig {
+  /// Before a move of more than `turn_min_distance_m`, the MAV turns to face
+  /// it, waits for one depth image, checks the move again against what it
+  /// now sees, flies facing forward, then turns to the node's view yaw. A
+  /// camera that looks where the MAV goes is what keeps a drifting agent off
+  /// walls its map has in the wrong place.
+  bool face_the_move = true;
+  /// After a move, turn in place to the node's view yaw (the view its gain was
+  /// computed for); false: plan the next move facing the way the MAV came.
+  bool turn_to_view_yaw = true;
+  /// Yaw while flying: turn in place only until the move lies inside the
+  /// look-ahead cone, and turn towards the node's view yaw during the flight
+  /// as far as the move stays inside the cone (the camera keeps seeing the
+  /// way ahead; the turn costs no extra time when the flight is longer).
+  /// false: face the move exactly, fly straight ahead.
+  bool yaw_while_flying = true;
+  /// A well-tracked flight: the VIO tracks at least this many landmarks (the
+  /// estimator knows its own feature count). Below it the MAV does not yaw
+  /// while flying (where texture is sparse a yawing flight drifts more and
+  /// loses features), faces every move longer than
+  /// turn_min_distance_few_landmarks_m, and takes RRT* shortcuts of at most
+  /// max_segment_few_landmarks_m. 12 (2.4x the divergence limit)
+  /// measured best for the yaw: warehouse 0 contacts and 3 of 10 rcp/aep runs
+  /// diverged (8 of 10 ungated); maze rcp/aep 92.2/92.9 % (20: 89.5/90.4 %) [-].
+  std::size_t well_tracked_min_landmarks = 12;
+  double turn_min_distance_m = 0.5;  ///< shorter moves are flown without facing them [m]
+  /// turn_min_distance_m while the VIO tracks few landmarks. The drift of a
+  /// blind spell (noise x21 with 0-1 landmarks) moves the remembered walls
+  /// by decimetres within seconds; only a depth image along the move places
+  /// the wall ahead right, so short moves are faced too (a 0.2 m unfaced
+  /// move 50 deg off the camera axis hit a wall: warehouse, frontier seed 4) [m].
+  double turn_min_distance_few_landmarks_m = 0.05;
+  /// The longest RRT* shortcut while the VIO tracks few landmarks (the
+  /// config's max_segment_m otherwise): a blind metre drifts ~0.2 m (a 2.7 m
+  /// shortcut with 2 landmarks drifted 0.7 m and then grazed a shelf's
+  /// corner: warehouse, dafp seed 1) [m].
+  double max_segment_few_landmarks_m = 1.5;
+  /// No turn when the move already lies within this of the camera axis [rad].
+  double look_ahead_half_angle_rad = 0.52;
+
+  /// How far off the move the camera may point during a well-tracked
+  /// flight: the look-ahead cone when yawing while flying, else none [rad].
+  double flight_cone_rad() const { return yaw_while_flying ? look_ahead_half_angle_rad : 0.0; }
+};
+
+class MoveExecutor {
+ public:
+  explicit MoveExecutor(const MoveExecutorConfig& config) : config_(config) {}
+  /// One step while the MAV is idle: asks `planner` for a move or carries
+  /// the current one on (turn, look, fly, turn to the view) through `sim`.
+  void step(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
+
+ private:
+  void plan(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
+
+  enum class Phase { kPlan, kTurned, kLooking, kFlying };
+  MoveExecutorConfig config_;
+  Phase phase_ = Phase::kPlan;
+  Waypoint goal_;
+  double heading_ = 0.0;     // yaw of the flight [rad]
+  double look_until_ = 0.0;  // hover until this simulated time [s]
+};
+
+}  // namespace fpx::explorer

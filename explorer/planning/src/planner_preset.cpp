@@ -1,0 +1,166 @@
+// Planner presets: YAML with the PlannerConfig keys (assets/planners/*.yaml).
+
+#include "fpx/explorer/planning/planner_preset.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <numbers>
+#include <stdexcept>
+
+#include "fpx/explorer/planning/planner_validate.hpp"
+#include "fpx/floorplan/assets.hpp"
+#include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/path_checks.hpp"
+
+namespace fpx::explorer {
+
+namespace {
+
+using geometry::InputError;
+
+template <typename Enum>
+Enum parse_enum(const std::string& file, const std::string& key, const std::string& value,
+                const std::map<std::string, Enum>& names) {
+  const auto it = names.find(value);
+  if (it != names.end()) return it->second;
+  std::string list;
+  for (const auto& [name, e] : names) list += (list.empty() ? "" : ", ") + name;
+  throw InputError(file, "'" + key + "': unknown value '" + value + "' (valid: " + list + ")");
+}
+
+}  // namespace
+
+PlannerConfig read_planner_preset(const std::string& path) {
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, "cannot open");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, std::string("malformed YAML: ") + e.what());
+  }
+  if (!doc.IsMap()) throw InputError(path, "a planner preset is a YAML mapping");
+  PlannerConfig c;
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  // Every key with its parser; unknown keys are listed with the valid ones.
+  std::map<std::string, std::function<void(const YAML::Node&)>> fields;
+  auto number = [&](const std::string& key, double& out, double scale = 1.0) {
+    fields[key] = [&, key, scale](const YAML::Node& n) {
+      try {
+        out = n.as<double>() * scale;
+      } catch (const YAML::Exception&) {
+        throw InputError(path, "'" + key + "' is not a number");
+      }
+      if (!std::isfinite(out)) throw InputError(path, "'" + key + "' is not finite");
+    };
+  };
+  auto integer = [&](const std::string& key, int& out) {
+    fields[key] = [&, key](const YAML::Node& n) {
+      try {
+        out = n.as<int>();
+      } catch (const YAML::Exception&) {
+        throw InputError(path, "'" + key + "' is not an integer");
+      }
+    };
+  };
+  bool oracle = false;
+  fields["name"] = [&](const YAML::Node& n) { c.name = n.as<std::string>(); };
+  fields["oracle"] = [&](const YAML::Node& n) { oracle = n.as<bool>(); };
+  fields["tree"] = [&](const YAML::Node& n) {
+    c.tree.kind =
+        parse_enum<TreeKind>(path, "tree", n.as<std::string>(),
+                             {{"rrt", TreeKind::kRrtRebuild}, {"rrt_star", TreeKind::kRrtStar}});
+  };
+  fields["value"] = [&](const YAML::Node& n) {
+    c.value.kind = parse_enum<ValueKind>(path, "value", n.as<std::string>(),
+                                         {{"global_normalized", ValueKind::kGlobalNormalized},
+                                          {"linear", ValueKind::kLinear},
+                                          {"exponential_discount", ValueKind::kExponentialDiscount},
+                                          {"nearest_frontier", ValueKind::kNearestFrontier}});
+  };
+  fields["cost"] = [&](const YAML::Node& n) {
+    c.cost.kind = parse_enum<CostKind>(path, "cost", n.as<std::string>(),
+                                       {{"time", CostKind::kTime},
+                                        {"drift", CostKind::kDrift},
+                                        {"tour_distance", CostKind::kTourDistance}});
+  };
+  fields["reference"] = [&](const YAML::Node& n) {
+    c.cost.reference = parse_enum<ReferenceKind>(
+        path, "reference", n.as<std::string>(),
+        {{"true_pose", ReferenceKind::kTruePose}, {"floor_plan", ReferenceKind::kFloorPlan}});
+  };
+  fields["gain"] = [&](const YAML::Node& n) {
+    c.gain.kind =
+        parse_enum<GainKind>(path, "gain", n.as<std::string>(),
+                             {{"naive", GainKind::kNaive}, {"frontier", GainKind::kFrontier}});
+  };
+  number("ray_spacing_deg", c.gain.ray_spacing_rad, kDeg);
+  number("vertical_fov_deg", c.gain.vertical_fov_rad, kDeg);
+  number("gain_range_m", c.gain.max_range_m);
+  integer("yaw_sections", c.gain.yaw_sections);
+  integer("sections_per_view", c.gain.sections_per_view);
+  number("extension_range_m", c.tree.extension_range_m);
+  number("max_segment_m", c.tree.max_segment_m);
+  number("rewire_range_m", c.tree.rewire_range_m);
+  integer("rewire_neighbours", c.tree.rewire_neighbours);
+  number("sampling_radius_m", c.tree.sampling_radius_m);
+  number("clearance_m", c.tree.clearance_m);
+  number("max_slope_deg", c.tree.max_slope_rad, kDeg);
+  number("min_height_m", c.tree.min_height_m);
+  number("max_height_m", c.tree.max_height_m);
+  integer("expansions_per_s", c.tree.expansions_per_s);
+  integer("max_nodes", c.tree.max_nodes);
+  number("update_radius_m", c.tree.update_radius_m);
+  number("discount_lambda", c.value.discount_lambda);
+  number("cost_weight", c.value.cost_weight);
+  number("min_gain_m3", c.value.min_gain_m3);
+  number("tree_min_gain_m3", c.value.tree_min_gain_m3);
+  fields["global_frontier"] = [&](const YAML::Node& n) {
+    c.back_tracker.global_frontier = n.as<bool>();
+  };
+  number("global_search_radius_m", c.back_tracker.global_search_radius_m);
+  integer("back_track_turns", c.back_tracker.turns);
+  number("drift_lambda", c.cost.drift_lambda);
+  number("drift_beta", c.cost.drift_beta);
+  for (const auto& kv : doc) {
+    if (!kv.first.IsScalar()) throw InputError(path, "a key is not a plain name");
+    const std::string key = kv.first.as<std::string>();
+    const auto it = fields.find(key);
+    if (it == fields.end()) {
+      std::string list;
+      for (const auto& [name, f] : fields) list += (list.empty() ? "" : ", ") + name;
+      throw InputError(path, "unknown key '" + key + "' (valid: " + list + ")");
+    }
+    try {
+      it->second(kv.second);
+    } catch (const YAML::Exception&) {
+      throw InputError(path, "'" + key + "' has the wrong type");
+    }
+  }
+  if ((c.cost.kind == CostKind::kDrift || c.cost.kind == CostKind::kTourDistance) &&
+      c.cost.reference == ReferenceKind::kTruePose && !oracle)
+    throw InputError(path, "cost '" + doc["cost"].as<std::string>() +
+                               "' reads the true pose: the preset must say 'oracle: true'");
+  try {
+    validate(c);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, e.what());
+  }
+  return c;
+}
+
+PlannerConfig load_planner_preset(const std::string& name_or_path) {
+  if (geometry::path_exists(name_or_path)) return read_planner_preset(name_or_path);
+  const auto dir = floorplan::assets_dir() / "planners";
+  const auto path = dir / (name_or_path + ".yaml");
+  if (!geometry::path_exists(path))
+    throw InputError(name_or_path,
+                     "no such preset file nor built-in planner (in " + dir.string() + ")");
+  return read_planner_preset(path.string());
+}
+
+}  // namespace fpx::explorer
