@@ -7,7 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "fpx/evaluation/metrics/run_relocalization.hpp"
+#include "fpx/evaluation/experiments/run_relocalization.hpp"
 #include "fpx/geometry/input_error.hpp"
 
 namespace fpx::cli {

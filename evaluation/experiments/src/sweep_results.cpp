@@ -8,10 +8,15 @@
 #include <sstream>
 
 #include "fpx/geometry/input_error.hpp"
+#include "fpx/geometry/json_fields.hpp"
 
 namespace fpx::evaluation {
 
 using geometry::InputError;
+using geometry::json_count;
+using geometry::json_member;
+using geometry::json_number;
+using geometry::json_text;
 using nlohmann::json;
 namespace fs = std::filesystem;
 
@@ -30,53 +35,6 @@ const char* to_string(RunStatus status) {
 }
 
 namespace {
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot read");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-json parse_json(const std::string& text, const std::string& file) {
-  try {
-    json j = json::parse(text);
-    if (!j.is_object()) throw InputError(file, "not a JSON object");
-    return j;
-  } catch (const json::parse_error& e) {
-    throw InputError(file, std::string("malformed JSON: ") + e.what());
-  }
-}
-
-const json& member(const json& j, const std::string& key, const std::string& file,
-                   const std::string& where = "") {
-  if (!j.is_object() || !j.contains(key))
-    throw InputError(file, "missing key '" + where + key + "'");
-  return j.at(key);
-}
-
-double number(const json& j, const std::string& key, const std::string& file,
-              const std::string& where = "") {
-  const json& v = member(j, key, file, where);
-  if (!v.is_number() || !std::isfinite(v.get<double>()))
-    throw InputError(file, "'" + where + key + "' must be a finite number");
-  return v.get<double>();
-}
-
-std::size_t count(const json& j, const std::string& key, const std::string& file,
-                  const std::string& where = "") {
-  const json& v = member(j, key, file, where);
-  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
-    throw InputError(file, "'" + where + key + "' must be a non-negative integer");
-  return v.get<std::size_t>();
-}
-
-std::string text(const json& j, const std::string& key, const std::string& file) {
-  const json& v = member(j, key, file);
-  if (!v.is_string()) throw InputError(file, "'" + key + "' must be a string");
-  return v.get<std::string>();
-}
 
 std::vector<std::string> split(const std::string& line, char sep) {
   std::vector<std::string> out;
@@ -143,50 +101,16 @@ Csv parse_csv(const std::string& content, const std::string& file) {
   return csv;
 }
 
-TranslationError translation_error(const json& j, const std::string& file,
-                                   const std::string& where) {
-  const json& t = member(j, "translation", file, where);
-  return {number(t, "rmse_m", file, where + "translation."),
-          number(t, "median_m", file, where + "translation.")};
-}
-
 }  // namespace
 
-RunSummary parse_run_summary(const std::string& content, const std::string& file) {
-  const json j = parse_json(content, file);
-  if (text(j, "format", file) != "fpx-exploration")
-    throw InputError(file, "format is not fpx-exploration");
-  RunSummary s;
-  s.environment = text(j, "environment", file);
-  s.planner = text(j, "planner", file);
-  const json& diverged = member(j, "diverged", file);
-  if (!diverged.is_boolean()) throw InputError(file, "'diverged' must be true or false");
-  s.diverged = diverged.get<bool>();
-  s.simulated_s = number(j, "simulated_s", file);
-  s.free_area_fraction = number(j, "free_area_fraction", file);
-  if (j.contains("loop_closures_accepted"))
-    s.loop_closures_accepted = count(j, "loop_closures_accepted", file);
-  if (j.contains("false_loop_closures_accepted"))
-    s.false_loop_closures_accepted = count(j, "false_loop_closures_accepted", file);
-  if (j.contains("localization")) {
-    const json& l = j.at("localization");
-    FloorPlanLocalization loc;
-    loc.samples = count(l, "samples", file, "localization.");
-    loc.floorplan = translation_error(member(l, "floorplan", file, "localization."), file,
-                                      "localization.floorplan.");
-    loc.odometry = translation_error(member(l, "odometry", file, "localization."), file,
-                                     "localization.odometry.");
-    s.localization = loc;
-  }
-  return s;
-}
-
 RunAte parse_ate_json(const std::string& content, const std::string& file) {
-  const json j = parse_json(content, file);
+  const json j = geometry::parse_json_object(content, file);
   RunAte a;
-  a.pairs = count(j, "pairs", file);
-  a.translation_rmse_m = number(member(j, "translation", file), "rmse", file, "translation.");
-  a.rotation_rmse_deg = number(member(j, "rotation_deg", file), "rmse", file, "rotation_deg.");
+  a.pairs = json_count(j, "pairs", file);
+  a.translation_rmse_m =
+      json_number(json_member(j, "translation", file), "rmse", file, "translation.");
+  a.rotation_rmse_deg =
+      json_number(json_member(j, "rotation_deg", file), "rmse", file, "rotation_deg.");
   return a;
 }
 
@@ -212,16 +136,17 @@ CoverageSeries parse_coverage_csv(const std::string& content, const std::string&
 }
 
 RunReloc parse_reloc_json(const std::string& content, const std::string& file) {
-  const json j = parse_json(content, file);
-  if (text(j, "format", file) != "fpx-reloc") throw InputError(file, "format is not fpx-reloc");
+  const json j = geometry::parse_json_object(content, file);
+  if (json_text(j, "format", file) != "fpx-reloc")
+    throw InputError(file, "format is not fpx-reloc");
   RunReloc r;
-  r.queries = count(j, "queries", file);
-  r.localized = count(j, "localized", file);
+  r.queries = json_count(j, "queries", file);
+  r.localized = json_count(j, "localized", file);
   if (r.localized > r.queries) throw InputError(file, "more queries localized than queries");
-  if (j.contains("d_thresh_m")) r.d_thresh_m = number(j, "d_thresh_m", file);
-  const json& h = member(j, "histogram", file);
-  const json& edges = member(h, "bin_edges_m", file, "histogram.");
-  const json& counts = member(h, "counts", file, "histogram.");
+  if (j.contains("d_thresh_m")) r.d_thresh_m = json_number(j, "d_thresh_m", file);
+  const json& h = json_member(j, "histogram", file);
+  const json& edges = json_member(h, "bin_edges_m", file, "histogram.");
+  const json& counts = json_member(h, "counts", file, "histogram.");
   if (!edges.is_array() || !counts.is_array() || edges.empty())
     throw InputError(file, "histogram.bin_edges_m and histogram.counts must be arrays");
   if (edges.size() != counts.size())
@@ -273,12 +198,12 @@ namespace {
 
 RunResult read_run(const fs::path& sweep, const json& entry, const std::string& manifest) {
   RunResult r;
-  r.env = text(entry, "env", manifest);
-  r.planner = text(entry, "planner", manifest);
-  const json& seed = member(entry, "seed", manifest);
+  r.env = json_text(entry, "env", manifest);
+  r.planner = json_text(entry, "planner", manifest);
+  const json& seed = json_member(entry, "seed", manifest);
   if (!seed.is_number_integer()) throw InputError(manifest, "run seed must be an integer");
   r.seed = seed.get<std::int64_t>();
-  r.dir = text(entry, "dir", manifest);
+  r.dir = json_text(entry, "dir", manifest);
   const fs::path dir = sweep / r.dir;
   if (!fs::exists(dir / "DONE")) {
     fs::path partial = dir, failed = dir;
@@ -292,15 +217,19 @@ RunResult read_run(const fs::path& sweep, const json& entry, const std::string& 
   r.status = RunStatus::kComplete;
   const fs::path summary = dir / "summary.json";
   if (!fs::exists(summary)) throw InputError(summary.string(), "missing in a complete run");
-  r.summary = parse_run_summary(read_file(summary), summary.string());
+  r.summary =
+      explorer::parse_run_summary(geometry::read_text_file(summary.string()), summary.string());
+  if (r.summary.format != explorer::RunFormat::kExploration)
+    throw InputError(summary.string(), "format is not fpx-exploration");
   if (const fs::path p = dir / "ate.json"; fs::exists(p))
-    r.ate = parse_ate_json(read_file(p), p.string());
+    r.ate = parse_ate_json(geometry::read_text_file(p.string()), p.string());
   if (const fs::path p = dir / "coverage.csv"; fs::exists(p))
-    r.coverage = parse_coverage_csv(read_file(p), p.string());
+    r.coverage = parse_coverage_csv(geometry::read_text_file(p.string()), p.string());
   if (const fs::path p = dir / "reloc" / "reloc.json"; fs::exists(p)) {
-    r.reloc = parse_reloc_json(read_file(p), p.string());
+    r.reloc = parse_reloc_json(geometry::read_text_file(p.string()), p.string());
     if (const fs::path q = dir / "reloc" / "queries.csv"; fs::exists(q)) {
-      r.reloc->edges_per_query = parse_queries_csv(read_file(q), q.string());
+      r.reloc->edges_per_query =
+          parse_queries_csv(geometry::read_text_file(q.string()), q.string());
       if (r.reloc->edges_per_query.size() != r.reloc->queries)
         throw InputError(q.string(), std::to_string(r.reloc->edges_per_query.size()) +
                                          " queries, reloc.json says " +
@@ -320,13 +249,14 @@ SweepResults read_sweep(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw InputError(dir.string(), "not a directory");
   if (!fs::exists(manifest_path))
     throw InputError(manifest, "missing: not a sweep directory (fpx sweep -o DIR writes it)");
-  const json j = parse_json(read_file(manifest_path), manifest);
-  if (text(j, "format", manifest) != "fpx-sweep")
+  const json j =
+      geometry::parse_json_object(geometry::read_text_file(manifest_path.string()), manifest);
+  if (json_text(j, "format", manifest) != "fpx-sweep")
     throw InputError(manifest, "format is not fpx-sweep");
   SweepResults s;
   s.dir = dir;
   for (const char* key : {"envs", "planners", "seeds", "runs"})
-    if (!member(j, key, manifest).is_array())
+    if (!json_member(j, key, manifest).is_array())
       throw InputError(manifest, std::string("'") + key + "' must be an array");
   for (const json& e : j.at("envs")) {
     if (!e.is_string()) throw InputError(manifest, "envs must be strings");

@@ -5,7 +5,7 @@
 //   explore:  the run logs, coverage.csv, planner.json, floorplan.tum (floor-
 //             plan planners), then summary.json ("fpx-exploration")
 // summary.json is written last, atomically: its presence marks a finished run.
-// evaluation/sweep_results reads these summaries back.
+// run_summary_record.hpp reads these summaries back.
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -14,6 +14,7 @@
 #include "fpx/evaluation/metrics/planar_error.hpp"
 #include "fpx/explorer/explore.hpp"
 #include "fpx/explorer/planning/floorplan_reference.hpp"
+#include "fpx/explorer/run_summary_record.hpp"
 #include "fpx/explorer/sim/fidelity.hpp"
 #include "fpx/explorer/sim/loop_closure.hpp"
 #include "fpx/explorer/sim/simulation.hpp"

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "fpx/explorer/run_summary_record.hpp"
+
 namespace fpx::evaluation {
 
 enum class RunStatus {
@@ -21,31 +23,10 @@ enum class RunStatus {
 };
 const char* to_string(RunStatus status);
 
-/// Translation figures of one trajectory against the truth, from summary.json [m].
-struct TranslationError {
-  double rmse_m = 0.0;
-  double median_m = 0.0;
-};
-
-/// summary.json "localization" (dafp* runs): the floor-plan reference and the
-/// odometry it corrects, each against the truth.
-struct FloorPlanLocalization {
-  std::size_t samples = 0;
-  TranslationError floorplan;
-  TranslationError odometry;
-};
-
-/// The parts of summary.json the report uses.
-struct RunSummary {
-  std::string environment;
-  std::string planner;
-  bool diverged = false;
-  double simulated_s = 0.0;         ///< [s]
-  double free_area_fraction = 0.0;  ///< at the end of the run, 0..1
-  std::optional<FloorPlanLocalization> localization;
-  std::size_t loop_closures_accepted = 0;        ///< [-] (0 in older summaries)
-  std::size_t false_loop_closures_accepted = 0;  ///< [-] (0 in older summaries)
-};
+/// The run's summary.json, read by the library that writes it.
+using explorer::FloorPlanLocalization;
+using explorer::RunSummary;
+using explorer::TranslationError;
 
 /// ate.json (fpx eval ate --align se3 --json).
 struct RunAte {
@@ -103,7 +84,6 @@ struct SweepResults {
 SweepResults read_sweep(const std::filesystem::path& dir);
 
 /// Parsers of single files, `file` names the file in errors (also used by tests).
-RunSummary parse_run_summary(const std::string& text, const std::string& file);
 RunAte parse_ate_json(const std::string& text, const std::string& file);
 CoverageSeries parse_coverage_csv(const std::string& text, const std::string& file);
 /// reloc.json; the histogram must have one count per bin edge.

@@ -1,10 +1,10 @@
-#include "fpx/evaluation/metrics/run_relocalization.hpp"
+#include "fpx/evaluation/experiments/run_relocalization.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "fpx/evaluation/metrics/keyframe_records.hpp"
+#include "fpx/explorer/run_summary_record.hpp"
 #include "fpx/geometry/atomic_write.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/path_checks.hpp"
@@ -19,29 +19,17 @@ namespace {
 // name without a summary: a sweep evaluates runs before renaming them).
 std::string check_same_world(const std::filesystem::path& run, const QuerySet& set,
                              const std::string& queries_file) {
-  const std::filesystem::path summary = run / "summary.json";
-  std::ifstream in(summary);
-  if (!in) return run.string();  // a bare keyframes.json folder
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw geometry::InputError(summary.string(), std::string("not valid JSON: ") + e.what());
-  }
-  if (!j.is_object()) throw geometry::InputError(summary.string(), "not a JSON object");
-  try {
-    const std::string env = j.value("environment", std::string());
-    if (!env.empty() && env != set.environment)
-      throw geometry::InputError(queries_file, "the queries are of environment '" +
-                                                   set.environment + "', the run of '" + env + "'");
-    if (j.contains("world_seed") && j["world_seed"].get<std::uint64_t>() != set.world_seed)
-      throw geometry::InputError(
-          queries_file, "the queries' world seed differs from the run's (landmarks differ)");
-    return env + "/" + j.value("planner", std::string("?")) + "/seed-" +
-           std::to_string(j.value("seed", std::uint64_t(0)));
-  } catch (const nlohmann::json::exception& e) {
-    throw geometry::InputError(summary.string(), std::string("unexpected content: ") + e.what());
-  }
+  const std::filesystem::path summary_file = run / "summary.json";
+  if (!std::filesystem::exists(summary_file)) return run.string();  // a bare keyframes.json folder
+  const explorer::RunSummary summary = explorer::read_run_summary(summary_file.string());
+  if (summary.environment != set.environment)
+    throw geometry::InputError(queries_file, "the queries are of environment '" + set.environment +
+                                                 "', the run of '" + summary.environment + "'");
+  if (summary.world_seed != set.world_seed)
+    throw geometry::InputError(queries_file,
+                               "the queries' world seed differs from the run's (landmarks differ)");
+  const std::string planner = summary.planner.empty() ? "?" : summary.planner;
+  return summary.environment + "/" + planner + "/seed-" + std::to_string(summary.seed);
 }
 
 }  // namespace
