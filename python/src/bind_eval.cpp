@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include "bindings.hpp"
+#include "fpx/evaluation/experiments/run_relocalization.hpp"
 #include "fpx/evaluation/metrics/association.hpp"
 #include "fpx/evaluation/metrics/ate.hpp"
-#include "fpx/evaluation/experiments/run_relocalization.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/trajectory_io.hpp"
 #include "fpx/geometry/umeyama.hpp"
