@@ -37,31 +37,6 @@ double TspCost::evaluate(std::int32_t i, std::int32_t j) const {
   return (*distances_)(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
 }
 
-TspNeighbours nearest_neighbours(const TspCost& cost, std::size_t k_wanted) {
-  const std::int32_t n = cost.size();
-  std::vector<std::int32_t> candidates;
-  candidates.reserve(static_cast<std::size_t>(n));
-  for (std::int32_t j = 0; j < n; ++j)
-    if (j != cost.dummy() || cost.dummy_is_candidate()) candidates.push_back(j);
-  const auto pool = static_cast<std::int32_t>(candidates.size());
-  TspNeighbours result;
-  result.k = static_cast<std::int32_t>(
-      std::min<std::size_t>(k_wanted, static_cast<std::size_t>(std::max(pool - 1, 0))));
-  result.list.assign(std::size_t(n) * result.k, kNone);
-  std::vector<std::pair<double, std::int32_t>> row;
-  row.reserve(candidates.size());
-  for (std::int32_t i = 0; i < n; ++i) {
-    if (i == cost.dummy() && !cost.dummy_is_candidate()) continue;  // its edges are fixed
-    row.clear();
-    for (std::int32_t j : candidates)
-      if (j != i) row.emplace_back(cost(i, j), j);
-    const auto k = std::min<std::size_t>(static_cast<std::size_t>(result.k), row.size());
-    std::partial_sort(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(k), row.end());
-    for (std::size_t r = 0; r < k; ++r) result.list[std::size_t(i) * result.k + r] = row[r].second;
-  }
-  return result;
-}
-
 namespace {
 
 struct DisjointSets {

@@ -57,15 +57,25 @@ class TspCost {
   std::vector<double> dense_;
 };
 
-/// K nearest candidates of every node, nearest first (row i at i * k).
+/// Candidates of every node, nearest first (row i at i * k, padded with
+/// kNone), and their distances (the moves read them most).
 struct TspNeighbours {
   std::int32_t k = 0;
   std::vector<std::int32_t> list;
+  std::vector<double> distance;
   const std::int32_t* begin(std::int32_t i) const { return list.data() + std::size_t(i) * k; }
   const std::int32_t* end(std::int32_t i) const { return begin(i) + k; }
+  /// d(i, *it) for an iterator `it` into row i.
+  double distance_at(const std::int32_t* it) const {
+    return distance[std::size_t(it - list.data())];
+  }
 };
 
-TspNeighbours nearest_neighbours(const TspCost& cost, std::size_t k);
+/// Candidate lists: the k nearest nodes plus up to kMstExtra neighbours in a
+/// minimum spanning tree (the edges a 1-tree bound deems best, which join
+/// clusters that nearest-neighbour lists miss), each row nearest first.
+inline constexpr std::int32_t kMstExtra = 3;
+TspNeighbours candidate_neighbours(const TspCost& cost, std::size_t k);
 
 /// Greedy-edge tour (shortest candidate edges first, fragments then joined
 /// nearest-endpoint-first). Contains the cost's fixed edges.

@@ -12,16 +12,17 @@ constexpr double kEps = 1e-9;
 }  // namespace
 
 TspLocalSearch::TspLocalSearch(const TspCost& cost, const TspNeighbours& neighbours,
-                               std::vector<std::int32_t> initial, std::size_t or_opt_max_segment)
+                               std::vector<std::int32_t> initial, const TspSearchLimits& limits)
     : cost_(cost),
       nb_(neighbours),
       n_(static_cast<std::int32_t>(initial.size())),
-      or_max_(static_cast<std::int32_t>(or_opt_max_segment)),
+      limits_(limits),
       order_(std::move(initial)),
       pos_(order_.size()),
       queued_(order_.size(), 0) {
   for (std::int32_t i = 0; i < n_; ++i) pos_[order_[i]] = i;
   length_ = recompute_length();
+  lk_.degree.assign(order_.size(), 0);
 }
 
 double TspLocalSearch::recompute_length() const {
@@ -50,24 +51,35 @@ void TspLocalSearch::optimize() {
     const std::int32_t a = queue_.front();
     queue_.pop_front();
     queued_[a] = 0;
-    // An improving move re-activates its endpoints (a among them).
-    if (!improve_two_opt(a)) improve_or_opt(a);
+    // Without a kick to undo, the log only serves the move under way.
+    if (!marked_) log_.clear();
+    // An improving move re-activates its endpoints (a among them). The cheap
+    // complete neighbourhoods first, the deep one last.
+    if (!improve_two_opt(a) && !improve_or_opt(a)) improve_lin_kernighan(a);
   }
 }
 
 void TspLocalSearch::mark() {
-  logging_ = true;
+  marked_ = true;
   log_.clear();
   marked_length_ = length_;
 }
 
 void TspLocalSearch::undo() {
-  logging_ = false;
+  roll_back_to(0);
+  marked_ = false;
+  length_ = marked_length_;
+}
+
+void TspLocalSearch::roll_back_to(std::size_t size) {
   // A logged reversal covers at most n/2 positions, so replaying it takes the
   // same positions again; reversals are their own inverse.
-  for (auto it = log_.rbegin(); it != log_.rend(); ++it) reverse_positions(it->first, it->second);
-  log_.clear();
-  length_ = marked_length_;
+  while (log_.size() > size) {
+    const auto [i, j] = log_.back();
+    log_.pop_back();
+    reverse_positions(i, j);
+    log_.pop_back();  // the replay logged itself
+  }
 }
 
 void TspLocalSearch::reverse_positions(std::int32_t i, std::int32_t j) {
@@ -82,7 +94,7 @@ void TspLocalSearch::reverse_positions(std::int32_t i, std::int32_t j) {
     len = n_ - len;
   }
   if (len < 2) return;
-  if (logging_) log_.emplace_back(i, j);
+  log_.emplace_back(i, j);
   for (std::int32_t k = 0; k < len / 2; ++k) {
     const std::int32_t vi = order_[i], vj = order_[j];
     order_[i] = vj;
@@ -127,7 +139,7 @@ bool TspLocalSearch::improve_two_opt(std::int32_t a) {
       const std::int32_t c = *it;
       if (c == kNone) break;
       // Gain criterion: the new edge a-c must be shorter than the removed a-b.
-      const double g1 = d_ab - cost_(a, c);
+      const double g1 = d_ab - nb_.distance_at(it);
       if (g1 <= kEps) break;
       const std::int32_t d = forward ? next(c) : prev(c);
       if (c == b || d == a || cost_.fixed(c, d)) continue;
@@ -145,7 +157,7 @@ bool TspLocalSearch::improve_two_opt(std::int32_t a) {
 }
 
 bool TspLocalSearch::improve_or_opt(std::int32_t a) {
-  for (std::int32_t len = 1; len <= or_max_; ++len) {
+  for (std::int32_t len = 1; len <= limits_.or_opt_max_segment; ++len) {
     if (n_ < len + 3) break;
     // Segment starting at a, and (for len > 1) the one ending at a.
     std::int32_t pe = pos_[a] + len - 1;
@@ -172,7 +184,7 @@ bool TspLocalSearch::try_segment(std::int32_t s1, std::int32_t s2, std::int32_t 
     for (const std::int32_t* it = nb_.begin(x); it != nb_.end(x); ++it) {
       const std::int32_t c = *it;
       if (c == kNone) break;
-      const double d_xc = cost_(x, c);
+      const double d_xc = nb_.distance_at(it);
       if (d_xc >= g_remove - kEps) break;
       if (offset(s1, c) < len) continue;
       for (int side = 0; side < 2; ++side) {
@@ -191,36 +203,6 @@ bool TspLocalSearch::try_segment(std::int32_t s1, std::int32_t s2, std::int32_t 
         return true;
       }
     }
-  }
-  return false;
-}
-
-bool TspLocalSearch::kick(std::mt19937_64& rng, std::size_t max_segment) {
-  if (n_ < 5) return false;
-  const auto limit = std::max<std::int32_t>(
-      1, std::min<std::int32_t>(static_cast<std::int32_t>(max_segment), (n_ - 1) / 3));
-  auto at = [&](std::int64_t p) { return order_[static_cast<std::size_t>(p % n_)]; };
-  for (int attempt = 0; attempt < 16; ++attempt) {
-    // Raw engine output keeps the kick sequence identical across standard libraries.
-    const std::int64_t i0 = static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(n_));
-    const std::int64_t l1 = 1 + static_cast<std::int64_t>(rng() % std::uint64_t(limit));
-    const std::int64_t l2 = 1 + static_cast<std::int64_t>(rng() % std::uint64_t(limit));
-    const std::int64_t l3 = 1 + static_cast<std::int64_t>(rng() % std::uint64_t(limit));
-    const std::int32_t r1 = at(i0), b1 = at(i0 + 1), b2 = at(i0 + l1), c1 = at(i0 + l1 + 1),
-                       c2 = at(i0 + l1 + l2), d1 = at(i0 + l1 + l2 + 1), d2 = at(i0 + l1 + l2 + l3),
-                       r2 = at(i0 + l1 + l2 + l3 + 1);
-    if (cost_.fixed(r1, b1) || cost_.fixed(b2, c1) || cost_.fixed(c2, d1) || cost_.fixed(d2, r2))
-      continue;
-    // r1 B C D r2 -> r1 D C B r2.
-    const double delta = cost_(r1, d1) + cost_(d2, c1) + cost_(c2, b1) + cost_(b2, r2) -
-                         cost_(r1, b1) - cost_(b2, c1) - cost_(c2, d1) - cost_(d2, r2);
-    two_opt_move(r1, b1, d2, r2);  // r1 d2..d1 c2..c1 b2..b1 r2
-    two_opt_move(r1, d2, d1, c2);  // r1 D c2..c1 b2..b1 r2
-    two_opt_move(d2, c2, c1, b2);  // r1 D C b2..b1 r2
-    two_opt_move(c2, b2, b1, r2);  // r1 D C B r2
-    length_ += delta;
-    for (std::int32_t v : {r1, b1, b2, c1, c2, d1, d2, r2}) activate(v);
-    return true;
   }
   return false;
 }

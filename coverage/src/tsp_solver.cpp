@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -25,12 +26,25 @@ struct Solved {
   bool stopped_by_time = false;
 };
 
+detail::TspSearchLimits search_limits(const TspConfig& config) {
+  auto clamp = [](std::size_t v) {
+    return static_cast<std::int32_t>(std::min<std::size_t>(std::max<std::size_t>(v, 1), 1 << 20));
+  };
+  detail::TspSearchLimits limits;
+  limits.lk_max_depth = clamp(config.lk_max_depth);
+  limits.lk_breadth = clamp(config.lk_breadth);
+  limits.or_opt_max_segment = clamp(config.or_opt_max_segment);
+  limits.kick_max_segment = clamp(config.kick_max_segment);
+  limits.global_kick_one_in =
+      static_cast<std::int32_t>(std::min<std::size_t>(config.global_kick_one_in, 1 << 20));
+  return limits;
+}
+
 Solved iterated_local_search(const detail::TspCost& cost, const TspConfig& config,
                              Clock::time_point t0) {
-  const auto neighbours =
-      detail::nearest_neighbours(cost, std::max<std::size_t>(config.neighbours, 1));
+  const auto neighbours = detail::candidate_neighbours(cost, config.neighbours);
   detail::TspLocalSearch search(cost, neighbours, detail::greedy_edge_tour(cost, neighbours),
-                                std::max<std::size_t>(config.or_opt_max_segment, 1));
+                                search_limits(config));
   search.activate_all();
   search.optimize();
 
@@ -39,22 +53,24 @@ Solved iterated_local_search(const detail::TspCost& cost, const TspConfig& confi
   const bool timed = config.time_limit_s > 0.0;
   const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
                                  std::chrono::duration<double>(timed ? config.time_limit_s : 0.0));
+  // A kick and its repair take microseconds, so the clock is read every
+  // kClockStride kicks only.
+  constexpr std::uint64_t kClockStride = 16;
   // Accept ties so the search can drift across plateaus; a relative slack
   // absorbs the rounding of the incrementally kept length.
   for (std::uint64_t it = 0; it < config.max_iterations; ++it) {
-    if (timed && Clock::now() >= deadline) {
+    if (timed && it % kClockStride == 0 && Clock::now() >= deadline) {
       out.stopped_by_time = true;
       break;
     }
     const double before = search.length();
     search.mark();
-    if (!search.kick(rng, std::max<std::size_t>(config.kick_max_segment, 1))) {
+    ++out.iterations;
+    if (!search.kick(rng)) {
       // Tiny tours have no kick at all; otherwise fixed edges were in the way.
       if (cost.size() < 5) break;
-      ++out.iterations;
       continue;
     }
-    ++out.iterations;
     search.optimize();
     const double after = search.length();
     if (after < before - 1e-9 * std::max(1.0, std::abs(before))) {
@@ -73,8 +89,21 @@ double seconds_since(Clock::time_point t0) {
 
 }  // namespace
 
+void TspConfig::validate() const {
+  auto require = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("TspConfig: ") + what);
+  };
+  require(time_limit_s >= 0.0 && std::isfinite(time_limit_s), "time_limit_s must be >= 0");
+  require(neighbours >= 1, "neighbours must be >= 1");
+  require(lk_max_depth >= 1, "lk_max_depth must be >= 1");
+  require(lk_breadth >= 1, "lk_breadth must be >= 1");
+  require(or_opt_max_segment >= 1, "or_opt_max_segment must be >= 1");
+  require(kick_max_segment >= 1, "kick_max_segment must be >= 1");
+}
+
 TspResult solve_tsp_tour(const TspDistances& distances, const TspConfig& config) {
   const auto t0 = Clock::now();
+  config.validate();
   TspResult result;
   const std::size_t n = distances.size();
   if (n == 0) return result;
@@ -95,6 +124,7 @@ TspResult solve_tsp_tour(const TspDistances& distances, const TspConfig& config)
 TspResult solve_tsp_path(const TspDistances& distances, std::size_t start,
                          std::optional<std::size_t> end, const TspConfig& config) {
   const auto t0 = Clock::now();
+  config.validate();
   const std::size_t n = distances.size();
   if (start >= n) throw std::invalid_argument("solve_tsp_path: start out of range");
   if (end && (*end >= n || *end == start))

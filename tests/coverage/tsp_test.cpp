@@ -9,6 +9,8 @@
 #include <limits>
 #include <numeric>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 namespace {
 
@@ -147,6 +149,80 @@ TEST(TspSolver, BadArgumentsThrow) {
   EXPECT_THROW(solve_tsp_path(d, 2, 2u), std::invalid_argument);
   EXPECT_THROW(solve_tsp_path(d, 2, 9u), std::invalid_argument);
   EXPECT_THROW(TspDistances::matrix(3, std::vector<double>(8, 1.0)), std::invalid_argument);
+}
+
+TEST(TspSolver, ConfigValidateNamesTheField) {
+  const auto d = TspDistances::euclidean(random_points(20, 2));
+  EXPECT_NO_THROW(TspConfig{}.validate());
+  auto expect_bad = [&](TspConfig c, const char* field) {
+    try {
+      solve_tsp_tour(d, c);
+      ADD_FAILURE() << field << " was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  TspConfig c;
+  c.time_limit_s = -1.0;
+  expect_bad(c, "time_limit_s");
+  c = {};
+  c.neighbours = 0;
+  expect_bad(c, "neighbours");
+  c = {};
+  c.lk_max_depth = 0;
+  expect_bad(c, "lk_max_depth");
+  c = {};
+  c.lk_breadth = 0;
+  expect_bad(c, "lk_breadth");
+  c = {};
+  c.kick_max_segment = 0;
+  expect_bad(c, "kick_max_segment");
+  c = {};
+  c.or_opt_max_segment = 0;
+  expect_bad(c, "or_opt_max_segment");
+}
+
+TEST(TspSolver, ReportedLengthIsTheTourLength) {
+  // Larger random instances, all move types and both kick kinds at work: the
+  // incrementally kept length must match an independent sum over the tour.
+  for (std::uint64_t s = 0; s < 3; ++s) {
+    const auto d = TspDistances::euclidean(random_points(250, 40 + s));
+    TspConfig c;
+    c.max_iterations = 2000;
+    c.seed = s;
+    const auto r = solve_tsp_tour(d, c);
+    ASSERT_TRUE(fpx::coverage::is_permutation_of_nodes(r.order, 250));
+    double sum = 0.0;
+    for (std::size_t i = 0; i < r.order.size(); ++i)
+      sum += d(r.order[i], r.order[(i + 1) % r.order.size()]);
+    EXPECT_NEAR(r.length, sum, 1e-6 * sum);
+    const auto p = solve_tsp_path(d, 7, std::nullopt, c);
+    ASSERT_TRUE(fpx::coverage::is_permutation_of_nodes(p.order, 250));
+    EXPECT_EQ(p.order.front(), 7u);
+    double path_sum = 0.0;
+    for (std::size_t i = 1; i < p.order.size(); ++i) path_sum += d(p.order[i - 1], p.order[i]);
+    EXPECT_NEAR(p.length, path_sum, 1e-6 * path_sum);
+  }
+}
+
+TEST(TspSolver, ClusteredGridsReachTheirOptimum) {
+  // Four 6 x 6 unit grids at the corners of a square, 95 apart (the kind of
+  // clustering of TSPLIB p654). A tour crosses between clusters at least four
+  // times (each crossing >= 95) and walks each cluster as a Hamiltonian path
+  // (>= 35 unit edges), so 4 * 35 + 4 * 95 = 520 is a lower bound, and
+  // serpentines joined by axis-parallel crossings reach it.
+  std::vector<fpx::geometry::Point2> pts;
+  for (const auto& origin : {fpx::geometry::Point2{0, 0}, fpx::geometry::Point2{100, 0},
+                             fpx::geometry::Point2{100, 100}, fpx::geometry::Point2{0, 100}})
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j)
+        pts.push_back(origin + fpx::geometry::Point2{double(i), double(j)});
+  const auto d = TspDistances::euclidean(pts);
+  TspConfig c;
+  c.max_iterations = 3000;
+  const auto r = solve_tsp_tour(d, c);
+  ASSERT_TRUE(fpx::coverage::is_permutation_of_nodes(r.order, pts.size()));
+  EXPECT_NEAR(r.length, 520.0, 1e-6);
 }
 
 TEST(TspSolver, SameSeedSameTour) {

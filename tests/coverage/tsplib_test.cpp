@@ -245,6 +245,22 @@ TEST(TsplibShared, SmallInstancesNearOptimal) {
   }
 }
 
+TEST(TsplibShared, IterationBoundedRunReachesPublishedOptima) {
+  // The deterministic mode (no time limit) reaches TSPLIB's published optima
+  // (the shared optimal_values.csv) on these instances on every machine.
+  FPX_REQUIRE_DATA("tsplib");
+  const fs::path dir = fpx::test::data_dir() / "tsplib";
+  for (const auto& [name, optimum] :
+       {std::pair<const char*, double>{"kroA100", 21282}, {"ch150", 6528}, {"a280", 2579}}) {
+    const auto inst = read_tsplib((dir / (std::string(name) + ".tsp")).string());
+    fpx::coverage::TspConfig config;
+    config.max_iterations = 3000;
+    const auto r = fpx::coverage::solve_tsp_tour(inst.distances(), config);
+    ASSERT_TRUE(fpx::coverage::is_permutation_of_nodes(r.order, inst.dimension)) << name;
+    EXPECT_EQ(r.length, optimum) << name;
+  }
+}
+
 TEST(TsplibShared, OpenPathOnRealInstance) {
   FPX_REQUIRE_DATA("tsplib");
   const auto inst = read_tsplib((fpx::test::data_dir() / "tsplib" / "eil76.tsp").string());

@@ -2,14 +2,19 @@
 // Symmetric travelling-salesman solver: closed tours and open paths with a
 // fixed start (and optionally a fixed end).
 //
-// Method: greedy-edge construction, then iterated local search. The local
-// search is 2-opt plus Or-opt (segments of 1..3 nodes, both orientations) over
-// K-nearest neighbour lists with don't-look bits (a queue of active nodes). It
-// is perturbed by local double-bridge kicks (three short consecutive segments
-// B C D become D C B); only the kick's endpoints are re-activated, and a kick
-// whose re-optimized tour is longer is undone. All randomness comes from a
-// std::mt19937_64 seeded with TspConfig::seed, so with time_limit_s == 0 the
-// result is the same on every machine.
+// Method: greedy-edge construction, then iterated local search (Martin, Otto
+// & Felten 1991; Johnson & McGeoch 1997). The local search is a
+// Lin-Kernighan-style variable-depth search (Lin & Kernighan 1973) made of
+// 2-opt flips, plus Or-opt (Or 1976: segments of 1..3 nodes, both
+// orientations), over candidate lists (K nearest neighbours plus the node's
+// minimum-spanning-tree neighbours) with don't-look bits (a queue of active
+// nodes). It is perturbed by double-bridge kicks, most of them local (three
+// short consecutive segments B C D become D C B), some global: only the
+// kick's endpoints are re-activated, so a kick and its repair cost far less
+// than a pass over the tour, and a kick whose re-optimized tour is longer is
+// undone. All randomness comes from a std::mt19937_64 seeded with
+// TspConfig::seed and drawn through fpx/geometry/portable_random.hpp, so with
+// time_limit_s == 0 the result is the same on every machine.
 
 #include <cstddef>
 #include <cstdint>
@@ -48,24 +53,36 @@ class TspDistances {
 struct TspConfig {
   /// Number of double-bridge kicks of the iterated local search [count]. This is
   /// the deterministic stopping rule; 0 runs the local search only. The default
-  /// takes 0.6-1.5 s for TSPLIB's 51..783-node instances on a Xeon core and ends
-  /// within 0.5 % of their optima (bench/results/tsp.md).
+  /// takes well under a second for a few hundred nodes (bench/results/tsp.md).
   std::uint64_t max_iterations = 50000;
   /// Wall-clock limit of the whole solve [s]; 0 = none. When > 0 the run stops at
   /// whichever limit comes first, so results then depend on the machine.
   double time_limit_s = 0.0;
   /// Seed of the std::mt19937_64 that draws the kicks [-].
   std::uint64_t seed = 1;
-  /// Candidate neighbours per node for 2-opt / Or-opt [count]. The lists are
+  /// Nearest candidate neighbours per node for the moves [count], >= 1; each
+  /// node's minimum-spanning-tree neighbours are added to them. The lists are
   /// found exactly with n^2 distance evaluations (fine up to ~20000 nodes).
   std::size_t neighbours = 10;
-  /// Longest segment moved by Or-opt [nodes].
+  /// Deepest Lin-Kernighan move: flips in one improving sequence [count], >= 1.
+  std::size_t lk_max_depth = 10;
+  /// Alternatives for the first flip of a Lin-Kernighan move before it gives
+  /// up on a node [count], 1..8 (deeper flips take the best candidate only).
+  std::size_t lk_breadth = 5;
+  /// Longest segment moved by Or-opt [nodes], >= 1.
   std::size_t or_opt_max_segment = 3;
-  /// Longest of the three segments a double-bridge kick exchanges [nodes].
+  /// Longest of the three consecutive segments a local double-bridge kick
+  /// exchanges [nodes], >= 1.
   std::size_t kick_max_segment = 50;
+  /// One kick in this many, drawn at random, cuts the tour at four random
+  /// positions instead of three short segments [count]; 0 = never.
+  std::size_t global_kick_one_in = 8;
   /// Up to this many nodes the distances are cached in a dense matrix
   /// (8 (n+1)^2 bytes); above it the callable is evaluated on demand [nodes].
   std::size_t dense_matrix_max_nodes = 5000;
+
+  /// Throws std::invalid_argument naming the first field out of range.
+  void validate() const;
 };
 
 struct TspResult {

@@ -1,0 +1,100 @@
+// Candidate neighbour lists of the TSP moves: K nearest plus the minimum
+// spanning tree's neighbours.
+
+#include <algorithm>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "tsp_cost.hpp"
+
+namespace fpx::coverage::detail {
+
+namespace {
+
+bool may_be_candidate(const TspCost& cost, std::int32_t v) {
+  return v != cost.dummy() || cost.dummy_is_candidate();
+}
+
+/// Prim's algorithm on the complete graph of the real nodes (the dummy left
+/// out: its edges cost nothing or are fixed) [O(n^2)]. parent[root] = kNone.
+std::vector<std::int32_t> spanning_tree_parents(const TspCost& cost) {
+  const std::int32_t n = cost.size();
+  std::vector<std::int32_t> parent(static_cast<std::size_t>(n), kNone);
+  std::vector<double> key(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  std::vector<char> done(static_cast<std::size_t>(n), 0);
+  if (cost.has_dummy()) done[cost.dummy()] = 1;
+  std::int32_t v = cost.has_dummy() && cost.dummy() == 0 ? 1 : 0;
+  for (std::int32_t added = cost.has_dummy() ? 1 : 0; added < n; ++added) {
+    done[v] = 1;
+    std::int32_t next = kNone;
+    for (std::int32_t u = 0; u < n; ++u) {
+      if (done[u]) continue;
+      const double d = cost(v, u);
+      if (d < key[u]) {
+        key[u] = d;
+        parent[u] = v;
+      }
+      if (next == kNone || key[u] < key[next]) next = u;
+    }
+    if (next == kNone) break;
+    v = next;
+  }
+  return parent;
+}
+
+}  // namespace
+
+TspNeighbours candidate_neighbours(const TspCost& cost, std::size_t k_wanted) {
+  const std::int32_t n = cost.size();
+  std::vector<std::int32_t> pool;
+  for (std::int32_t j = 0; j < n; ++j)
+    if (may_be_candidate(cost, j)) pool.push_back(j);
+  const auto k_near = static_cast<std::int32_t>(std::min<std::size_t>(
+      k_wanted,
+      static_cast<std::size_t>(std::max<std::int32_t>(std::int32_t(pool.size()) - 1, 0))));
+  std::vector<std::vector<std::int32_t>> rows(static_cast<std::size_t>(n));
+  std::vector<std::pair<double, std::int32_t>> row;
+  for (std::int32_t i = 0; i < n; ++i) {
+    if (!may_be_candidate(cost, i)) continue;  // the dummy's edges are fixed
+    row.clear();
+    for (std::int32_t j : pool)
+      if (j != i) row.emplace_back(cost(i, j), j);
+    std::partial_sort(row.begin(), row.begin() + k_near, row.end());
+    for (std::int32_t r = 0; r < k_near; ++r) rows[i].push_back(row[r].second);
+  }
+  // Tree neighbours not yet listed, at most kMstExtra per node.
+  std::vector<std::int32_t> extra(static_cast<std::size_t>(n), 0);
+  const auto parent = spanning_tree_parents(cost);
+  auto add = [&](std::int32_t a, std::int32_t b) {
+    if (extra[a] == kMstExtra || std::find(rows[a].begin(), rows[a].end(), b) != rows[a].end())
+      return;
+    rows[a].push_back(b);
+    ++extra[a];
+  };
+  for (std::int32_t v = 0; v < n; ++v)
+    if (parent[v] != kNone) {
+      add(v, parent[v]);
+      add(parent[v], v);
+    }
+  TspNeighbours result;
+  result.k = k_near + kMstExtra;
+  result.list.assign(std::size_t(n) * result.k, kNone);
+  for (std::int32_t i = 0; i < n; ++i) {
+    auto& r = rows[i];
+    // Nearest first; ties by index so the order is the same everywhere.
+    std::sort(r.begin(), r.end(), [&](std::int32_t a, std::int32_t b) {
+      const double da = cost(i, a), db = cost(i, b);
+      return da != db ? da < db : a < b;
+    });
+    std::copy(r.begin(), r.end(), result.list.begin() + std::ptrdiff_t(i) * result.k);
+  }
+  result.distance.assign(result.list.size(), 0.0);
+  for (std::size_t e = 0; e < result.list.size(); ++e)
+    if (result.list[e] != kNone)
+      result.distance[e] =
+          cost(static_cast<std::int32_t>(e / std::size_t(result.k)), result.list[e]);
+  return result;
+}
+
+}  // namespace fpx::coverage::detail
