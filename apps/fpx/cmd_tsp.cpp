@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -54,7 +55,7 @@ void add_tsp_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "tsp",
       "Solve a symmetric TSPLIB instance (EUC_2D, CEIL_2D, ATT, GEO, EXPLICIT) by iterated "
-      "2-opt/Or-opt local search and write the tour as a TSPLIB TOUR file. Prints the tour "
+      "Lin-Kernighan/Or-opt local search and write the tour as a TSPLIB TOUR file. Prints the tour "
       "length (TSPLIB integer distances), the seconds taken and the kicks done. With --tour, "
       "checks and measures a "
       "given tour instead.");
@@ -68,7 +69,7 @@ void add_tsp_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--max-iterations", opts->config.max_iterations,
                   "Double-bridge kicks of the iterated local search; deterministic stopping "
-                  "rule (0 = local search only)")
+                  "rule (0 = local search only; unbounded when only --time-limit is given)")
       ->capture_default_str();
   cmd->add_option("--time-limit", opts->config.time_limit_s,
                   "Wall-clock limit [s], 0 = none; when it stops the run first the result "
@@ -81,7 +82,12 @@ void add_tsp_command(CLI::App& app) {
                   "Candidate neighbours per node for the moves")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
-  cmd->callback([opts] { run_tsp(*opts); });
+  cmd->callback([opts, cmd] {
+    // A time limit alone means "use it": no kick count stops the run first.
+    if (opts->config.time_limit_s > 0.0 && cmd->count("--max-iterations") == 0)
+      opts->config.max_iterations = std::numeric_limits<std::uint64_t>::max();
+    run_tsp(*opts);
+  });
 }
 
 }  // namespace fpx::cli
