@@ -43,6 +43,8 @@ class TreePlanner final : public ExplorationPlanner {
         floorplan_reference_(std::move(floorplan_reference)) {}
 
   void think(AgentView& view) override {
+    // The drift cost compares the estimate with the reference at one instant.
+    if (floorplan_reference_) floorplan_reference_->set_pose(view.T_O_B(), view.T_W_B());
     planner_.expand(view.map(), view.estimate(), planner_.config().tree.expansions_per_s);
   }
   Waypoint next(AgentView& view, std::optional<double> max_segment_m) override {

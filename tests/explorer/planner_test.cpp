@@ -244,6 +244,38 @@ struct FixedPose final : ReferencePose {
   bool is_oracle() const override { return true; }
 };
 
+TEST(Planner, DriftCostIsTheErrorOfTheEstimateAgainstTheReferenceAtTheSameInstant) {
+  // c = (1 - lambda) t + lambda (|x_est - x_ref| + beta theta^2), the
+  // reference fixed at (0.5, 0, 1), yaw 0.
+  PlannerConfig c;
+  c.cost.kind = CostKind::kDrift;
+  c.cost.drift_lambda = 0.25;
+  c.cost.drift_beta = 2.0;
+  c.gain.ray_spacing_rad = 0.5;  // cheap gains: only the costs matter here
+  c.gain.max_range_m = 1.0;
+  EXPECT_THROW(Planner(c, 1), std::invalid_argument);  // needs the reference
+  Planner planner(c, 1, std::make_shared<FixedPose>());
+  const VoxelMap map = open_space();
+  const Waypoint from{{0, 0, 1}, 0.0}, to{{2, 0, 1}, 0.0};  // 2 s of flight
+  const double lambda = c.cost.drift_lambda, beta = c.cost.drift_beta;
+  // The next move is planned at (0.5, 3, 1), yaw 0.3: error 3 m and 0.3 rad.
+  planner.next(map, {{0.5, 3, 1}, 0.3});
+  EXPECT_NEAR(planner.edge_cost(from, to), (1 - lambda) * 2.0 + lambda * (3.0 + beta * 0.09),
+              1e-12);
+  // During the flight the tree grows from the estimate of that instant,
+  // (0.5, 1, 1) yaw 0: the drift term is its error (1 m), not the one at the
+  // last next().
+  planner.expand(map, {{0.5, 1, 1}, 0.0}, 1);
+  EXPECT_NEAR(planner.edge_cost(from, to), (1 - lambda) * 2.0 + lambda * 1.0, 1e-12);
+  // The same for every candidate edge: a branch's drift term grows with its
+  // number of edges only (the seed's model; it predicts nothing per edge).
+  EXPECT_NEAR(planner.edge_cost(from, {{0, 2, 1}, 0.0}) - planner.edge_cost(from, to),
+              (1 - lambda) * 2.0 *
+                  (std::numbers::pi / 2 - c.executor_model.turn_free_half_angle_rad) /
+                  c.cost.yaw_rate_max,
+              1e-12);
+}
+
 TEST(Planner, TourCostPullsTowardsTheNextTourVertex) {
   // Two children with equal gain and edge cost; the tour's next vertex lies
   // beyond the second: dap-tsp picks it, plain time cost cannot tell them apart.

@@ -72,15 +72,16 @@ double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
   }
   const double t = d.norm() / config_.cost.v_max + turn / config_.cost.yaw_rate_max;
   if (config_.cost.kind == CostKind::kTime || !reference_) return t;
-  // c = (1 - lambda) c_time + lambda c_pose_err, c_pose_err = |x_est - x_ref| + beta theta^2,
-  // with the agent's current error (accumulated edge by edge along a branch).
+  // c = (1 - lambda) c_time + lambda c_pose_err, c_pose_err = |x_est - x_ref| + beta theta^2
+  // (eq. 3.4-3.5 of the seed thesis), the agent's error now: its estimate and
+  // the reference at the same instant (the last expand() or next()).
+  if (!estimate_now_) return (1.0 - config_.cost.drift_lambda) * t;
   // dap-tsp replaces the time term by the node's distance to the tour target,
   // added per node in compute_values; its edges keep only the drift term and
   // a small share of the time so that costs stay positive.
   const Waypoint ref = reference_->now();
-  const double theta = std::abs(wrap(executed_.empty() ? 0.0 : executed_.back().yaw - ref.yaw));
-  const double position =
-      executed_.empty() ? 0.0 : (executed_.back().position - ref.position).norm();
+  const double theta = std::abs(wrap(estimate_now_->yaw - ref.yaw));
+  const double position = (estimate_now_->position - ref.position).norm();
   const double pose_error = position + config_.cost.drift_beta * theta * theta;
   const double time_share = config_.cost.kind == CostKind::kTourDistance ? 0.1 : 1.0;
   return (1.0 - config_.cost.drift_lambda) * time_share * t +
@@ -118,6 +119,10 @@ void Planner::apply_correction(const geometry::SE3& C) {
   for (Waypoint& w : route_) {
     w.position = C * w.position;
     w.yaw = wrap(w.yaw + yaw_of(C.rotation_matrix()));
+  }
+  if (estimate_now_) {
+    estimate_now_->position = C * estimate_now_->position;
+    estimate_now_->yaw = wrap(estimate_now_->yaw + yaw_of(C.rotation_matrix()));
   }
 }
 
@@ -168,6 +173,7 @@ void Planner::reset_root(const Waypoint& agent) {
 }
 
 void Planner::expand(const VoxelMap& map, const Waypoint& agent, int expansions) {
+  estimate_now_ = agent;
   if (nodes_.empty()) reset_root(agent);
   const double r = config_.tree.sampling_radius_m;
   for (int e = 0; e < expansions; ++e) {
@@ -372,6 +378,7 @@ Waypoint Planner::route_leg(const Waypoint& leg) {
 Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent,
                        std::optional<double> max_segment_m) {
   escape_target_.reset();
+  estimate_now_ = agent;
   executed_.push_back(agent);
   // On a global route: its next leg, while the map and the obstacle memory
   // still let it through.

@@ -238,7 +238,10 @@ class Planner {
   const VoxelMap* gain_map_ = nullptr;
   std::vector<PlannerNode> nodes_;  // node 0 is the root
   std::vector<Waypoint> executed_;  // for reversing when stuck
-  std::vector<Waypoint> route_;     // the global step's remaining path (next waypoint last)
+  // The agent's estimate at the last expand() or next(): the drift cost's
+  // x_est, taken at the instant of reference_->now().
+  std::optional<Waypoint> estimate_now_;
+  std::vector<Waypoint> route_;  // the global step's remaining path (next waypoint last)
   std::optional<coverage::TourFollower> tour_;    // dap-tsp: the floor-plan tour
   std::optional<Eigen::Vector3d> escape_target_;  // the escape step last returned
   int rotations_left_ = 0;  // set from config_.back_track_turns in the constructor
