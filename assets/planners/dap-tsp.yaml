@@ -3,6 +3,7 @@
 # (the visibility route's viewpoints for the 90 deg camera, tour follower
 # with 1.5 m reach and 10 m re-targeting). ORACLE: it reads the true pose.
 name: dap-tsp
+reference: true_pose
 oracle: true
 tree: rrt_star
 value: global_normalized

@@ -2,6 +2,7 @@
 # gain, cost c = (1 - lambda) c_time + lambda c_pose_err with c_pose_err =
 # |x_est - x_true| + beta theta^2. ORACLE: it reads the true pose.
 name: dap
+reference: true_pose
 oracle: true
 tree: rrt_star
 value: global_normalized

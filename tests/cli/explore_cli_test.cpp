@@ -51,11 +51,15 @@ TEST(ExploreCli, ShortRunWritesCoverageCurveAndSummary) {
 
 TEST(ExploreCli, BadPresetsAndDurationsExitTwo) {
   TempDir dir("explore_bad");
-  dir.write("typo.yaml", "name: typo\nextension_rang_m: 1.5\n");
+  dir.write("typo.yaml",
+            "name: typo\ntree: rrt_star\nvalue: linear\ncost: time\ngain: naive\n"
+            "extension_rang_m: 1.5\n");
+  dir.write("partial.yaml", "name: partial\ntree: rrt_star\nvalue: linear\ncost: time\n");
   dir.write("fid.yaml", "profile: realistic\ndrift: {bias: 1}\n");
   for (const auto& [args, what] : std::vector<std::pair<std::string, std::string>>{
            {"--planner nosuch", "no such preset"},
            {"--planner typo.yaml", "unknown key 'extension_rang_m'"},
+           {"--planner partial.yaml", "missing key 'gain'"},
            {"--planner rcp --duration 30x", "--duration"},
            {"--planner rcp --duration -5", "--duration"},
            {"--planner rcp --fidelity kind", "kind: not a fidelity profile"},

@@ -300,7 +300,10 @@ TEST(PlannerPreset, BuiltInPresetsLoadAndUnknownKeysAreRejected) {
   EXPECT_EQ(load_planner_preset("dap").cost.kind, CostKind::kDrift);
   const auto dir = std::filesystem::temp_directory_path();
   const auto bad = dir / "fpx_bad_preset.yaml";
-  std::ofstream(bad) << "name: x\nextension_range: 1.5\n";
+  // The keys every preset must give.
+  const std::string x =
+      "name: x\ntree: rrt_star\nvalue: global_normalized\ncost: time\ngain: frontier\n";
+  std::ofstream(bad) << x << "extension_range: 1.5\n";
   try {
     read_planner_preset(bad.string());
     FAIL() << "accepted an unknown key";
@@ -309,20 +312,38 @@ TEST(PlannerPreset, BuiltInPresetsLoadAndUnknownKeysAreRejected) {
     EXPECT_NE(what.find("unknown key 'extension_range'"), std::string::npos) << what;
     EXPECT_NE(what.find("extension_range_m"), std::string::npos) << what;  // the valid list
   }
-  std::ofstream(bad) << "name: sneaky\ncost: drift\n";  // an oracle that does not say so
+  // An oracle that does not say so.
+  std::ofstream(bad) << "name: sneaky\ntree: rrt_star\nvalue: linear\ncost: drift\ngain: naive\n"
+                        "reference: true_pose\n";
   EXPECT_THROW(read_planner_preset(bad.string()), geometry::InputError);
-  std::ofstream(bad) << "name: x\nmax_slope_deg: 20\n";
+  // A missing component or, with a drift cost, a missing reference.
+  for (const std::string missing : {"name", "tree", "value", "cost", "gain", "reference"}) {
+    std::string text =
+        "name: x\ntree: rrt_star\nvalue: linear\ncost: drift\ngain: naive\n"
+        "reference: floor_plan\n";
+    const auto at = text.find(missing + ":");
+    text.erase(at, text.find('\n', at) - at + 1);
+    std::ofstream(bad) << text;
+    try {
+      read_planner_preset(bad.string());
+      ADD_FAILURE() << "accepted a preset without " << missing;
+    } catch (const geometry::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("missing key '" + missing + "'"), std::string::npos)
+          << e.what();
+    }
+  }
+  std::ofstream(bad) << x << "max_slope_deg: 20\n";
   EXPECT_NEAR(read_planner_preset(bad.string()).tree.max_slope_rad, 20.0 * std::numbers::pi / 180.0,
               1e-12);
-  std::ofstream(bad) << "name: x\ntree_min_gain_m3: 0.2\n";
+  std::ofstream(bad) << x << "tree_min_gain_m3: 0.2\n";
   EXPECT_DOUBLE_EQ(read_planner_preset(bad.string()).value.tree_min_gain_m3, 0.2);
-  std::ofstream(bad) << "name: x\nmax_slope_deg: 0\n";  // nothing could climb or descend
+  std::ofstream(bad) << x << "max_slope_deg: 0\n";  // nothing could climb or descend
   EXPECT_THROW(read_planner_preset(bad.string()), geometry::InputError);
   // Values the planner cannot use are rejected by the reader, naming the key (found by
   // fuzzing: a zero sampling radius reached the Planner constructor).
   for (const char* line : {"sampling_radius_m: 0", "extension_range_m: -1", "gain_range_m: 0",
                            "sections_per_view: 13", "max_nodes: 1", "expansions_per_s: -2"}) {
-    std::ofstream(bad) << "name: x\n" << line << "\n";
+    std::ofstream(bad) << x << line << "\n";
     const std::string key = std::string(line).substr(0, std::string(line).find(':'));
     try {
       read_planner_preset(bad.string());

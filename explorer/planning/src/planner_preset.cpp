@@ -10,6 +10,8 @@
 #include <map>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "fpx/explorer/planning/planner_validate.hpp"
 #include "fpx/floorplan/assets.hpp"
@@ -30,6 +32,19 @@ Enum parse_enum(const std::string& file, const std::string& key, const std::stri
   std::string list;
   for (const auto& [name, e] : names) list += (list.empty() ? "" : ", ") + name;
   throw InputError(file, "'" + key + "': unknown value '" + value + "' (valid: " + list + ")");
+}
+
+// A preset names its components: no silent default decides which planner it is.
+// The reference pose decides whether a drift cost reads the truth, so a drift or
+// tour cost must name it too.
+void require_keys(const YAML::Node& doc, const std::string& path, CostKind cost) {
+  std::vector<std::string> required = {"name", "tree", "value", "cost", "gain"};
+  if (cost == CostKind::kDrift || cost == CostKind::kTourDistance) required.push_back("reference");
+  for (const std::string& key : required)
+    if (!doc[key])
+      throw InputError(path, "missing key '" + key +
+                                 "' (every preset names: name, tree, value, cost, gain; a drift "
+                                 "or tour_distance cost also its reference)");
 }
 
 }  // namespace
@@ -141,6 +156,7 @@ PlannerConfig read_planner_preset(const std::string& path) {
       throw InputError(path, "'" + key + "' has the wrong type");
     }
   }
+  require_keys(doc, path, c.cost.kind);
   if ((c.cost.kind == CostKind::kDrift || c.cost.kind == CostKind::kTourDistance) &&
       c.cost.reference == ReferenceKind::kTruePose && !oracle)
     throw InputError(path, "cost '" + doc["cost"].as<std::string>() +
