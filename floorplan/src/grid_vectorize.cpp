@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "fpx/geometry/input_error.hpp"
-#include "fpx/geometry/simplify.hpp"
+#include "free_space_simplify.hpp"
 
 namespace fpx::floorplan {
 
@@ -160,9 +160,9 @@ GridRegions vectorize_grid(const OccupancyGrid& grid, const GridVectorizeConfig&
       polygon.holes.push_back(to_world_ring(contours[std::size_t(h)], grid, contacts));
     geometry::normalize_orientation(polygon);
     if (config.simplify_tolerance_m > 0.0) {
-      // CGAL's simplification preserves topology (no ring crosses another or
-      // itself), so the result needs no further validation here.
-      polygon = geometry::simplify(polygon, config.simplify_tolerance_m);
+      // Inward only: free space may be given up, an occupied cell never becomes
+      // free (routes and coverage must stay out of everything the map marks).
+      polygon = detail::simplify_free_inward(polygon, config.simplify_tolerance_m);
     }
     result.regions.push_back(std::move(polygon));
   }

@@ -6,8 +6,10 @@
 // touch only at a corner, both stay, and the corner is cut by a chamfer of
 // 1e-3 cells so no ring touches itself or another (area error 1e-6 cells per
 // contact). OpenCV's
-// contour tracing with hierarchy finds the outer boundaries and holes; CGAL's
-// topology-preserving polyline simplification then removes the staircase.
+// contour tracing with hierarchy finds the outer boundaries and holes; the
+// simplification then replaces runs of staircase vertices by chords on their
+// free side only (obstacles may grow by up to the tolerance, never shrink: no
+// occupied cell is ever inside the free region).
 
 #include <cstddef>
 #include <vector>
@@ -18,10 +20,10 @@
 namespace fpx::floorplan {
 
 struct GridVectorizeConfig {
-  bool unknown_is_free = false;  ///< unknown cells (-1) count as free; default: obstacles
-  int occupied_min_value = 50;   ///< cells with value >= this are obstacles [0..100]
-  double simplify_tolerance_m =
-      0.05;  ///< max boundary deviation after simplification [m]; 0 keeps cell edges
+  bool unknown_is_free = false;        ///< unknown cells (-1) count as free; default: obstacles
+  int occupied_min_value = 50;         ///< cells with value >= this are obstacles [0..100]
+  double simplify_tolerance_m = 0.05;  ///< max boundary deviation after simplification, free side
+                                       ///< only [m]; 0 keeps cell edges
   /// Free passages narrower than this are closed before tracing: a
   /// morphological opening of the free cells with a disc of this diameter
   /// (a disc kernel of round(d / resolution) cells, at least 2).
