@@ -116,7 +116,7 @@ void run_route(const RouteOptions& o) {
     std::mt19937_64 rng(o.seed);
     route = coverage::plan_seed_route(plan, *start.point, config, rng);
   } else {
-    route = coverage::plan_visibility_route(plan, *start.point, config);
+    route = coverage::plan_visibility_route(plan, start, config);
   }
   if (!o.tum.empty()) {
     coverage::TrajectoryConfig t;

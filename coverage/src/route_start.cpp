@@ -28,7 +28,9 @@ RouteStart resolve_route_start(const floorplan::Plan& plan,
     out.problem = "the plan has no free space";
     return out;
   }
-  const auto regions = geometry::shrink(plan.free, robot_radius_m);
+  out.eroded = geometry::shrink(plan.free, robot_radius_m);
+  out.robot_radius_m = robot_radius_m;
+  const auto& regions = out.eroded;
   if (regions.empty()) {
     std::ostringstream msg;
     msg << "the plan has no free space at " << robot_radius_m

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "fpx/coverage/route.hpp"
+#include "fpx/geometry/offset.hpp"
 #include "fpx/geometry/validate.hpp"
 #include "fpx/geometry/visibility.hpp"
 #include "fpx/geometry/visibility_graph.hpp"
@@ -13,26 +14,47 @@ namespace fpx::coverage {
 
 RouteResult plan_visibility_route(const floorplan::Plan& plan, const geometry::Point2& start,
                                   const RouteConfig& config) {
-  const auto t0 = std::chrono::steady_clock::now();
-  geometry::VisibilityGraphConfig graph_config;
-  graph_config.robot_radius_m = config.robot_radius_m;
-  const geometry::VisibilityGraph graph(plan.free, graph_config);
-  const geometry::PolygonWithHoles* reachable = nullptr;
-  for (const auto& r : graph.regions())
-    if (geometry::contains(r, start)) reachable = &r;
-  if (reachable == nullptr)
-    throw std::invalid_argument("the start is not in the free space eroded by the robot radius");
+  RouteStart resolved;
+  resolved.point = start;
+  return plan_visibility_route(plan, resolved, config);
+}
 
+RouteResult plan_visibility_route(const floorplan::Plan& plan, const RouteStart& resolved,
+                                  const RouteConfig& config) {
+  if (!resolved.point) throw std::invalid_argument("plan_visibility_route: no start");
+  const geometry::Point2 start = *resolved.point;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!(config.robot_radius_m >= 0.0))
+    throw std::invalid_argument("VisibilityGraph: robot_radius_m must be >= 0");
+  if (const auto problem = geometry::find_polygon_problem(plan.free))
+    throw std::invalid_argument("VisibilityGraph: invalid free region: " + *problem);
+  // The eroded space once: the straight skeleton is the costliest step on SLAM maps.
+  std::vector<geometry::PolygonWithHoles> eroded =
+      !resolved.eroded.empty() && resolved.robot_radius_m == config.robot_radius_m ? resolved.eroded
+      : config.robot_radius_m > 0.0 ? geometry::shrink(plan.free, config.robot_radius_m)
+                                    : std::vector<geometry::PolygonWithHoles>{plan.free};
+  const auto graph = geometry::VisibilityGraph::over_regions(std::move(eroded));
   const geometry::VisibilityComputer visibility(plan.free);
   const WallVisibility walls(visibility, wall_samples(plan.free, config.wall_sample_spacing_m),
                              config.sensor);
+  const std::ptrdiff_t component = graph.component_of(start);
+  if (component < 0)
+    throw std::invalid_argument("the start is not in the free space eroded by the robot radius");
+  const geometry::PolygonWithHoles& reachable = graph.regions()[std::size_t(component)];
+  // Membership by the graph's edge index: a polygon scan per point was the
+  // bottleneck on SLAM maps with thousands of vertices.
+  const InRegion in_reachable = [&](const geometry::Point2& p) {
+    return graph.component_of(p) == component;
+  };
   ViewpointConfig vp;
   vp.sensor = config.sensor;
   vp.wall_sample_spacing_m = config.wall_sample_spacing_m;
   vp.robot_radius_m = config.robot_radius_m;
   vp.candidate_spacing_m = config.candidate_spacing_m;
-  const auto candidates = viewpoint_candidates(plan.free, *reachable, vp);
-  const ViewpointSelection selection = select_viewpoints(walls, candidates, start, vp, reachable);
+  const auto candidates =
+      viewpoint_candidates(plan.free, geometry::bounding_box(reachable), in_reachable, vp);
+  const ViewpointSelection selection =
+      select_viewpoints(walls, candidates, start, vp, in_reachable);
 
   RouteResult result;
   result.method = RouteMethod::kVisibility;
@@ -59,23 +81,21 @@ RouteResult plan_visibility_route(const floorplan::Plan& plan, const geometry::P
     }
     poses_at[at].push_back(k);
   }
+  // All geodesic distances at once: each position linked to the graph once.
+  const std::vector<double> all = graph.distance_matrix(positions);
+  const std::size_t m = positions.size();
   std::vector<std::size_t> nodes{0};
-  std::vector<std::vector<double>> rows;
-  rows.push_back(graph.distances_from(start, positions));
-  for (std::size_t i = 1; i < positions.size(); ++i) {
-    if (!std::isfinite(rows[0][i])) {
+  for (std::size_t i = 1; i < m; ++i) {
+    if (!std::isfinite(all[i])) {
       result.dropped_unreachable += poses_at[i].size();
       continue;
     }
     nodes.push_back(i);
   }
-  for (std::size_t a = 1; a < nodes.size(); ++a)
-    rows.push_back(graph.distances_from(positions[nodes[a]], positions));
   const std::size_t n = nodes.size();
   std::vector<double> matrix(n * n, 0.0);
   for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = a + 1; b < n; ++b)
-      matrix[a * n + b] = matrix[b * n + a] = std::min(rows[a][nodes[b]], rows[b][nodes[a]]);
+    for (std::size_t b = 0; b < n; ++b) matrix[a * n + b] = all[nodes[a] * m + nodes[b]];
 
   // An open TSP path from the start (node 0); a lone start is its own path.
   const TspResult tsp =

@@ -88,7 +88,8 @@ WallVisibility::WallVisibility(const geometry::VisibilityComputer& visibility,
 
 std::vector<std::size_t> WallVisibility::seen_all_around(const Point2& position) const {
   std::vector<std::size_t> out;
-  if (samples_.empty()) return out;
+  // The viewpoint's membership once, not once per sample.
+  if (samples_.empty() || !visibility_->contains(position)) return out;
   const double r = sensor_.range_m;
   const double cos_limit = std::cos(sensor_.max_incidence_rad);
   const bool incidence = sensor_.max_incidence_rad < std::numbers::pi / 2.0;
@@ -106,7 +107,7 @@ std::vector<std::size_t> WallVisibility::seen_all_around(const Point2& position)
         if (dist > r) continue;
         // Incidence angle theta between ray and wall normal: cos(theta) = ray . n / |ray|.
         if (incidence && ray.dot(s.normal) < cos_limit * dist) continue;
-        if (!visibility_->visible(position, s.position)) continue;
+        if (!visibility_->visible_from_inside(position, s.position)) continue;
         out.push_back(i);
       }
     }
@@ -142,11 +143,24 @@ std::vector<std::size_t> WallVisibility::seen(const ViewPose& pose) const {
 std::vector<Point2> viewpoint_candidates(const geometry::PolygonWithHoles& free_region,
                                          const geometry::PolygonWithHoles& reachable,
                                          const ViewpointConfig& config) {
+  if (reachable.outer.points.size() < 3) {
+    if (!(config.candidate_spacing_m > 0.0))
+      throw std::invalid_argument("candidate spacing must be positive");
+    return {};
+  }
+  return viewpoint_candidates(
+      free_region, geometry::bounding_box(reachable),
+      [&](const Point2& p) { return geometry::contains(reachable, p); }, config);
+}
+
+std::vector<Point2> viewpoint_candidates(const geometry::PolygonWithHoles& free_region,
+                                         const Eigen::AlignedBox2d& box,
+                                         const InRegion& in_reachable,
+                                         const ViewpointConfig& config) {
   if (!(config.candidate_spacing_m > 0.0))
     throw std::invalid_argument("candidate spacing must be positive");
   std::vector<Point2> out;
-  if (reachable.outer.points.size() < 3) return out;
-  const Eigen::AlignedBox2d box = geometry::bounding_box(reachable);
+  if (box.isEmpty()) return out;
   const double s = config.candidate_spacing_m;
   const int nx = static_cast<int>(std::floor(box.sizes().x() / s)) + 1;
   const int ny = static_cast<int>(std::floor(box.sizes().y() / s)) + 1;
@@ -156,7 +170,7 @@ std::vector<Point2> viewpoint_candidates(const geometry::PolygonWithHoles& free_
   for (int y = 0; y < ny; ++y)
     for (int x = 0; x < nx; ++x) {
       const Point2 p = origin + s * Point2(x, y);
-      if (geometry::contains(reachable, p)) out.push_back(p);
+      if (in_reachable(p)) out.push_back(p);
     }
   if (!config.reflex_candidates) return out;
   std::vector<const geometry::Ring*> rings{&free_region.outer};
@@ -175,7 +189,7 @@ std::vector<Point2> viewpoint_candidates(const geometry::PolygonWithHoles& free_
       if (bis.norm() < 1e-9) continue;
       for (double f : {1.05, 1.5, 2.0, 3.0}) {
         const Point2 c = p[i] + (f * r + 0.02) * bis.normalized();
-        if (geometry::contains(reachable, c)) {
+        if (in_reachable(c)) {
           out.push_back(c);
           break;
         }
@@ -196,7 +210,7 @@ struct SeenFrom {
 };
 
 std::vector<SeenFrom> sample_targeted_candidates(const WallVisibility& walls,
-                                                 const geometry::PolygonWithHoles& reachable,
+                                                 const InRegion& in_reachable,
                                                  const ViewpointConfig& config,
                                                  std::vector<bool>& coverable) {
   const double r = config.robot_radius_m;
@@ -214,7 +228,7 @@ std::vector<SeenFrom> sample_targeted_candidates(const WallVisibility& walls,
       for (double a : {0.0, 20.0, -20.0, 40.0, -40.0, 60.0, -60.0, 75.0, -75.0}) {
         const Eigen::Rotation2Dd turn(a * kDeg);
         const Point2 c = s.position + d * (turn * s.normal);
-        if (!geometry::contains(reachable, c) || !walls.sees(c, i)) continue;
+        if (!in_reachable(c) || !walls.sees(c, i)) continue;
         out.push_back({c, walls.seen_all_around(c)});
         for (std::size_t j : out.back().samples) coverable[j] = true;
         found = true;
@@ -232,6 +246,15 @@ ViewpointSelection select_viewpoints(const WallVisibility& walls, std::vector<Po
                                      const std::optional<Point2>& start,
                                      const ViewpointConfig& config,
                                      const geometry::PolygonWithHoles* reachable) {
+  InRegion in_reachable;
+  if (reachable != nullptr)
+    in_reachable = [reachable](const Point2& p) { return geometry::contains(*reachable, p); };
+  return select_viewpoints(walls, std::move(candidates), start, config, in_reachable);
+}
+
+ViewpointSelection select_viewpoints(const WallVisibility& walls, std::vector<Point2> candidates,
+                                     const std::optional<Point2>& start,
+                                     const ViewpointConfig& config, const InRegion& in_reachable) {
   ViewpointSelection result;
   result.samples = walls.samples();
   result.wall_length_m = walls.total_length_m();
@@ -250,8 +273,8 @@ ViewpointSelection select_viewpoints(const WallVisibility& walls, std::vector<Po
     around_of.push_back(walls.seen_all_around(c));
     for (auto i : around_of.back()) result.coverable[i] = true;
   }
-  if (reachable != nullptr && config.sample_candidates) {
-    auto extra = sample_targeted_candidates(walls, *reachable, config, result.coverable);
+  if (in_reachable && config.sample_candidates) {
+    auto extra = sample_targeted_candidates(walls, in_reachable, config, result.coverable);
     result.sample_candidates = extra.size();
     for (auto& seen : extra) {
       candidates.push_back(seen.position);

@@ -196,4 +196,8 @@ bool VisibilityComputer::visible(const Point2& a, const Point2& b) const {
 
 bool VisibilityComputer::contains(const Point2& p) const { return impl_->index.contains(p); }
 
+bool VisibilityComputer::visible_from_inside(const Point2& a, const Point2& b) const {
+  return impl_->index.segment_clear_from(a, b);
+}
+
 }  // namespace fpx::geometry

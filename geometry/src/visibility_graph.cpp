@@ -134,7 +134,28 @@ struct VisibilityGraph::Impl {
       if (c.index.contains(p)) return &c;
     return nullptr;
   }
+
+  void build(double grid_cell_m) {
+    components.reserve(regions.size());
+    for (const PolygonWithHoles& region : regions) {
+      Component& c = components.emplace_back(region, grid_cell_m);
+      c.node_offset = nodes.size();
+      nodes.insert(nodes.end(), c.node_point.begin(), c.node_point.end());
+    }
+  }
 };
+
+VisibilityGraph::VisibilityGraph() : impl_(std::make_unique<Impl>()) {}
+
+VisibilityGraph VisibilityGraph::over_regions(std::vector<PolygonWithHoles> regions,
+                                              double grid_cell_m) {
+  // Used as given, like the constructor's own eroded regions (shrink's
+  // output may touch itself at a vertex, which find_polygon_problem rejects).
+  VisibilityGraph graph;
+  graph.impl_->regions = std::move(regions);
+  graph.impl_->build(grid_cell_m);
+  return graph;
+}
 
 VisibilityGraph::VisibilityGraph(const PolygonWithHoles& free_region,
                                  const VisibilityGraphConfig& config)
@@ -145,12 +166,7 @@ VisibilityGraph::VisibilityGraph(const PolygonWithHoles& free_region,
     throw std::invalid_argument("VisibilityGraph: robot_radius_m must be >= 0");
   impl_->regions = config.robot_radius_m > 0.0 ? shrink(free_region, config.robot_radius_m)
                                                : std::vector<PolygonWithHoles>{free_region};
-  impl_->components.reserve(impl_->regions.size());
-  for (const PolygonWithHoles& region : impl_->regions) {
-    Component& c = impl_->components.emplace_back(region, config.grid_cell_m);
-    c.node_offset = impl_->nodes.size();
-    impl_->nodes.insert(impl_->nodes.end(), c.node_point.begin(), c.node_point.end());
-  }
+  impl_->build(config.grid_cell_m);
 }
 
 VisibilityGraph::~VisibilityGraph() = default;
@@ -204,6 +220,39 @@ std::vector<double> VisibilityGraph::distances_from(const Point2& a,
     result[t] = best;
   }
   return result;
+}
+
+std::vector<double> VisibilityGraph::distance_matrix(const std::vector<Point2>& points) const {
+  const std::size_t n = points.size();
+  std::vector<double> result(n * n, kInf);
+  std::vector<const Component*> component(n);
+  std::vector<std::vector<Link>> links(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    component[i] = impl_->find(points[i]);
+    if (component[i] != nullptr) links[i] = component[i]->links(points[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (component[i] == nullptr) continue;
+    result[i * n + i] = 0.0;
+    const Component& c = *component[i];
+    const std::vector<double> dist = c.dijkstra(links[i], nullptr).dist;
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (component[j] != &c) continue;
+      double best = kInf;
+      if (c.index.segment_clear_from(points[i], points[j])) {
+        best = (points[j] - points[i]).norm();
+      } else {
+        for (const Link& l : links[j]) best = std::min(best, dist[l.node] + l.length_m);
+      }
+      result[i * n + j] = result[j * n + i] = best;
+    }
+  }
+  return result;
+}
+
+std::ptrdiff_t VisibilityGraph::component_of(const Point2& p) const {
+  const Component* c = impl_->find(p);
+  return c == nullptr ? -1 : c - impl_->components.data();
 }
 
 bool VisibilityGraph::visible(const Point2& a, const Point2& b) const {

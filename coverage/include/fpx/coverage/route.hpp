@@ -40,6 +40,10 @@ struct RouteConfig {
 struct RouteStart {
   std::optional<geometry::Point2> point;  ///< [m]
   std::string problem;                    ///< set when point is empty
+  /// The plan's free space eroded by the robot radius (what the start was
+  /// checked against), for plan_visibility_route to reuse.
+  std::vector<geometry::PolygonWithHoles> eroded;
+  double robot_radius_m = 0.0;  ///< the radius `eroded` was computed with [m]
 };
 
 /// The start of a route. A requested start must lie in the plan's free space and
@@ -89,6 +93,10 @@ RouteResult plan_seed_route(const floorplan::Plan& plan, const geometry::Point2&
 /// start, and the route made of the geodesic shortest paths (collision-free with
 /// the robot radius). Throws std::invalid_argument on an unusable start or plan.
 RouteResult plan_visibility_route(const floorplan::Plan& plan, const geometry::Point2& start,
+                                  const RouteConfig& config);
+/// As above from a resolved start (its point must be set), reusing its eroded
+/// free space when it was computed with config.robot_radius_m.
+RouteResult plan_visibility_route(const floorplan::Plan& plan, const RouteStart& start,
                                   const RouteConfig& config);
 
 /// Length of a polyline [m].

@@ -5,6 +5,7 @@
 // (exact visibility), and a greedy weighted set cover.
 
 #include <cstddef>
+#include <functional>
 #include <numbers>
 #include <optional>
 #include <vector>
@@ -114,6 +115,16 @@ std::vector<geometry::Point2> viewpoint_candidates(const geometry::PolygonWithHo
                                                    const geometry::PolygonWithHoles& reachable,
                                                    const ViewpointConfig& config);
 
+/// Whether a point lies in the space the robot moves in (closed).
+using InRegion = std::function<bool(const geometry::Point2&)>;
+
+/// As above, with an (indexed) membership test for `reachable`, whose bounding
+/// box is given [m]. The polygon form tests membership by a full polygon scan.
+std::vector<geometry::Point2> viewpoint_candidates(const geometry::PolygonWithHoles& free_region,
+                                                   const Eigen::AlignedBox2d& reachable_box,
+                                                   const InRegion& in_reachable,
+                                                   const ViewpointConfig& config);
+
 /// Greedy weighted set cover: repeatedly takes the pose that sees the most
 /// not-yet-covered wall length (lazy evaluation; ties to the lower index) until
 /// every coverable sample is covered, then drops poses that became redundant
@@ -126,6 +137,11 @@ ViewpointSelection select_viewpoints(const WallVisibility& walls,
                                      const std::optional<geometry::Point2>& start,
                                      const ViewpointConfig& config,
                                      const geometry::PolygonWithHoles* reachable = nullptr);
+/// As above, with a membership test for the reachable space (empty: none given).
+ViewpointSelection select_viewpoints(const WallVisibility& walls,
+                                     std::vector<geometry::Point2> candidates,
+                                     const std::optional<geometry::Point2>& start,
+                                     const ViewpointConfig& config, const InRegion& in_reachable);
 
 /// Wall length fraction seen from any of `poses` [-] (heading of each used when fov < 2 pi).
 double seen_wall_fraction(const WallVisibility& walls, const std::vector<ViewPose>& poses);

@@ -60,6 +60,10 @@ class VisibilityComputer {
   /// Exact: p lies in the closed free region.
   bool contains(const Point2& p) const;
 
+  /// Exact: [a, b] lies in the closed free region, given that a does (the
+  /// caller checked contains(a) once for many segments from a).
+  bool visible_from_inside(const Point2& a, const Point2& b) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -42,6 +42,12 @@ class VisibilityGraph {
   /// find_polygon_problem) or the radius is negative.
   explicit VisibilityGraph(const PolygonWithHoles& free_region,
                            const VisibilityGraphConfig& config = {});
+  /// The graph over regions already eroded (e.g. by fpx::geometry::shrink, so
+  /// a caller that needs the eroded space too computes it once); each region is
+  /// one component. Regions are not validated (as the constructor's own eroded
+  /// regions); they must be disjoint and oriented (outer CCW, holes CW).
+  static VisibilityGraph over_regions(std::vector<PolygonWithHoles> regions,
+                                      double grid_cell_m = 0.0);
   ~VisibilityGraph();
   VisibilityGraph(VisibilityGraph&&) noexcept;
   VisibilityGraph& operator=(VisibilityGraph&&) noexcept;
@@ -54,6 +60,15 @@ class VisibilityGraph {
   /// Geodesic distances from `a` to every target (+inf when unreachable), with
   /// one Dijkstra from a; each target costs O(n) segment tests to link.
   std::vector<double> distances_from(const Point2& a, const std::vector<Point2>& targets) const;
+
+  /// Geodesic distances between all `points`, row-major n x n, symmetric, +inf
+  /// between points in different components or outside every component. Each
+  /// point is linked to the nodes once and one Dijkstra runs per point, so the
+  /// cost is n (linking + Dijkstra) + n^2 / 2 direct segment tests + n^2 link scans.
+  std::vector<double> distance_matrix(const std::vector<Point2>& points) const;
+
+  /// Index in regions() of the component holding p (closed), or -1.
+  std::ptrdiff_t component_of(const Point2& p) const;
 
   /// Exact: the closed segment [a, b] lies in one component of the free region.
   bool visible(const Point2& a, const Point2& b) const;
@@ -69,6 +84,7 @@ class VisibilityGraph {
 
  private:
   struct Impl;
+  VisibilityGraph();
   std::unique_ptr<Impl> impl_;
 };
 
