@@ -81,8 +81,8 @@ struct RingView {
 /// chord i -> j: exact checks that every vertex strictly between lies on the
 /// obstacle side of the chord or on it, within `tol` of the chord segment, and
 /// that no other vertex lies in the closed sliver between chain and chord.
-bool chord_ok(const RingView& r, std::size_t i, std::size_t j, double tol,
-              const VertexGrid& grid, const std::vector<const Ring*>& rings) {
+bool chord_ok(const RingView& r, std::size_t i, std::size_t j, double tol, const VertexGrid& grid,
+              const std::vector<const Ring*>& rings) {
   const Point2& a = r.at(i);
   const Point2& c = r.at(j);
   const Point2 d = c - a;
@@ -190,9 +190,9 @@ geometry::PolygonWithHoles simplify_free_inward(const geometry::PolygonWithHoles
   for (const Ring* r : rings) vertices += r->points.size();
   const Eigen::AlignedBox2d box = geometry::bounding_box(region);
   // About four vertices per cell, and never finer than the tolerance.
-  const double cell = std::max(
-      tolerance_m,
-      std::sqrt(4.0 * std::max(box.volume(), 1e-12) / static_cast<double>(std::max<std::size_t>(vertices, 1))));
+  const double cell =
+      std::max(tolerance_m, std::sqrt(4.0 * std::max(box.volume(), 1e-12) /
+                                      static_cast<double>(std::max<std::size_t>(vertices, 1))));
   const VertexGrid grid(rings, cell);
   geometry::PolygonWithHoles out;
   out.outer = simplify_ring({region.outer, 0}, tolerance_m, grid, rings);

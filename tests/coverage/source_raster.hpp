@@ -47,8 +47,8 @@ struct SourceRaster {
     for (int r = r0 - reach; r <= r0 + reach; ++r)
       for (int c = c0 - reach; c <= c0 + reach; ++c) {
         const bool inside = c >= 0 && c < width && r >= 0 && r < height;
-        if (inside && cells[static_cast<std::size_t>(height - 1 - r) * width + c] ==
-                          Occupancy::kFree)
+        if (inside &&
+            cells[static_cast<std::size_t>(height - 1 - r) * width + c] == Occupancy::kFree)
           continue;
         const double dx = std::max({c - u, 0.0, u - (c + 1)});
         const double dy = std::max({r - v, 0.0, v - (r + 1)});
@@ -103,9 +103,9 @@ inline SourceRaster read_source_map(const std::filesystem::path& yaml) {
 }
 
 struct RasterCheck {
-  std::size_t samples = 0;   ///< points checked along the path [count]
-  std::size_t occupied = 0;  ///< of which in an occupied pixel
-  std::size_t unknown = 0;   ///< of which in an unknown pixel
+  std::size_t samples = 0;       ///< points checked along the path [count]
+  std::size_t occupied = 0;      ///< of which in an occupied pixel
+  std::size_t unknown = 0;       ///< of which in an unknown pixel
   double min_clearance_m = 0.0;  ///< smallest distance to a pixel that is not free [m]
 };
 

@@ -62,7 +62,8 @@ TEST_P(InwardSimplify, NoObstacleCellBecomesFreeAndPolygonsStayValid) {
     c.simplify_tolerance_m = tol;
     const GridRegions r = vectorize_grid(g, c, "t");
     for (const auto& region : r.regions)
-      EXPECT_FALSE(geometry::find_polygon_problem(region)) << *geometry::find_polygon_problem(region);
+      EXPECT_FALSE(geometry::find_polygon_problem(region))
+          << *geometry::find_polygon_problem(region);
     EXPECT_EQ(obstacle_cells_in_free(g, r), 0u) << "tolerance " << tol;
   }
 }
