@@ -132,7 +132,7 @@ py::dict route(const floorplan::Plan& plan, const std::string& method, double ra
       std::mt19937_64 rng(seed);
       r = coverage::plan_seed_route(plan, *s.point, config, rng);
     } else {
-      r = coverage::plan_visibility_route(plan, *s.point, config);
+      r = coverage::plan_visibility_route(plan, s, config);  // reuses the start's erosion
     }
   }
   py::array_t<double> viewpoints({static_cast<py::ssize_t>(r.viewpoints.size()), py::ssize_t{3}});
