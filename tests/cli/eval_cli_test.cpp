@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "temp_path.hpp"
 #include "test_data.hpp"
 
 namespace {
@@ -72,7 +73,7 @@ TEST(EvalCli, RpeJsonHasTheSameShape) {
 }
 
 TEST(EvalCli, BadInputExitsWithTwoAndNamesTheFile) {
-  const auto dir = std::filesystem::temp_directory_path() / "fpx_eval_cli_test";
+  const auto dir = fpx::test::temp_path("eval_cli_test");
   std::filesystem::create_directories(dir);
   const std::string gt = (dir / "gt.txt").string(), bad = (dir / "bad.txt").string(),
                     far = (dir / "far.txt").string(), two = (dir / "two.txt").string();

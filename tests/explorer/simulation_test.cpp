@@ -12,6 +12,7 @@
 #include "fpx/explorer/sim/flight_plan.hpp"
 #include "fpx/explorer/sim/run_log.hpp"
 #include "fpx/geometry/trajectory_io.hpp"
+#include "temp_path.hpp"
 
 namespace fpx::explorer {
 namespace {
@@ -47,9 +48,8 @@ TEST(Simulation, SameSeedGivesByteIdenticalLogs) {
   const World world = hall();
   const auto path = loop_path(2);
   SimulationConfig config;
-  const fs::path a = fs::temp_directory_path() / "fpx_sim_a",
-                 b = fs::temp_directory_path() / "fpx_sim_b",
-                 c = fs::temp_directory_path() / "fpx_sim_c";
+  const fs::path a = fpx::test::temp_path("sim_a"), b = fpx::test::temp_path("sim_b"),
+                 c = fpx::test::temp_path("sim_c");
   write_run_logs(a.string(), simulate_flight(world, path, config, 42));
   config.mapping.background_insertion = false;  // threading must not change a byte
   write_run_logs(b.string(), simulate_flight(world, path, config, 42));
@@ -79,7 +79,7 @@ TEST(Simulation, TruthModeFliesThePathAndLogsReadAsTum) {
   // Keyframes every 0.5 m / 15 deg: at least the distance over 0.5 m.
   EXPECT_GE(r.keyframes.size(), 60u);
   // The logs round-trip through the TUM reader.
-  const fs::path dir = fs::temp_directory_path() / "fpx_sim_tum";
+  const fs::path dir = fpx::test::temp_path("sim_tum");
   write_run_logs(dir.string(), r);
   const geometry::Trajectory gt = geometry::read_tum((dir / "gt.tum").string());
   const geometry::Trajectory est = geometry::read_tum((dir / "est.tum").string());

@@ -13,6 +13,7 @@
 
 #include "box_world.hpp"
 #include "fpx/render/depth_camera.hpp"
+#include "temp_path.hpp"
 
 namespace fpx::explorer {
 namespace {
@@ -99,7 +100,7 @@ TEST(VoxelMap, BinaryFileOpensWithOctomapsReader) {
   VoxelMapConfig config;
   config.max_range_m = 8.0;
   const VoxelMap map = scanned_room(config);
-  const auto path = std::filesystem::temp_directory_path() / "fpx_voxel_map_test.bt";
+  const auto path = fpx::test::temp_path("voxel_map_test.bt");
   map.write_binary(path.string());
   octomap::OcTree tree(0.1);
   ASSERT_TRUE(tree.readBinary(path.string()));

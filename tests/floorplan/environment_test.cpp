@@ -8,6 +8,7 @@
 #include "fpx/floorplan/import.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/validate.hpp"
+#include "temp_path.hpp"
 
 namespace fpx::floorplan {
 namespace {
@@ -41,7 +42,7 @@ TEST(Environment, WarehouseHasShelvesAMavCanFlyOver) {
 }
 
 TEST(Environment, UnknownKeysAreErrorsListingTheValidOnes) {
-  const auto dir = std::filesystem::temp_directory_path() / "fpx_environment_test";
+  const auto dir = fpx::test::temp_path("environment_test");
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "env.yaml") << "plan: x.dxf\nwall_hieght_m: 3\n";
   try {

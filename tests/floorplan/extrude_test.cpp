@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "fpx/geometry/triangulate.hpp"
+#include "temp_path.hpp"
 
 namespace fpx::floorplan {
 namespace {
@@ -99,7 +100,7 @@ TEST(Extrude, TextureZonesAssignWallClasses) {
 }
 
 TEST(Extrude, WritesObjAndPly) {
-  const auto dir = std::filesystem::temp_directory_path() / "fpx_extrude_test";
+  const auto dir = fpx::test::temp_path("extrude_test");
   std::filesystem::create_directories(dir);
   const geometry::TriangleMesh mesh = extrude(room_with_pillar(), {});
   write_mesh(mesh, (dir / "m.obj").string());

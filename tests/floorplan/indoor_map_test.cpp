@@ -20,6 +20,7 @@
 #include "fpx/floorplan/plan_svg.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/svg.hpp"
+#include "temp_path.hpp"
 #include "test_data.hpp"
 
 namespace fpx::floorplan {
@@ -186,7 +187,7 @@ TEST(IndoorMap, OsmSimpleIndoorTagging) {
 
 // An unpacked IMDF archive: one collection per feature type, features typed by file.
 TEST(IndoorMap, ImdfDirectoryImportsAsOneCollection) {
-  const auto dir = std::filesystem::temp_directory_path() / "fpx_imdf_archive_test";
+  const auto dir = fpx::test::temp_path("imdf_archive_test");
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   json levels = json::array(), units = json::array(), openings = json::array();

@@ -12,6 +12,7 @@
 #include "fpx/floorplan/extrude.hpp"
 #include "fpx/floorplan/import.hpp"
 #include "fpx/geometry/input_error.hpp"
+#include "temp_path.hpp"
 
 namespace fpx::floorplan {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 using geometry::TextureClass;
 
 std::filesystem::path temp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "fpx_mesh_reader_test";
+  const auto dir = fpx::test::temp_path("mesh_reader_test");
   std::filesystem::create_directories(dir);
   return dir / name;
 }

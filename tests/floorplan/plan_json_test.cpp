@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "fpx/geometry/input_error.hpp"
+#include "temp_path.hpp"
 
 namespace fpx::floorplan {
 namespace {
@@ -61,7 +62,7 @@ TEST(PlanJson, RejectsSelfIntersectingPolygon) {
 }
 
 TEST(PlanJson, WriteIsAtomic) {
-  const auto dir = std::filesystem::temp_directory_path() / "fpx_plan_json_test";
+  const auto dir = fpx::test::temp_path("plan_json_test");
   std::filesystem::create_directories(dir);
   const auto path = (dir / "plan.json").string();
   write_plan_file(sample_plan(), path);

@@ -14,6 +14,7 @@
 
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/validate.hpp"
+#include "temp_path.hpp"
 
 namespace fpx::floorplan {
 namespace {
@@ -204,7 +205,7 @@ TEST(AsBuiltWorld, SameSeedSameMeshBytes) {
   const EnvironmentPlan env = import_environment("maze");
   ASSERT_TRUE(env.environment.true_world);
   const auto bytes = [&](std::uint64_t seed) {
-    const auto path = std::filesystem::temp_directory_path() / "fpx_true_world_seed.ply";
+    const auto path = fpx::test::temp_path("true_world_seed.ply");
     write_ply(build_true_world(env, seed).mesh, path.string());
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "fpx/geometry/input_error.hpp"
+#include "temp_path.hpp"
 
 namespace fpx::geometry {
 namespace {
@@ -78,7 +79,7 @@ TEST(TumWriter, RoundTripsExactly) {
   }
   EXPECT_NE(format_tum(t).find("1305031102.160407 0.1 -2 1e-07 "), std::string::npos);
 
-  const auto path = std::filesystem::temp_directory_path() / "fpx_tum_writer_test.txt";
+  const auto path = fpx::test::temp_path("tum_writer_test.txt");
   write_tum(path.string(), t);
   EXPECT_EQ(read_tum(path.string()).size(), 2u);
   std::filesystem::remove(path);
@@ -147,7 +148,7 @@ TEST(EurocReader, MalformedLines) {
 TEST(ReadTrajectory, MissingAndEmptyFiles) {
   expect_input_error([] { read_tum("/nonexistent/fpx/traj.txt"); }, "/nonexistent/fpx/traj.txt",
                      "cannot open");
-  const auto path = (std::filesystem::temp_directory_path() / "fpx_empty_traj.txt").string();
+  const auto path = (fpx::test::temp_path("empty_traj.txt")).string();
   std::ofstream(path) << "# only a comment\n";
   expect_input_error([&] { read_tum(path); }, path, "no poses");
   std::filesystem::remove(path);
