@@ -45,7 +45,7 @@ void run_explore(const ExploreOptions& o) {
   config.simulation.follow = explorer::FollowMode::kEstimate;  // the agent flies on its estimate
   if (o.floorplan_aided_slam) {
     if (config.planner.cost.reference != explorer::ReferenceKind::kFloorPlan ||
-        config.planner.cost.kind == explorer::CostKind::kTime)
+        !explorer::reads_reference(config.planner))
       throw geometry::InputError(
           o.planner, "--floorplan-aided-slam needs a floor-plan planner (dafp, dafp-tsp)");
     config.simulation.odometry.floorplan_fix.enabled = true;

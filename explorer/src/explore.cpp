@@ -30,36 +30,74 @@ class TruePose final : public ReferencePose {
   const FlightSimulator* sim_;
 };
 
+// The planner's model of its VIO: the white drift as the estimator believes
+// it (the bias and the scale error it does not model).
+DriftModel believed_drift(const OdometryConfig& odometry) {
+  const DriftConfig& d = odometry.drift;
+  const double share = d.believed_noise_share;
+  DriftModel m;
+  m.sigma_position_per_sqrt_m = share * d.sigma_position_per_sqrt_m;
+  m.sigma_position_per_sqrt_rad = share * d.sigma_position_per_sqrt_rad;
+  m.sigma_yaw_per_sqrt_m = share * d.sigma_yaw_per_sqrt_m;
+  m.sigma_yaw_per_sqrt_rad = share * d.sigma_yaw_per_sqrt_rad;
+  m.few_landmarks_gain = d.few_landmarks_gain;
+  return m;
+}
+
 // The built-in tree planners behind the framework interface. With a
 // floor-plan reference (dafp), the reference learns the agent's pose before
-// every move it plans.
+// every move it plans; with an uncertainty model (uap), the model learns the
+// SLAM state.
 class TreePlanner final : public ExplorationPlanner {
  public:
   TreePlanner(const PlannerConfig& config, std::uint64_t seed,
               std::shared_ptr<const ReferencePose> reference,
               std::optional<coverage::TourFollower> tour, const ObstacleMemory* obstacles,
               std::shared_ptr<FloorPlanReference> floorplan_reference)
-      : planner_(config, seed, std::move(reference), std::move(tour), obstacles),
+      : uncertainty_(uses_uncertainty(config) ? std::make_unique<UncertaintyModel>(
+                                                    config.uncertainty, config.drift_model)
+                                              : nullptr),
+        planner_(config, seed, std::move(reference), std::move(tour), obstacles,
+                 uncertainty_.get()),
         floorplan_reference_(std::move(floorplan_reference)) {}
 
   void think(AgentView& view) override {
     // The drift cost compares the estimate with the reference at one instant.
     if (floorplan_reference_) floorplan_reference_->set_pose(view.T_O_B(), view.T_W_B());
+    if (uncertainty_) {
+      refresh_uncertainty(view);
+      uncertainty_->observe_tracking(view.estimate().position, view.tracked_landmarks());
+    }
     planner_.expand(view.map(), view.estimate(), planner_.config().tree.expansions_per_s);
   }
   Waypoint next(AgentView& view, std::optional<double> max_segment_m) override {
     if (floorplan_reference_) floorplan_reference_->set_pose(view.T_O_B(), view.T_W_B());
+    if (uncertainty_) refresh_uncertainty(view);
     return planner_.next(view.map(), view.estimate(), max_segment_m);
   }
   bool segment_clear(AgentView& view, const Eigen::Vector3d& a, const Eigen::Vector3d& b) override {
     return planner_.segment_clear(view.map(), a, b);
   }
-  void apply_correction(const geometry::SE3& C) override { planner_.apply_correction(C); }
+  void apply_correction(const geometry::SE3& C) override {
+    planner_.apply_correction(C);
+    corrected_ = true;
+  }
   PlannerStats stats() const override { return planner_.stats(); }
 
  private:
+  // The model is rebuilt every refresh_keyframes keyframes and after a correction.
+  void refresh_uncertainty(AgentView& view) {
+    const std::size_t keyframes = view.keyframe_count();
+    const auto every = static_cast<std::size_t>(planner_.config().uncertainty.refresh_keyframes);
+    if (!corrected_ && keyframes < uncertainty_->keyframes() + every) return;
+    uncertainty_->update(view.slam_snapshot());
+    corrected_ = false;
+  }
+
+  std::unique_ptr<UncertaintyModel> uncertainty_;  // before planner_, which keeps a pointer
   Planner planner_;
   std::shared_ptr<FloorPlanReference> floorplan_reference_;
+  bool corrected_ = false;
 };
 
 // Times the planner it wraps (wall clock).
@@ -191,7 +229,8 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
   FlightSimulator& sim = run.sim();
   std::shared_ptr<const ReferencePose> reference;
   std::shared_ptr<FloorPlanReference> floorplan_reference;
-  if (config.planner.cost.kind != CostKind::kTime) {
+  // Only the seed's drift costs read a reference pose (uap reads none).
+  if (reads_reference(config.planner)) {
     if (config.planner.cost.reference == ReferenceKind::kFloorPlan) {
       floorplan_reference = std::make_shared<FloorPlanReference>(world.plan());
       reference = floorplan_reference;
@@ -216,13 +255,16 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
     }
   }
   std::optional<coverage::TourFollower> tour;
-  if (config.planner.cost.kind == CostKind::kTourDistance) tour = floorplan_tour(world);
+  if (config.planner.cost.kind == CostKind::kTourDistance ||
+      config.planner.cost.kind == CostKind::kTourUncertainty)
+    tour = floorplan_tour(world);
   // The planner's time cost models this executor (with enough landmarks).
   PlannerConfig planner_config = config.planner;
   planner_config.executor_model.turn_free_half_angle_rad = config.executor.flight_cone_rad();
   planner_config.executor_model.straight_move_max_m = config.executor.face_the_move
                                                           ? config.executor.turn_min_distance_m
                                                           : std::numeric_limits<double>::infinity();
+  planner_config.drift_model = believed_drift(config.simulation.odometry);
   TreePlanner planner(planner_config, seed ^ 0x9E3779B97F4A7C15ULL, reference, std::move(tour),
                       &sim.obstacles(), floorplan_reference);
   ExploreResult result = run.fly(planner, progress);

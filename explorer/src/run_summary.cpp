@@ -48,7 +48,7 @@ std::size_t loop_closure_count(const SimulationResult& result) {
 }
 
 bool is_oracle(const PlannerConfig& planner) {
-  return planner.cost.kind != CostKind::kTime && planner.cost.reference == ReferenceKind::kTruePose;
+  return reads_reference(planner) && planner.cost.reference == ReferenceKind::kTruePose;
 }
 
 nlohmann::ordered_json planar_error_json(const evaluation::PlanarError& e) {
@@ -188,7 +188,9 @@ std::string format_planner_json(const std::string& planner, const PlannerStats& 
                                  {"segments", p.segments},
                                  {"backtracks", p.backtracks},
                                  {"global_searches", p.global_searches},
-                                 {"global_routes", p.global_routes}};
+                                 {"global_routes", p.global_routes},
+                                 {"revisit_moves", p.revisit_moves},
+                                 {"revisit_closures", p.revisit_closures}};
   return j.dump(2) + "\n";
 }
 

@@ -80,7 +80,7 @@ py::dict explore(const std::string& env, const py::object& planner, double durat
     config.planner = explorer::load_planner_preset(planner.cast<std::string>());
     if (floorplan_aided_slam) {
       if (config.planner.cost.reference != explorer::ReferenceKind::kFloorPlan ||
-          config.planner.cost.kind == explorer::CostKind::kTime)
+          !explorer::reads_reference(config.planner))
         throw geometry::InputError(config.planner.name,
                                    "floorplan_aided_slam needs a floor-plan planner (dafp, "
                                    "dafp-tsp)");
@@ -119,6 +119,8 @@ py::dict explore(const std::string& env, const py::object& planner, double durat
   planner_stats["expansions"] = p.expansions;
   planner_stats["gain_evaluations"] = p.gain_evaluations;
   planner_stats["global_routes"] = p.global_routes;
+  planner_stats["revisit_moves"] = p.revisit_moves;
+  planner_stats["revisit_closures"] = p.revisit_closures;
   py::dict timing;
   timing["decisions"] = result.timing.decisions;
   timing["next_wall_s"] = result.timing.next_wall_s;

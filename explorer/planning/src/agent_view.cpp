@@ -31,14 +31,34 @@ std::vector<MappedLandmark> AgentView::mapped_landmarks() const {
   for (const Keyframe& kf : sim_->odometry().keyframes())
     for (const LandmarkMeasurement& m : kf.measurements) {
       MappedLandmark& l = by_id[m.landmark_id];
+      if (l.keyframes == 0) l.first_keyframe = kf.id;
       l.id = m.landmark_id;
       l.p_W = kf.T_W_B * m.p_B;
+      l.last_keyframe = kf.id;
       ++l.keyframes;
     }
   std::vector<MappedLandmark> out;
   out.reserve(by_id.size());
   for (const auto& [id, l] : by_id) out.push_back(l);
   return out;
+}
+
+std::size_t AgentView::keyframe_count() const { return sim_->odometry().keyframes().size(); }
+
+SlamSnapshot AgentView::slam_snapshot() const {
+  const OdometrySimulator& odometry = sim_->odometry();
+  SlamSnapshot s;
+  s.keyframe_positions.reserve(odometry.keyframes().size());
+  s.keyframe_times.reserve(odometry.keyframes().size());
+  for (const Keyframe& kf : odometry.keyframes()) {
+    s.keyframe_positions.push_back(kf.T_W_B.translation);
+    s.keyframe_times.push_back(kf.time);
+  }
+  s.edges = odometry.odometry_edges();
+  s.edges.insert(s.edges.end(), odometry.loop_edges().begin(), odometry.loop_edges().end());
+  s.edges.insert(s.edges.end(), odometry.fix_edges().begin(), odometry.fix_edges().end());
+  s.landmarks = mapped_landmarks();
+  return s;
 }
 
 std::vector<Eigen::Vector3d> AgentView::frontier_cells(double radius_m) const {

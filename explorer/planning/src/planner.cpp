@@ -31,22 +31,36 @@ constexpr double kQuarterTurnRad = 0.5 * std::numbers::pi;  // a back-tracking t
 
 }  // namespace
 
+bool uses_uncertainty(const PlannerConfig& config) {
+  return config.cost.kind == CostKind::kUncertainty ||
+         config.cost.kind == CostKind::kTourUncertainty ||
+         config.value.kind == ValueKind::kUncertaintyNormalized;
+}
+
+bool reads_reference(const PlannerConfig& config) {
+  return config.cost.kind == CostKind::kDrift || config.cost.kind == CostKind::kTourDistance;
+}
+
 Planner::Planner(const PlannerConfig& config, std::uint64_t seed,
                  std::shared_ptr<const ReferencePose> reference,
-                 std::optional<coverage::TourFollower> tour, const ObstacleMemory* obstacles)
+                 std::optional<coverage::TourFollower> tour, const ObstacleMemory* obstacles,
+                 const UncertaintyModel* uncertainty)
     : config_(config),
       rng_(seed),
       reference_(std::move(reference)),
       obstacles_(obstacles),
       tour_(std::move(tour)),
+      uncertainty_(uncertainty),
       rotations_left_(config.back_tracker.turns),
       tan_max_slope_(std::tan(config.tree.max_slope_rad)) {
-  if ((config.cost.kind == CostKind::kDrift || config.cost.kind == CostKind::kTourDistance) &&
-      !reference_)
+  if (reads_reference(config) && !reference_)
     throw std::invalid_argument("planner " + config.name + ": a drift cost needs a reference pose");
-  if (config.cost.kind == CostKind::kTourDistance && !tour_)
+  if (has_tour_term() && !tour_)
     throw std::invalid_argument("planner " + config.name +
                                 ": a tour cost needs the floor-plan tour");
+  if (uses_uncertainty(config) && !uncertainty_)
+    throw std::invalid_argument("planner " + config.name +
+                                ": an uncertainty cost or value needs the uncertainty model");
   try {
     validate(config);
   } catch (const std::invalid_argument& e) {
@@ -64,28 +78,36 @@ double Planner::edge_cost(const Waypoint& from, const Waypoint& to) const {
   // measured better than the maximum: rcp 94.6 vs 91.9 % of the maze, seeds 1-5.)
   const Eigen::Vector3d d = to.position - from.position;
   double turn = std::abs(wrap(to.yaw - from.yaw));
+  double rotation = turn;  // the whole rotation of the move [rad]
   if (d.head<2>().norm() > config_.executor_model.straight_move_max_m) {
     const double h = std::atan2(d.y(), d.x());
     const double cone = config_.executor_model.turn_free_half_angle_rad;
+    rotation = std::abs(wrap(h - from.yaw)) + std::abs(wrap(to.yaw - h));
     turn = std::max(0.0, std::abs(wrap(h - from.yaw)) - cone) +
            std::max(0.0, std::abs(wrap(to.yaw - h)) - cone);
   }
   const double t = d.norm() / config_.cost.v_max + turn / config_.cost.yaw_rate_max;
+  const double lambda = config_.cost.drift_lambda;
+  // Tour costs add the distance to the tour target per node (compute_values);
+  // their edges keep a small share of the time so that costs stay positive.
+  const double time_share = has_tour_term() ? 0.1 : 1.0;
+  if (uses_uncertainty(config_)) {
+    // uap: c = (1 - lambda) c_time + lambda du^2 / q, the uncertainty the edge
+    // is predicted to add in seconds of well-tracked flight.
+    const double q = uncertainty_->reference_variance_per_s(config_.cost.v_max);
+    const double du2 = uncertainty_->edge_variance(from.position, to.position, rotation);
+    return (1.0 - lambda) * time_share * t + lambda * du2 / q;
+  }
   if (config_.cost.kind == CostKind::kTime || !reference_) return t;
   // c = (1 - lambda) c_time + lambda c_pose_err, c_pose_err = |x_est - x_ref| + beta theta^2
   // (eq. 3.4-3.5 of the seed thesis), the agent's error now: its estimate and
   // the reference at the same instant (the last expand() or next()).
-  if (!estimate_now_) return (1.0 - config_.cost.drift_lambda) * t;
-  // dap-tsp replaces the time term by the node's distance to the tour target,
-  // added per node in compute_values; its edges keep only the drift term and
-  // a small share of the time so that costs stay positive.
+  if (!estimate_now_) return (1.0 - lambda) * t;
   const Waypoint ref = reference_->now();
   const double theta = std::abs(wrap(estimate_now_->yaw - ref.yaw));
   const double position = (estimate_now_->position - ref.position).norm();
   const double pose_error = position + config_.cost.drift_beta * theta * theta;
-  const double time_share = config_.cost.kind == CostKind::kTourDistance ? 0.1 : 1.0;
-  return (1.0 - config_.cost.drift_lambda) * time_share * t +
-         config_.cost.drift_lambda * pose_error;
+  return (1.0 - lambda) * time_share * t + lambda * pose_error;
 }
 
 bool Planner::free_segment(const VoxelMap& map, const Eigen::Vector3d& a,
@@ -124,6 +146,10 @@ void Planner::apply_correction(const geometry::SE3& C) {
     estimate_now_->position = C * estimate_now_->position;
     estimate_now_->yaw = wrap(estimate_now_->yaw + yaw_of(C.rotation_matrix()));
   }
+  // A loop closed: the uncertainty and what is worth a try changed; one while
+  // places were being tried counts as their success.
+  if (!tried_.empty()) ++stats_.revisit_closures;
+  tried_.clear();
 }
 
 void Planner::evaluate_gain(const VoxelMap& map, int node) {
@@ -136,6 +162,11 @@ void Planner::evaluate_gain(const VoxelMap& map, int node) {
   n.gain = g.gain_m3;
   n.yaw = g.yaw_rad;
   n.gain_valid = true;
+  if (config_.value.kind == ValueKind::kUncertaintyNormalized) {
+    const Revisit r = uncertainty_->revisit(n.position, tried_);
+    n.revisit_m3 = config_.uncertainty.revisit_weight_m2 * revisit_success() * r.removed_m;
+    if (n.revisit_m3 > exploration_weight() * n.gain) n.yaw = r.yaw_rad;
+  }
   ++stats_.gain_evaluations;
   stats_.voxels_traced += g.visited;
 }
@@ -150,13 +181,42 @@ void Planner::update_path_sums(int node) {
     if (n.parent >= 0) {
       const PlannerNode& p = nodes_[static_cast<std::size_t>(n.parent)];
       n.path_cost = p.path_cost + n.edge_cost;
-      n.path_gain = p.path_gain + n.gain;
+      n.path_gain = p.path_gain + node_gain(n);
     } else {
       n.path_cost = 0.0;
       n.path_gain = 0.0;
     }
     for (int c : n.children) stack.push_back(c);
   }
+}
+
+double Planner::exploration_weight() const {
+  if (!uncertainty_) return 1.0;
+  return std::sqrt(uncertainty_->variance_now()) > config_.uncertainty.active_sigma_m
+             ? config_.uncertainty.active_exploration_share
+             : 1.0;
+}
+
+double Planner::revisit_success() const {
+  return (static_cast<double>(stats_.revisit_closures) + 1.0) /
+         (static_cast<double>(stats_.revisit_moves) + 2.0);
+}
+
+double Planner::node_gain(const PlannerNode& n) const {
+  if (config_.value.kind != ValueKind::kUncertaintyNormalized) return n.gain;
+  return exploration_weight() * n.gain + n.revisit_m3;
+}
+
+void Planner::refresh_revisits() {
+  if (config_.value.kind != ValueKind::kUncertaintyNormalized || nodes_.empty()) return;
+  const double w = exploration_weight();
+  for (std::size_t k = 1; k < nodes_.size(); ++k) {
+    PlannerNode& n = nodes_[k];
+    const Revisit r = uncertainty_->revisit(n.position, tried_);
+    n.revisit_m3 = config_.uncertainty.revisit_weight_m2 * revisit_success() * r.removed_m;
+    if (n.revisit_m3 > w * n.gain) n.yaw = r.yaw_rad;
+  }
+  update_path_sums(0);
 }
 
 void Planner::set_tree(std::vector<PlannerNode> nodes) {
@@ -281,11 +341,12 @@ void Planner::compute_values() {
   for (std::size_t k = 0; k < n; ++k) {
     PlannerNode& q = nodes_[k];
     double cost = q.path_cost;
-    if (config_.cost.kind == CostKind::kTourDistance && tour_ && !tour_->done())
+    if (has_tour_term() && tour_ && !tour_->done())
       cost += (1.0 - config_.cost.drift_lambda) * tour_->distance_to_target(q.position.head<2>()) /
               config_.cost.v_max;
     switch (config_.value.kind) {
       case ValueKind::kGlobalNormalized:
+      case ValueKind::kUncertaintyNormalized:
         q.value = k > 0 && cost > 0.0 ? q.path_gain / cost : 0.0;
         break;
       case ValueKind::kLinear:
@@ -299,7 +360,7 @@ void Planner::compute_values() {
         break;
     }
   }
-  if (config_.value.kind == ValueKind::kGlobalNormalized) {
+  if (subtree_valued()) {
     // A node's value is the best normalized gain in its subtree: children
     // always have larger indices than... not after rewiring, so iterate to a
     // fixed point from the leaves (post-order by explicit traversal).
@@ -321,7 +382,7 @@ void Planner::compute_values() {
 
 int Planner::best_child() const {
   if (nodes_.empty() || nodes_[0].children.empty()) return -1;
-  if (config_.value.kind == ValueKind::kGlobalNormalized) {
+  if (subtree_valued()) {
     // Subsequent best: the root child with the best subtree value.
     int best = -1;
     double value = -std::numeric_limits<double>::infinity();
@@ -408,6 +469,7 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent,
   for (std::size_t k = 1; k < nodes_.size(); ++k)
     if ((nodes_[k].position - agent.position).norm() <= config_.tree.update_radius_m)
       evaluate_gain(map, static_cast<int>(k));
+  refresh_revisits();  // u_now moved: every node's revisit value
   for (int c : nodes_[0].children) {
     PlannerNode& q = nodes_[static_cast<std::size_t>(c)];
     q.edge_cost = edge_cost(agent, {q.position, q.yaw});
@@ -417,7 +479,7 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent,
   const int child = best_child();
   const bool worth = child >= 0 && nodes_[static_cast<std::size_t>(child)].value > 0.0 && [&] {
     double best_gain = 0.0;
-    for (const auto& q : nodes_) best_gain = std::max(best_gain, q.gain);
+    for (const auto& q : nodes_) best_gain = std::max(best_gain, node_gain(q));
     return best_gain >= config_.value.tree_min_gain_m3;
   }();
   if (!worth ||
@@ -436,6 +498,11 @@ Waypoint Planner::next(const VoxelMap& map, const Waypoint& agent,
   // faster than several short ones.
   const int step = shortcut(map, agent, child, max_segment_m.value_or(config_.tree.max_segment_m));
   const PlannerNode target = nodes_[static_cast<std::size_t>(step)];
+  // uap: a move for a closure is tried once until a loop closes.
+  if (target.revisit_m3 > exploration_weight() * target.gain) {
+    tried_.push_back(target.position.head<2>());
+    ++stats_.revisit_moves;
+  }
   reroot(step);
   return {target.position, target.yaw};
 }
@@ -446,7 +513,7 @@ int Planner::shortcut(const VoxelMap& map, const Waypoint& agent, int child,
   // subtree maxima, so follow the children that carry the same value; other
   // value computers: the best node anywhere, if it descends from `child`.
   std::vector<int> branch{child};
-  if (config_.value.kind == ValueKind::kGlobalNormalized) {
+  if (subtree_valued()) {
     for (;;) {
       const PlannerNode& n = nodes_[static_cast<std::size_t>(branch.back())];
       const auto it = std::find_if(n.children.begin(), n.children.end(), [&](int c) {

@@ -91,17 +91,21 @@ PlannerConfig read_planner_preset(const std::string& path) {
                              {{"rrt", TreeKind::kRrtRebuild}, {"rrt_star", TreeKind::kRrtStar}});
   };
   fields["value"] = [&](const YAML::Node& n) {
-    c.value.kind = parse_enum<ValueKind>(path, "value", n.as<std::string>(),
-                                         {{"global_normalized", ValueKind::kGlobalNormalized},
-                                          {"linear", ValueKind::kLinear},
-                                          {"exponential_discount", ValueKind::kExponentialDiscount},
-                                          {"nearest_frontier", ValueKind::kNearestFrontier}});
+    c.value.kind =
+        parse_enum<ValueKind>(path, "value", n.as<std::string>(),
+                              {{"global_normalized", ValueKind::kGlobalNormalized},
+                               {"linear", ValueKind::kLinear},
+                               {"exponential_discount", ValueKind::kExponentialDiscount},
+                               {"nearest_frontier", ValueKind::kNearestFrontier},
+                               {"uncertainty_normalized", ValueKind::kUncertaintyNormalized}});
   };
   fields["cost"] = [&](const YAML::Node& n) {
     c.cost.kind = parse_enum<CostKind>(path, "cost", n.as<std::string>(),
                                        {{"time", CostKind::kTime},
                                         {"drift", CostKind::kDrift},
-                                        {"tour_distance", CostKind::kTourDistance}});
+                                        {"tour_distance", CostKind::kTourDistance},
+                                        {"uncertainty", CostKind::kUncertainty},
+                                        {"tour_uncertainty", CostKind::kTourUncertainty}});
   };
   fields["reference"] = [&](const YAML::Node& n) {
     c.cost.reference = parse_enum<ReferenceKind>(
@@ -141,6 +145,23 @@ PlannerConfig read_planner_preset(const std::string& path) {
   integer("back_track_turns", c.back_tracker.turns);
   number("drift_lambda", c.cost.drift_lambda);
   number("drift_beta", c.cost.drift_beta);
+  UncertaintyConfig& u = c.uncertainty;
+  number("uncertainty_yaw_lever_m", u.yaw_lever_m);
+  number("uncertainty_landmark_range_m", u.landmark_range_m);
+  number("uncertainty_cell_m", u.cell_m);
+  number("uncertainty_seen_radius_m", u.seen_radius_m);
+  number("uncertainty_reference_landmarks", u.reference_landmarks);
+  number("uncertainty_loop_range_m", u.loop_range_m);
+  number("uncertainty_loop_min_age_s", u.loop_min_age_s);
+  number("uncertainty_revisit_min_sigma_m", u.revisit_min_sigma_m);
+  number("uncertainty_loop_landmarks", u.loop_landmarks);
+  number("uncertainty_loop_sigma_m", u.loop_sigma_m);
+  number("uncertainty_loop_sigma_yaw_deg", u.loop_sigma_yaw_rad, kDeg);
+  number("uncertainty_revisit_weight_m2", u.revisit_weight_m2);
+  number("uncertainty_active_sigma_m", u.active_sigma_m);
+  number("uncertainty_active_exploration_share", u.active_exploration_share);
+  integer("uncertainty_refresh_keyframes", u.refresh_keyframes);
+  number("uncertainty_tried_radius_m", u.tried_radius_m);
   for (const auto& kv : doc) {
     if (!kv.first.IsScalar()) throw InputError(path, "a key is not a plain name");
     const std::string key = kv.first.as<std::string>();
@@ -157,8 +178,10 @@ PlannerConfig read_planner_preset(const std::string& path) {
     }
   }
   require_keys(doc, path, c.cost.kind);
-  if ((c.cost.kind == CostKind::kDrift || c.cost.kind == CostKind::kTourDistance) &&
-      c.cost.reference == ReferenceKind::kTruePose && !oracle)
+  if (doc["reference"] && !reads_reference(c))
+    throw InputError(path, "'reference' applies to a drift or tour_distance cost only, not '" +
+                               doc["cost"].as<std::string>() + "'");
+  if (reads_reference(c) && c.cost.reference == ReferenceKind::kTruePose && !oracle)
     throw InputError(path, "cost '" + doc["cost"].as<std::string>() +
                                "' reads the true pose: the preset must say 'oracle: true'");
   try {

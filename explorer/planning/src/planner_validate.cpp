@@ -54,6 +54,7 @@ void validate(const PlannerConfig& c) {
   validate(c.value);
   validate(c.cost);
   validate(c.back_tracker);
+  validate(c.uncertainty);
   require(c.executor_model.turn_free_half_angle_rad >= 0.0,
           "turn_free_half_angle_rad must be >= 0");
   require(c.executor_model.straight_move_max_m >= 0.0, "straight_move_max_m must be >= 0");

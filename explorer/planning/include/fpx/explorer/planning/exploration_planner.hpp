@@ -21,14 +21,6 @@ namespace fpx::explorer {
 
 class FlightSimulator;
 
-/// A landmark in the agent's SLAM map: its position measured in the newest
-/// keyframe that saw it, placed with that keyframe's estimated pose.
-struct MappedLandmark {
-  std::uint32_t id = 0;                           ///< the VIO's feature track [-]
-  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< estimated frame [m]
-  std::size_t keyframes = 0;                      ///< keyframes that measured it [-]
-};
-
 /// The agent's view of itself: its estimate, its own map and its SLAM state.
 /// Nothing of the true world or the true pose is reachable from here.
 class AgentView {
@@ -43,6 +35,9 @@ class AgentView {
   const ObstacleMemory& obstacles() const;  ///< recent surface points
   std::size_t tracked_landmarks() const;    ///< landmarks the VIO tracks now [-]
   std::vector<MappedLandmark> mapped_landmarks() const;  ///< sorted by id
+  std::size_t keyframe_count() const;                    ///< keyframes of the SLAM map [-]
+  /// Keyframe positions, pose-graph edges (believed stds) and mapped landmarks.
+  SlamSnapshot slam_snapshot() const;
   /// Frontier cells in the slice at the agent's height within `radius_m` [m].
   std::vector<Eigen::Vector3d> frontier_cells(double radius_m) const;
   /// Whether the move a -> b keeps `clearance_m` in the map and from the

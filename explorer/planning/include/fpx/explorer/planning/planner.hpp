@@ -19,6 +19,7 @@
 #include "fpx/explorer/mapping/obstacle_memory.hpp"
 #include "fpx/explorer/mapping/view_gain.hpp"
 #include "fpx/explorer/mapping/voxel_map.hpp"
+#include "fpx/explorer/planning/slam_uncertainty.hpp"
 #include "fpx/explorer/sim/kinematics.hpp"
 
 namespace fpx::explorer {
@@ -32,12 +33,21 @@ enum class ValueKind : std::uint8_t {
   kLinear,               ///< gain - cost_weight * cost, best node anywhere
   kExponentialDiscount,  ///< RH-NBVP: gain * exp(-lambda * cost), best node anywhere
   kNearestFrontier,      ///< baseline: the cheapest node whose gain passes min_gain
+  /// uap: kGlobalNormalized over w_e gain + mu du_revisit (slam_uncertainty.hpp),
+  /// w_e = 1, or active_exploration_share while u_now > active_sigma_m.
+  kUncertaintyNormalized,
 };
 enum class CostKind : std::uint8_t {
   kTime,          ///< flight time at v_max plus the executor's turns in place [s]
   kDrift,         ///< (1 - lambda) c_time + lambda c_pose_err (oracle: reads the true pose)
   kTourDistance,  ///< dap-tsp: (1 - lambda) distance to the next unvisited tour vertex / v_max +
                   ///< lambda c_pose_err
+  /// uap: (1 - lambda) c_time + lambda du^2 / q, du^2 the uncertainty the edge
+  /// is predicted to add (UncertaintyModel::edge_variance), q that of one
+  /// second of well-tracked flight. Reads no truth.
+  kUncertainty,
+  /// uap-tsp: kTourDistance's tour term with kUncertainty's drift term.
+  kTourUncertainty,
 };
 
 /// Where the drift cost's reference pose comes from.
@@ -130,7 +140,14 @@ struct PlannerConfig {
   CostConfig cost;
   BackTrackerConfig back_tracker;
   ExecutorModel executor_model;
+  UncertaintyConfig uncertainty;  ///< kUncertainty* costs and values
+  DriftModel drift_model;         ///< the VIO model of those (explore() sets it)
 };
+
+/// Whether the planner needs an UncertaintyModel (uap, uap-tsp).
+bool uses_uncertainty(const PlannerConfig& config);
+/// Whether its cost reads a ReferencePose (the seed's drift costs: dap, dafp and their -tsp).
+bool reads_reference(const PlannerConfig& config);
 
 /// The reference pose of drift-aware costs: the true pose (oracle dap) or,
 /// later, a floor-plan localization estimate (dafp). Returns the reference
@@ -147,8 +164,9 @@ struct PlannerNode {
   double gain = 0.0;                                   ///< [m^3]
   double edge_cost = 0.0;                              ///< cost of the edge from the parent
   double path_cost = 0.0;                              ///< sum of edge costs from the root
-  double path_gain = 0.0;  ///< sum of gains from the root (root excluded)
-  double value = 0.0;      ///< value computer's score
+  double path_gain = 0.0;   ///< sum of gains from the root (root excluded)
+  double revisit_m3 = 0.0;  ///< uap: mu du of closing a loop from here [m^3]
+  double value = 0.0;       ///< value computer's score
   int parent = -1;
   std::vector<int> children;
   bool gain_valid = false;
@@ -160,10 +178,12 @@ struct PlannerStats {
   std::size_t rewirings = 0;    ///< RRT* parent changes [-]
   std::size_t gain_evaluations = 0;
   std::size_t voxels_traced = 0;
-  std::size_t segments = 0;         ///< segments executed [-]
-  std::size_t backtracks = 0;       ///< rotations or reversals [-]
-  std::size_t global_routes = 0;    ///< global-step paths to a frontier [-]
-  std::size_t global_searches = 0;  ///< global-step searches (with or without a path) [-]
+  std::size_t segments = 0;          ///< segments executed [-]
+  std::size_t backtracks = 0;        ///< rotations or reversals [-]
+  std::size_t global_routes = 0;     ///< global-step paths to a frontier [-]
+  std::size_t global_searches = 0;   ///< global-step searches (with or without a path) [-]
+  std::size_t revisit_moves = 0;     ///< uap: segments flown to close a loop [-]
+  std::size_t revisit_closures = 0;  ///< uap: loop closures while such moves were pending [-]
 };
 
 class Planner {
@@ -173,10 +193,12 @@ class Planner {
   /// for kTourDistance.
   /// `obstacles` (may be null), the agent's short-term obstacle memory:
   /// every segment must also keep the clearance from its points.
+  /// `uncertainty` (uses_uncertainty(config) only, kept up to date by the
+  /// caller): the agent's SLAM uncertainty.
   Planner(const PlannerConfig& config, std::uint64_t seed,
           std::shared_ptr<const ReferencePose> reference = nullptr,
           std::optional<coverage::TourFollower> tour = std::nullopt,
-          const ObstacleMemory* obstacles = nullptr);
+          const ObstacleMemory* obstacles = nullptr, const UncertaintyModel* uncertainty = nullptr);
 
   /// Grows the tree by `expansions` samples around `agent` in `map`.
   void expand(const VoxelMap& map, const Waypoint& agent, int expansions);
@@ -210,6 +232,9 @@ class Planner {
   double edge_cost(const Waypoint& from, const Waypoint& to) const;
   /// Values of every node given the gains and costs (the value computer).
   void compute_values();
+  /// uap: every node's revisit value from the uncertainty model now, and the
+  /// path sums with it (next() does this before the values).
+  void refresh_revisits();
   /// The node the selector would move towards: the root child on the way to
   /// the best-valued node (-1 when the tree has no child).
   int best_child() const;
@@ -225,6 +250,22 @@ class Planner {
   bool edge_free(const VoxelMap& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   bool escape_clear(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
   void evaluate_gain(const VoxelMap& map, int node);
+  // The gain a node adds to its path: its view gain, and for uap the
+  // exploration weight and the revisit value.
+  double node_gain(const PlannerNode& n) const;
+  double exploration_weight() const;
+  // uap: the share of revisit moves that closed a loop, learnt with a
+  // uniform prior, (closures + 1) / (moves + 2): it scales the revisit value.
+  double revisit_success() const;
+  // Values that are subtree maxima of path gain / path cost.
+  bool subtree_valued() const {
+    return config_.value.kind == ValueKind::kGlobalNormalized ||
+           config_.value.kind == ValueKind::kUncertaintyNormalized;
+  }
+  bool has_tour_term() const {
+    return config_.cost.kind == CostKind::kTourDistance ||
+           config_.cost.kind == CostKind::kTourUncertainty;
+  }
   void update_path_sums(int node);
   void reroot(int new_root);
   Waypoint back_track(const VoxelMap& map, const Waypoint& agent);
@@ -244,6 +285,9 @@ class Planner {
   std::vector<Waypoint> route_;  // the global step's remaining path (next waypoint last)
   std::optional<coverage::TourFollower> tour_;    // dap-tsp: the floor-plan tour
   std::optional<Eigen::Vector3d> escape_target_;  // the escape step last returned
+  const UncertaintyModel* uncertainty_ = nullptr;
+  // uap: places a move went to for a loop closure since the last closure.
+  std::vector<Eigen::Vector2d> tried_;
   int rotations_left_ = 0;  // set from config_.back_track_turns in the constructor
   double tan_max_slope_;    // tan(config_.max_slope_rad), once
   PlannerStats stats_;

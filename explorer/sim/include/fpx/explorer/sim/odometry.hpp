@@ -171,6 +171,8 @@ class OdometrySimulator {
   const std::vector<PoseGraphEdge>& loop_edges() const { return loop_edges_; }
   /// Odometry edges k-1 -> k with the stds the estimator believes.
   const std::vector<PoseGraphEdge>& odometry_edges() const { return odometry_edges_; }
+  /// Floor-plan fixes: edges from the gauge node 0.
+  const std::vector<PoseGraphEdge>& fix_edges() const { return fix_edges_; }
   /// Landmarks observed at the last step (exact, simulator side).
   const std::vector<ObservedLandmark>& last_observations() const { return observed_; }
   /// How many landmarks the VIO tracked at the last step: a count the
