@@ -1,6 +1,7 @@
 // `fpx explore` cost: a 30-minute rcp exploration of the maze under the ideal
 // and the realistic fidelity (target: >= 30x real time on a 2-core machine;
-// realistic within 1.25x of ideal's wall time). Results: bench/results/explore.md.
+// realistic within 1.25x of ideal's wall time), and the other planners of the
+// same run next to rcp. Results: bench/results/explore.md.
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -42,6 +43,11 @@ BENCHMARK_CAPTURE(BM_ExploreMaze30Min, rcp_ideal, "rcp", "ideal")
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_ExploreMaze30Min, rcp_realistic, "rcp", "realistic")
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+// The uncertainty-aware planner next to rcp (target: >= 30x real time on one core).
+BENCHMARK_CAPTURE(BM_ExploreMaze30Min, uap_realistic, "uap", "realistic")
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

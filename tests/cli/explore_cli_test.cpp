@@ -56,6 +56,11 @@ TEST(ExploreCli, BadPresetsAndDurationsExitTwo) {
             "extension_rang_m: 1.5\n");
   dir.write("partial.yaml", "name: partial\ntree: rrt_star\nvalue: linear\ncost: time\n");
   dir.write("fid.yaml", "profile: realistic\ndrift: {bias: 1}\n");
+  const std::string uap =
+      "name: u\ntree: rrt_star\nvalue: uncertainty_normalized\ncost: uncertainty\ngain: frontier\n";
+  dir.write("uap_typo.yaml", uap + "uncertainty_lever_m: 3\n");
+  dir.write("uap_bad.yaml", uap + "uncertainty_active_exploration_share: 2\n");
+  dir.write("uap_reference.yaml", uap + "reference: true_pose\n");
   for (const auto& [args, what] : std::vector<std::pair<std::string, std::string>>{
            {"--planner nosuch", "no such preset"},
            {"--planner typo.yaml", "unknown key 'extension_rang_m'"},
@@ -64,6 +69,9 @@ TEST(ExploreCli, BadPresetsAndDurationsExitTwo) {
            {"--planner rcp --duration -5", "--duration"},
            {"--planner rcp --fidelity kind", "kind: not a fidelity profile"},
            {"--planner rcp --fidelity fid.yaml", "drift: unknown key 'bias' (valid: "},
+           {"--planner uap_typo.yaml", "unknown key 'uncertainty_lever_m'"},
+           {"--planner uap_bad.yaml", "uncertainty_active_exploration_share must lie in [0, 1]"},
+           {"--planner uap_reference.yaml", "'reference' applies to a drift or tour_distance"},
        }) {
     const CommandResult r = run_fpx("explore --env maze " + args + " -o out", dir.path());
     expect_one_line_error(r, what, args);

@@ -294,8 +294,14 @@ TEST(Planner, TourCostPullsTowardsTheNextTourVertex) {
 }
 
 TEST(PlannerPreset, BuiltInPresetsLoadAndUnknownKeysAreRejected) {
-  for (const char* name : {"rcp", "aep", "rh-nbvp", "frontier", "dap", "dap-tsp"})
+  for (const char* name : {"rcp", "aep", "rh-nbvp", "frontier", "dap", "dap-tsp", "dafp",
+                           "dafp-tsp", "uap", "uap-tsp"})
     EXPECT_EQ(load_planner_preset(name).name, name);
+  // uap reads neither the truth nor a floor-plan pose.
+  for (const char* name : {"uap", "uap-tsp"}) {
+    EXPECT_TRUE(uses_uncertainty(load_planner_preset(name))) << name;
+    EXPECT_FALSE(reads_reference(load_planner_preset(name))) << name;
+  }
   EXPECT_EQ(load_planner_preset("rh-nbvp").tree.kind, TreeKind::kRrtRebuild);
   EXPECT_EQ(load_planner_preset("dap").cost.kind, CostKind::kDrift);
   const auto dir = std::filesystem::temp_directory_path();
