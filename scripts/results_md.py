@@ -22,7 +22,8 @@ SEED = {
                   "dap": (24.8, 4.66, 2), "dap-tsp": (26.5, 9.95, 3), "dafp": (26.75, 2.36, 1),
                   "dafp-tsp": (27.6, 13.58, 1)},
 }
-ORDER = ["rcp", "aep", "rh-nbvp", "frontier", "dap", "dap-tsp", "dafp", "dafp-tsp"]
+ORDER = ["rcp", "aep", "rh-nbvp", "frontier", "dap", "dap-tsp", "dafp", "dafp-tsp", "uap", "uap-tsp",
+         "fuel"]
 
 
 def get(d, *keys):
