@@ -1,6 +1,7 @@
 // `fpx explore` cost: a 30-minute rcp exploration of the maze under the ideal
 // and the realistic fidelity (target: >= 30x real time on a 2-core machine;
-// realistic within 1.25x of ideal's wall time). Results: bench/results/explore.md.
+// realistic within 1.25x of ideal's wall time), and the same runs of fuel
+// (FUEL, target >= 30x real time on one core). Results: bench/results/explore.md.
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -42,6 +43,15 @@ BENCHMARK_CAPTURE(BM_ExploreMaze30Min, rcp_ideal, "rcp", "ideal")
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_ExploreMaze30Min, rcp_realistic, "rcp", "realistic")
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+BENCHMARK_CAPTURE(BM_ExploreMaze30Min, fuel_ideal, "fuel", "ideal")
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_ExploreMaze30Min, fuel_realistic, "fuel", "realistic")
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

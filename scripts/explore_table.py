@@ -57,7 +57,7 @@ def main(grid):
         with open(os.path.join(run_dir, "summary.json")) as f:
             runs.setdefault((env, planner), []).append((seed, json.load(f)))
         folders[(env, planner, seed)] = run_dir
-    order = ["rcp", "aep", "rh-nbvp", "frontier", "dap", "dap-tsp", "dafp", "dafp-tsp"]
+    order = ["rcp", "aep", "rh-nbvp", "frontier", "fuel", "dap", "dap-tsp", "dafp", "dafp-tsp"]
     print("| env | planner | seeds | free area observed (mean, min-max) | collisions (per seed) | diverged | metres flown (mean) |")
     print("| --- | --- | ---: | --- | --- | ---: | ---: |")
     for env in ("maze", "warehouse"):

@@ -102,7 +102,8 @@ void add_explore_command(CLI::App& app) {
   auto o = std::make_shared<ExploreOptions>();
   CLI::App* c = app.add_subcommand(
       "explore",
-      "Run one exploration: a planner (rcp, aep, rh-nbvp, frontier, dap, dap-tsp, dafp, dafp-tsp; "
+      "Run one exploration: a planner (rcp, aep, rh-nbvp, frontier, fuel, dap, dap-tsp, dafp, "
+      "dafp-tsp; "
       "or a preset YAML) "
       "explores the environment on the agent's drifting estimate and its own OctoMap for a "
       "simulated duration. Writes the simulation's run logs, coverage.csv (t_s, "

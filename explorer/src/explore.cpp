@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "fpx/coverage/route.hpp"
+#include "fpx/explorer/planning/fuel_planner.hpp"
 #include "fpx/explorer/sim/observed_area.hpp"
 #include "fpx/explorer/sim/pose_graph.hpp"
 
@@ -177,6 +178,17 @@ ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progres
   return std::move(result_);
 }
 
+// FUEL, its time model the simulator's limits.
+ExploreResult explore_fuel(const World& world, const ExploreConfig& config, std::uint64_t seed,
+                           const ExploreProgress& progress) {
+  FuelConfig fuel = config.planner.fuel;
+  fuel.v_max_mps = config.simulation.kinematics.v_max;
+  fuel.yaw_rate_max_radps = config.simulation.kinematics.yaw_rate_max;
+  FuelPlanner planner(fuel);
+  Run run(world, config, seed);
+  return run.fly(planner, progress);
+}
+
 }  // namespace
 
 ExploreResult explore(const World& world, const ExploreConfig& config, std::uint64_t seed,
@@ -187,6 +199,7 @@ ExploreResult explore(const World& world, const ExploreConfig& config, std::uint
 
 ExploreResult explore(const World& world, const ExploreConfig& config, std::uint64_t seed,
                       const ExploreProgress& progress) {
+  if (config.planner.kind == PlannerKind::kFuel) return explore_fuel(world, config, seed, progress);
   Run run(world, config, seed);
   FlightSimulator& sim = run.sim();
   std::shared_ptr<const ReferencePose> reference;

@@ -71,5 +71,31 @@ TEST(ExploreCli, BadPresetsAndDurationsExitTwo) {
   }
 }
 
+TEST(ExploreCli, FuelRunsAndItsBadPresetsExitTwo) {
+  TempDir dir("explore_fuel");
+  const CommandResult run =
+      run_fpx("explore --env maze --planner fuel --duration 20s -o out", dir.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto summary = nlohmann::json::parse(read_text(dir.path() / "out" / "summary.json"));
+  EXPECT_EQ(summary["planner"], "fuel");
+  EXPECT_EQ(summary["oracle"], false);
+  const auto stats = nlohmann::json::parse(read_text(dir.path() / "out" / "planner.json"));
+  EXPECT_EQ(stats["planner"], "fuel");
+  dir.write("fuel_typo.yaml", "name: f\nplanner: fuel\nmax_leg: 3\n");
+  dir.write("fuel_tree.yaml", "name: f\nplanner: fuel\ntree: rrt_star\n");
+  dir.write("fuel_bad.yaml", "name: f\nplanner: fuel\nmin_cluster_cells: 0\n");
+  dir.write("fuel_nan.yaml", "name: f\nplanner: fuel\nmax_leg_m: fast\n");
+  for (const auto& [args, what] : std::vector<std::pair<std::string, std::string>>{
+           {"--planner fuel_typo.yaml", "fuel_typo.yaml: unknown key 'max_leg' (valid: "},
+           {"--planner fuel_tree.yaml", "fuel_tree.yaml: 'tree' is a tree-planner key"},
+           {"--planner fuel_bad.yaml", "fuel_bad.yaml: min_cluster_cells must be >= 1"},
+           {"--planner fuel_nan.yaml", "fuel_nan.yaml: 'max_leg_m' is not a number"},
+       }) {
+    const CommandResult r = run_fpx("explore --env maze " + args + " -o bad", dir.path());
+    expect_one_line_error(r, what, args);
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad")) << args;
+  }
+}
+
 }  // namespace
 }  // namespace fpx::test

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fpx/explorer/planning/planner_validate.hpp"
+#include "fuel_preset.hpp"
 #include "fpx/floorplan/assets.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/path_checks.hpp"
@@ -59,6 +60,7 @@ PlannerConfig read_planner_preset(const std::string& path) {
     throw InputError(path, std::string("malformed YAML: ") + e.what());
   }
   if (!doc.IsMap()) throw InputError(path, "a planner preset is a YAML mapping");
+  if (read_planner_kind(doc, path) == PlannerKind::kFuel) return read_fuel_preset(doc, path);
   PlannerConfig c;
   constexpr double kDeg = std::numbers::pi / 180.0;
   // Every key with its parser; unknown keys are listed with the valid ones.
@@ -85,6 +87,7 @@ PlannerConfig read_planner_preset(const std::string& path) {
   bool oracle = false;
   fields["name"] = [&](const YAML::Node& n) { c.name = n.as<std::string>(); };
   fields["oracle"] = [&](const YAML::Node& n) { oracle = n.as<bool>(); };
+  fields["planner"] = [](const YAML::Node&) {};  // tree (read_planner_kind)
   fields["tree"] = [&](const YAML::Node& n) {
     c.tree.kind =
         parse_enum<TreeKind>(path, "tree", n.as<std::string>(),

@@ -49,6 +49,7 @@ void validate(const BackTrackerConfig& c) {
 }
 
 void validate(const PlannerConfig& c) {
+  if (c.kind == PlannerKind::kFuel) return c.fuel.validate();
   validate(c.tree);
   validate(c.gain);
   validate(c.value);

@@ -19,6 +19,7 @@
 #include "fpx/explorer/mapping/obstacle_memory.hpp"
 #include "fpx/explorer/mapping/view_gain.hpp"
 #include "fpx/explorer/mapping/voxel_map.hpp"
+#include "fpx/explorer/planning/fuel_config.hpp"
 #include "fpx/explorer/sim/kinematics.hpp"
 
 namespace fpx::explorer {
@@ -120,10 +121,18 @@ struct ExecutorModel {
   double straight_move_max_m = 0.5;        ///< [m]
 };
 
+/// Which planner a preset builds (preset key `planner`).
+enum class PlannerKind : std::uint8_t {
+  kTree,  ///< the tree planners below (default)
+  kFuel,  ///< FUEL (fuel_planner.hpp): only `fuel` is read
+};
+
 /// A planner, one config per component. validate() (planner_validate.hpp)
 /// names a bad field by its preset key.
 struct PlannerConfig {
   std::string name = "rcp";  ///< preset name, for logs
+  PlannerKind kind = PlannerKind::kTree;
+  FuelConfig fuel;  ///< kFuel only
   TreeConfig tree;
   ViewGainConfig gain;  ///< gain evaluator: naive or frontier, yaw-optimized
   ValueConfig value;

@@ -1,0 +1,13 @@
+# FUEL (Zhou et al. 2021): an incremental frontier information structure
+# (clusters with ring-sampled viewpoints, recomputed only where the map
+# changed), a global TSP tour through one viewpoint per cluster with the time
+# lower bound max(L / v_max, |dyaw| / yaw_rate) as cost, the local refinement
+# of the first clusters' viewpoints, flown in long straight legs.
+# Keys: FuelConfig (explorer/planning/fuel_config.hpp); explorer/README.md.
+name: fuel
+planner: fuel
+min_cluster_cells: 10
+cluster_max_extent_m: 2.0
+viewpoints_per_cluster: 5
+refined_clusters: 3
+max_leg_m: 6.0

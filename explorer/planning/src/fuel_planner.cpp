@@ -1,0 +1,304 @@
+#include "fpx/explorer/planning/fuel_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "fpx/explorer/planning/fuel_tour.hpp"
+
+namespace fpx::explorer {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// The share of the clearance an escape step out of a wall's clearance keeps
+// from the obstacle memory (the tree planners' rule).
+constexpr double kEscapeClearanceShare = 0.75;
+
+Eigen::Vector3d at_height(const Eigen::Vector2d& p, double z) { return {p.x(), p.y(), z}; }
+
+double heading(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  return std::atan2(to.y() - from.y(), to.x() - from.x());
+}
+
+// The viewpoint of a cluster the tour uses: its best one reachable from the agent.
+std::optional<std::size_t> reachable_viewpoint(const PathGrid& grid, const DistanceField& field,
+                                               const FrontierCluster& c) {
+  for (std::size_t k = 0; k < c.viewpoints.size(); ++k)
+    if (std::isfinite(grid.distance(field, c.viewpoints[k].pose.position.head<2>()))) return k;
+  return std::nullopt;
+}
+
+}  // namespace
+
+FuelPlanner::FuelPlanner(const FuelConfig& config) : config_(config), clusters_(config) {
+  config_.validate();
+  turns_left_ = config_.fallback_turns;
+}
+
+void FuelPlanner::note_position(const Waypoint& agent) {
+  if (!flight_z_) flight_z_ = agent.position.z();
+  changed_.extend(agent.position.head<2>());
+}
+
+void FuelPlanner::think(AgentView& view) { note_position(view.estimate()); }
+
+void FuelPlanner::update_frontier(AgentView& view) {
+  if (changed_.isEmpty()) return;
+  // Scans since the last update reached the map's range from the agent's path.
+  const double reach = view.map().config().max_range_m + view.map().config().resolution_m;
+  const Eigen::AlignedBox2d region(changed_.min().array() - reach, changed_.max().array() + reach);
+  const FrontierUpdateStats s = clusters_.update(view.map(), region, *flight_z_);
+  stats_.nodes_added += s.added;
+  stats_.gain_evaluations += s.added + s.dropped;
+  changed_.setEmpty();
+  changed_.extend(view.estimate().position.head<2>());
+}
+
+void FuelPlanner::finish_target() {
+  // The target's view was taken: a cluster that survives it is an artefact
+  // of the map from that viewpoint, and its neighbourhood is not grown again.
+  if (const FrontierCluster* c = clusters_.find(target_->cluster)) {
+    clusters_.add_visited(c->mean);
+    for (std::size_t k = 0; k < c->viewpoints.size(); ++k)
+      if ((c->viewpoints[k].pose.position - target_->viewpoint.position).norm() < 1e-9) {
+        clusters_.remove_viewpoint(target_->cluster, k);
+        break;
+      }
+  }
+  target_.reset();
+}
+
+Waypoint FuelPlanner::next(AgentView& view, std::optional<double> max_segment_m) {
+  const Waypoint agent = view.estimate();
+  note_position(agent);
+  update_frontier(view);
+  if (target_ && !clusters_.find(target_->cluster)) {
+    route_.clear();  // the target cluster is gone (seen, or changed): plan again
+    target_.reset();
+  } else if (route_.empty() && target_) {
+    finish_target();
+  }
+  if (route_.empty()) {
+    target_.reset();
+    escape_target_.reset();
+    if (!plan(view, agent)) return fallback(view, agent);
+  }
+  return pop_leg(agent, max_segment_m);
+}
+
+Waypoint FuelPlanner::pop_leg(const Waypoint& agent, std::optional<double> max_segment_m) {
+  ++stats_.segments;
+  const Waypoint leg = route_.front();
+  const double length = (leg.position - agent.position).head<2>().norm();
+  if (max_segment_m && length > *max_segment_m) {
+    // A shorter step along the leg; the leg itself stays queued.
+    const Eigen::Vector3d p =
+        agent.position + (*max_segment_m / length) * (leg.position - agent.position);
+    return {p, heading(agent.position, leg.position)};
+  }
+  route_.pop_front();
+  return leg;
+}
+
+void FuelPlanner::fill_pair_lengths(const PathGrid& grid,
+                                    const std::vector<const FrontierCluster*>& nodes,
+                                    const std::vector<Waypoint>& views) {
+  // Forget the pairs of clusters that are gone.
+  std::erase_if(pair_lengths_, [&](const auto& entry) {
+    return !clusters_.find(entry.first.first) || !clusters_.find(entry.first.second);
+  });
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    std::optional<DistanceField> field;  // from i's viewpoint, once, when a pair needs it
+    for (std::size_t j = i + 1; j < nodes.size(); ++j) {
+      const bool swap = nodes[i]->id > nodes[j]->id;
+      const Eigen::Vector2d pa = views[swap ? j : i].position.head<2>();
+      const Eigen::Vector2d pb = views[swap ? i : j].position.head<2>();
+      PairLength& cached =
+          pair_lengths_[{std::min(nodes[i]->id, nodes[j]->id), std::max(nodes[i]->id, nodes[j]->id)}];
+      if (cached.length_m > 0.0 && (cached.a - pa).norm() < 1e-9 && (cached.b - pb).norm() < 1e-9)
+        continue;
+      double length = (pb - pa).norm();
+      if (!grid.line_of_sight(pa, pb)) {
+        if (!field) field = grid.distances_from(views[i].position.head<2>());
+        length = grid.distance(*field, views[j].position.head<2>());
+      }
+      cached = {pa, pb, std::max(length, 1e-6)};
+    }
+  }
+}
+
+double FuelPlanner::pair_length(const FrontierCluster& a, const FrontierCluster& b) const {
+  const auto it = pair_lengths_.find({std::min(a.id, b.id), std::max(a.id, b.id)});
+  return it == pair_lengths_.end() ? kInf : it->second.length_m;
+}
+
+bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
+  ++stats_.global_searches;
+  const std::vector<FrontierCluster>& all = clusters_.clusters();
+  if (all.empty()) return false;
+  const double z = *flight_z_;
+  Eigen::AlignedBox2d bounds(agent.position.head<2>());
+  for (const FrontierCluster& c : all)
+    for (const FuelViewpoint& v : c.viewpoints) bounds.extend(v.pose.position.head<2>());
+  bounds = Eigen::AlignedBox2d(bounds.min().array() - config_.grid_margin_m,
+                               bounds.max().array() + config_.grid_margin_m);
+  const PathGrid grid(view.map(), &view.obstacles(), bounds, z,
+                      {config_.clearance_m, config_.vertical_clearance_m});
+  // An agent its map puts inside a wall's clearance starts with a step out.
+  std::optional<Eigen::Vector2d> escape;
+  Eigen::Vector2d start = agent.position.head<2>();
+  if (!grid.passable(start)) {
+    escape = grid.nearest_passable(start, 1.0);
+    if (!escape) return false;
+    start = *escape;
+  }
+  const DistanceField field = grid.distances_from(start);
+  // The tour's nodes: clusters with a reachable viewpoint.
+  std::vector<const FrontierCluster*> nodes;
+  std::vector<Waypoint> node_view;
+  std::vector<double> from_agent;
+  const auto time = [&](double length, double yaw_a, double yaw_b) {
+    return time_lower_bound(length, yaw_a, yaw_b, config_.v_max_mps, config_.yaw_rate_max_radps);
+  };
+  for (const FrontierCluster& c : all)
+    if (const auto k = reachable_viewpoint(grid, field, c)) {
+      const Waypoint& v = c.viewpoints[*k].pose;
+      nodes.push_back(&c);
+      node_view.push_back(v);
+      from_agent.push_back(time(grid.distance(field, v.position.head<2>()), agent.yaw, v.yaw));
+    }
+  if (nodes.empty()) return false;
+  fill_pair_lengths(grid, nodes, node_view);
+  const std::vector<std::size_t> tour = solve_global_tour(
+      from_agent,
+      [&](std::size_t i, std::size_t j) {
+        // Both are reachable from the agent, so from each other: a missing
+        // length (a stale cache entry) is only ever the straight line.
+        double length = pair_length(*nodes[i], *nodes[j]);
+        if (!std::isfinite(length))
+          length = (node_view[i].position - node_view[j].position).head<2>().norm();
+        return time(length, node_view[i].yaw, node_view[j].yaw);
+      },
+      config_.tsp_iterations);
+  // Local refinement over the first clusters' reachable viewpoints.
+  const std::size_t refined =
+      std::min(tour.size(), static_cast<std::size_t>(config_.refined_clusters));
+  std::vector<std::vector<Waypoint>> layers(refined);
+  for (std::size_t k = 0; k < refined; ++k)
+    for (const FuelViewpoint& v : nodes[tour[k]]->viewpoints)
+      if (std::isfinite(grid.distance(field, v.pose.position.head<2>())))
+        layers[k].push_back(v.pose);
+  const std::optional<Waypoint> then =
+      tour.size() > refined ? std::optional(node_view[tour[refined]]) : std::nullopt;
+  const std::vector<std::size_t> chosen = refine_viewpoints(
+      agent, layers, then, [&](const Waypoint& a, const Waypoint& b) {
+        const bool from_agent_pose = (a.position - agent.position).norm() < 1e-9;
+        const double length = from_agent_pose ? grid.distance(field, b.position.head<2>())
+                                              : grid.path_length(a.position.head<2>(),
+                                                                 b.position.head<2>());
+        return time(length, a.yaw, b.yaw);
+      });
+  const Waypoint goal = layers[0][chosen[0]];
+  std::vector<Waypoint> flight = legs(view, grid, field, agent, escape, goal);
+  if (flight.empty()) return false;
+  ++stats_.global_routes;
+  turns_left_ = config_.fallback_turns;
+  target_ = Target{nodes[tour[0]]->id, goal, 0};
+  if (escape) escape_target_ = flight.front().position;
+  route_.assign(flight.begin(), flight.end());
+  return true;
+}
+
+std::vector<Waypoint> FuelPlanner::legs(AgentView& view, const PathGrid& grid,
+                                        const DistanceField& field, const Waypoint& agent,
+                                        const std::optional<Eigen::Vector2d>& escape,
+                                        const Waypoint& goal) const {
+  const double z = grid.z();
+  std::vector<Eigen::Vector2d> cells = grid.path(field, goal.position.head<2>());
+  if (cells.empty()) return {};
+  cells.back() = goal.position.head<2>();
+  std::vector<Waypoint> out;
+  if (escape) out.push_back({at_height(*escape, z), heading(agent.position, at_height(*escape, z))});
+  std::size_t from = 0;
+  while (from + 1 < cells.size()) {
+    // Legs start where the agent will be; each is merged while it stays
+    // straight on the grid, short enough and clear to the segment check.
+    const Eigen::Vector3d previous = out.empty() ? agent.position : out.back().position;
+    std::size_t to = from + 1;
+    while (to + 1 < cells.size() && (cells[to + 1] - cells[from]).norm() <= config_.max_leg_m &&
+           grid.line_of_sight(cells[from], cells[to + 1]) &&
+           view.segment_clear(previous, at_height(cells[to + 1], z), config_.clearance_m))
+      ++to;
+    out.push_back({at_height(cells[to], z), 0.0});
+    from = to;
+  }
+  if (out.empty()) out.push_back({at_height(goal.position.head<2>(), z), goal.yaw});
+  // Each waypoint faces the leg after it; the last one the view.
+  for (std::size_t k = 0; k + 1 < out.size(); ++k)
+    out[k].yaw = heading(out[k].position, out[k + 1].position);
+  out.back().yaw = goal.yaw;
+  return out;
+}
+
+Waypoint FuelPlanner::fallback(AgentView& view, const Waypoint& agent) {
+  if (turns_left_ <= 0) {
+    FrontierRouteConfig rc;
+    rc.clearance_m = config_.clearance_m;
+    rc.search_radius_m = config_.route_search_radius_m;
+    rc.min_gain_m3 = config_.route_min_gain_m3;
+    rc.leg_m = config_.route_leg_m;
+    const FrontierRoute route = view.route_to_frontier(rc);
+    if (!route.waypoints.empty()) {
+      ++stats_.global_routes;
+      turns_left_ = config_.fallback_turns;
+      route_.assign(route.waypoints.begin(), route.waypoints.end());
+      if (route.starts_with_escape) escape_target_ = route_.front().position;
+      ++stats_.segments;
+      const Waypoint w = route_.front();
+      route_.pop_front();
+      return w;
+    }
+  }
+  --turns_left_;
+  ++stats_.backtracks;
+  return {agent.position, agent.yaw + std::numbers::pi / 2.0};
+}
+
+bool FuelPlanner::segment_clear(AgentView& view, const Eigen::Vector3d& a,
+                                const Eigen::Vector3d& b) {
+  if (escape_target_ && (b - *escape_target_).norm() < 1e-9)
+    return view.obstacles().clear(a, b, kEscapeClearanceShare * config_.clearance_m);
+  if (view.segment_clear(a, b, config_.clearance_m)) return true;
+  // A refused leg: plan again; a target refused twice loses that viewpoint.
+  route_.clear();
+  if (target_ && ++target_->refusals >= 2) {
+    if (const FrontierCluster* c = clusters_.find(target_->cluster))
+      for (std::size_t k = 0; k < c->viewpoints.size(); ++k)
+        if ((c->viewpoints[k].pose.position - target_->viewpoint.position).norm() < 1e-9) {
+          clusters_.remove_viewpoint(target_->cluster, k);
+          break;
+        }
+    target_.reset();
+  }
+  return false;
+}
+
+void FuelPlanner::apply_correction(const geometry::SE3& C) {
+  // The route and the agent's path are in the estimated frame; the clusters,
+  // their viewpoints (the target's too) and the flight height are cells and
+  // slices of the map, which a loop closure does not move.
+  explorer::apply_correction(C, route_);
+  if (escape_target_) escape_target_ = C * *escape_target_;
+  if (!changed_.isEmpty()) {
+    Eigen::AlignedBox2d moved;
+    for (int corner = 0; corner < 4; ++corner) {
+      const Eigen::Vector2d p = changed_.corner(static_cast<Eigen::AlignedBox2d::CornerType>(corner));
+      moved.extend((C * Eigen::Vector3d(p.x(), p.y(), *flight_z_)).head<2>());
+    }
+    changed_ = moved;
+  }
+}
+
+}  // namespace fpx::explorer

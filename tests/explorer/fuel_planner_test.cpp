@@ -1,0 +1,236 @@
+// The FUEL planner: its frontier structure against the frontier-cell
+// definition of frontier_cells.hpp, its global tour against brute force, its
+// incremental update, the presets, and a short run in a hand-built room.
+
+#include "fpx/explorer/planning/fuel_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <numeric>
+#include <set>
+
+#include "fpx/explorer/explore.hpp"
+#include "fpx/explorer/mapping/frontier_cells.hpp"
+#include "fpx/explorer/planning/frontier_clusters.hpp"
+#include "fpx/explorer/planning/fuel_tour.hpp"
+#include "fpx/geometry/input_error.hpp"
+#include "temp_path.hpp"
+
+namespace fpx::explorer {
+namespace {
+
+constexpr double kZ = 1.0;  // the slice height of the hand-built maps [m]
+constexpr double kH = 0.15;
+
+// A free box of the slice's height band in an otherwise unknown map.
+void free_box(VoxelMap& map, double x0, double y0, double x1, double y1) {
+  map.mark_free({x0, y0, kZ - 0.5}, {x1, y1, kZ + 0.5});
+}
+
+Eigen::AlignedBox2d everywhere() { return {Eigen::Vector2d(-50, -50), Eigen::Vector2d(50, 50)}; }
+
+std::set<std::pair<int, int>> cells_of(const std::vector<FrontierCluster>& clusters) {
+  std::set<std::pair<int, int>> out;
+  for (const FrontierCluster& c : clusters)
+    for (const Eigen::Vector2i& cell : c.cells) out.insert({cell.x(), cell.y()});
+  return out;
+}
+
+std::size_t cell_count(const std::vector<FrontierCluster>& clusters) {
+  std::size_t n = 0;
+  for (const FrontierCluster& c : clusters) n += c.cells.size();
+  return n;
+}
+
+TEST(FuelFrontier, ALongFrontierIsSplitIntoClustersOfBoundedExtent) {
+  VoxelMap map;
+  free_box(map, 0.0, 0.0, 12.0, 4.0);  // its rim is one connected frontier, 32 m round
+  FuelConfig config;
+  FrontierClusters structure(config);
+  const FrontierUpdateStats stats = structure.update(map, everywhere(), kZ);
+  EXPECT_EQ(stats.dropped, 0u);
+  const auto& clusters = structure.clusters();
+  // 32 m of frontier in pieces of at most 4 m (2 m either side of the mean).
+  EXPECT_GE(clusters.size(), 8u);
+  for (const FrontierCluster& c : clusters) {
+    for (const Eigen::Vector2i& cell : c.cells) {
+      const Eigen::Vector2d p((cell.x() + 0.5) * kH, (cell.y() + 0.5) * kH);
+      EXPECT_LE((p - c.mean).norm(), config.cluster_max_extent_m + 1e-9) << c.id;
+    }
+    ASSERT_FALSE(c.viewpoints.empty());
+    for (std::size_t k = 1; k < c.viewpoints.size(); ++k)  // best first
+      EXPECT_GE(c.viewpoints[k - 1].visible_cells, c.viewpoints[k].visible_cells);
+    for (const FuelViewpoint& v : c.viewpoints)  // in the box, keeping the clearance
+      EXPECT_TRUE(v.pose.position.x() > 0.4 && v.pose.position.x() < 11.6 &&
+                  v.pose.position.y() > 0.4 && v.pose.position.y() < 3.6)
+          << v.pose.position.transpose();
+  }
+  // Every frontier cell of the map (frontier_cells.hpp) in exactly one cluster.
+  const std::vector<Eigen::Vector3d> truth = frontier_cells(map, {6.0, 2.0, kZ}, 20.0);
+  std::set<std::pair<int, int>> expected;
+  for (const Eigen::Vector3d& p : truth)
+    expected.insert({static_cast<int>(std::floor(p.x() / kH)), static_cast<int>(std::floor(p.y() / kH))});
+  EXPECT_EQ(cells_of(clusters), expected);
+  EXPECT_EQ(cell_count(clusters), expected.size());
+}
+
+TEST(FuelFrontier, AnUpdateLeavesTheClustersOutsideTheChangedRegionUntouched) {
+  VoxelMap map;
+  free_box(map, 0.0, 0.0, 4.0, 4.0);    // room A
+  free_box(map, 20.0, 0.0, 24.0, 4.0);  // room B, far from A
+  FrontierClusters structure{FuelConfig{}};
+  structure.update(map, everywhere(), kZ);
+  std::vector<FrontierCluster> before_b;
+  for (const FrontierCluster& c : structure.clusters())
+    if (c.mean.x() > 10.0) before_b.push_back(c);
+  ASSERT_FALSE(before_b.empty());
+  // Both rooms grow, but only A's surroundings are said to have changed.
+  free_box(map, 4.0, 0.0, 7.0, 4.0);
+  free_box(map, 24.0, 0.0, 27.0, 4.0);
+  const Eigen::AlignedBox2d near_a(Eigen::Vector2d(-2.0, -2.0), Eigen::Vector2d(9.0, 6.0));
+  const FrontierUpdateStats stats = structure.update(map, near_a, kZ);
+  EXPECT_GT(stats.removed, 0u);  // A's clusters with a cell that is no longer frontier
+  std::vector<FrontierCluster> after_b;
+  double max_a_x = 0.0;
+  for (const FrontierCluster& c : structure.clusters()) {
+    if (c.mean.x() > 10.0) after_b.push_back(c);
+    else max_a_x = std::max(max_a_x, c.box.max().x());
+  }
+  EXPECT_GT(max_a_x, 6.5);  // A's frontier moved with its wall
+  ASSERT_EQ(after_b.size(), before_b.size());
+  for (std::size_t k = 0; k < before_b.size(); ++k) {
+    EXPECT_EQ(after_b[k].id, before_b[k].id);
+    EXPECT_EQ(after_b[k].cells, before_b[k].cells);
+    ASSERT_EQ(after_b[k].viewpoints.size(), before_b[k].viewpoints.size());
+    for (std::size_t v = 0; v < before_b[k].viewpoints.size(); ++v)
+      EXPECT_EQ(after_b[k].viewpoints[v].pose.position, before_b[k].viewpoints[v].pose.position);
+  }
+  // Said to have changed, B is recomputed too.
+  structure.update(map, everywhere(), kZ);
+  double max_b_x = 0.0;
+  for (const FrontierCluster& c : structure.clusters())
+    if (c.mean.x() > 10.0) max_b_x = std::max(max_b_x, c.box.max().x());
+  EXPECT_GT(max_b_x, 26.5);
+}
+
+TEST(FuelTour, TheGlobalTourVisitsEveryClusterOnceAndIsShortest) {
+  // Eight viewpoints: the tour from the agent at the origin against brute force.
+  const std::vector<Eigen::Vector2d> p = {{3, 1}, {-2, 4}, {5, 5}, {1, -3},
+                                          {-4, -1}, {6, -2}, {0, 6}, {-3, 3}};
+  std::vector<double> from_agent;
+  for (const Eigen::Vector2d& q : p) from_agent.push_back(q.norm());
+  const auto between = [&](std::size_t i, std::size_t j) { return (p[i] - p[j]).norm(); };
+  const std::vector<std::size_t> tour = solve_global_tour(from_agent, between, 200);
+  std::vector<std::size_t> sorted = tour;
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::size_t> all(p.size());
+  std::iota(all.begin(), all.end(), std::size_t{0});
+  EXPECT_EQ(sorted, all);  // every cluster, each exactly once
+  const auto cost = [&](const std::vector<std::size_t>& order) {
+    double c = from_agent[order[0]];
+    for (std::size_t k = 1; k < order.size(); ++k) c += between(order[k - 1], order[k]);
+    return c;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<std::size_t> perm = all;
+  do best = std::min(best, cost(perm));
+  while (std::next_permutation(perm.begin(), perm.end()));
+  EXPECT_NEAR(cost(tour), best, 1e-9);
+}
+
+TEST(FuelTour, TheTimeLowerBoundIsTheSlowerOfFlightAndTurn) {
+  EXPECT_DOUBLE_EQ(time_lower_bound(3.0, 0.0, 0.5, 1.0, 1.0), 3.0);
+  EXPECT_DOUBLE_EQ(time_lower_bound(0.5, 0.0, 3.0, 1.0, 1.5), 2.0);
+  // The short way round: 350 deg apart is 10 deg.
+  EXPECT_NEAR(time_lower_bound(0.0, 0.0, 350.0 * std::numbers::pi / 180.0, 1.0, 1.0),
+              10.0 * std::numbers::pi / 180.0, 1e-12);
+}
+
+TEST(FuelTour, TheRefinementPicksTheCheapestChainOfViewpoints) {
+  // Two clusters, two candidates each; cost = distance (worked by hand).
+  const Waypoint agent{{0, 0, 1}, 0.0};
+  const std::vector<std::vector<Waypoint>> layers = {
+      {{{2, 0, 1}, 0.0}, {{1, 3, 1}, 0.0}},
+      {{{2, 5, 1}, 0.0}, {{4, 0, 1}, 0.0}},
+  };
+  const PoseCost distance = [](const Waypoint& a, const Waypoint& b) {
+    return (a.position - b.position).norm();
+  };
+  EXPECT_EQ(refine_viewpoints(agent, layers, std::nullopt, distance),
+            (std::vector<std::size_t>{0, 1}));  // 2 + 2 = 4
+  // Going on to a far viewpoint above changes the best chain.
+  const Waypoint then{{2, 9, 1}, 0.0};
+  EXPECT_EQ(refine_viewpoints(agent, layers, then, distance),
+            (std::vector<std::size_t>{1, 0}));  // 3.16 + 2.24 + 4 = 9.4 < 2 + 5 + 4 = 11
+}
+
+TEST(FuelPreset, TheBuiltInPresetIsFuelAndTreeKeysAreRejected) {
+  const PlannerConfig c = load_planner_preset("fuel");
+  EXPECT_EQ(c.kind, PlannerKind::kFuel);
+  EXPECT_EQ(c.name, "fuel");
+  EXPECT_EQ(load_planner_preset("rcp").kind, PlannerKind::kTree);
+  const auto bad = test::temp_path("fuel_preset.yaml");
+  const auto error_of = [&](const std::string& text) -> std::string {
+    std::ofstream(bad) << text;
+    try {
+      read_planner_preset(bad.string());
+    } catch (const geometry::InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of("name: f\nplanner: fuel\ncost: time\n").find("'cost' is a tree-planner key"),
+            std::string::npos);
+  const std::string unknown = error_of("name: f\nplanner: fuel\nmax_leg: 3\n");
+  EXPECT_NE(unknown.find("unknown key 'max_leg'"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("max_leg_m"), std::string::npos) << unknown;  // the valid list
+  EXPECT_NE(error_of("name: f\nplanner: fuel\nmax_leg_m: -1\n").find("max_leg_m must be"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: f\nplanner: jet\n").find("'planner': unknown value 'jet'"),
+            std::string::npos);
+  {
+    std::ofstream(bad) << "name: f\nplanner: fuel\ncamera_half_fov_deg: 30\n";
+    EXPECT_NEAR(read_planner_preset(bad.string()).fuel.camera_half_fov_rad,
+                30.0 * std::numbers::pi / 180.0, 1e-12);
+  }
+  std::filesystem::remove(bad);
+}
+
+TEST(FuelPlanner, ValidateNamesTheField) {
+  FuelConfig config;
+  config.viewpoint_radius_max_m = 0.5;  // below the minimum ring
+  try {
+    FuelPlanner planner(config);
+    FAIL() << "accepted an empty ring range";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("viewpoint_radius_max_m"), std::string::npos) << e.what();
+  }
+}
+
+// A hand-built box world: two 6 x 8 m rooms joined by a 2 m door in the wall between.
+World two_rooms() {
+  floorplan::EnvironmentPlan env;
+  env.plan.free.outer = {{{0, 0}, {6, 0}, {6, 3}, {6.3, 3}, {6.3, 0}, {12.3, 0}, {12.3, 8},
+                          {6.3, 8}, {6.3, 5}, {6, 5}, {6, 8}, {0, 8}}};
+  return World(std::move(env), {}, 7);
+}
+
+TEST(FuelPlanner, ExploresTwoRoomsWithoutCollision) {
+  const World world = two_rooms();
+  ExploreConfig c;
+  c.simulation.follow = FollowMode::kEstimate;
+  c.duration_s = 180.0;
+  c.planner = load_planner_preset("fuel");
+  const ExploreResult r = explore(world, c, 11);
+  EXPECT_GT(r.observed_fraction.back(), 0.85);
+  EXPECT_EQ(r.simulation.collisions.size(), 0u);
+  EXPECT_GT(r.planner.global_routes, 2u);  // tours planned and flown
+  EXPECT_GT(r.planner.nodes_added, 5u);    // clusters grown
+}
+
+}  // namespace
+}  // namespace fpx::explorer
