@@ -10,4 +10,4 @@ min_cluster_cells: 10
 cluster_max_extent_m: 2.0
 viewpoints_per_cluster: 5
 refined_clusters: 3
-max_leg_m: 6.0
+max_leg_m: 4.0

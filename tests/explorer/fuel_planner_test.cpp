@@ -73,7 +73,8 @@ TEST(FuelFrontier, ALongFrontierIsSplitIntoClustersOfBoundedExtent) {
   const std::vector<Eigen::Vector3d> truth = frontier_cells(map, {6.0, 2.0, kZ}, 20.0);
   std::set<std::pair<int, int>> expected;
   for (const Eigen::Vector3d& p : truth)
-    expected.insert({static_cast<int>(std::floor(p.x() / kH)), static_cast<int>(std::floor(p.y() / kH))});
+    expected.insert(
+        {static_cast<int>(std::floor(p.x() / kH)), static_cast<int>(std::floor(p.y() / kH))});
   EXPECT_EQ(cells_of(clusters), expected);
   EXPECT_EQ(cell_count(clusters), expected.size());
 }
@@ -97,8 +98,10 @@ TEST(FuelFrontier, AnUpdateLeavesTheClustersOutsideTheChangedRegionUntouched) {
   std::vector<FrontierCluster> after_b;
   double max_a_x = 0.0;
   for (const FrontierCluster& c : structure.clusters()) {
-    if (c.mean.x() > 10.0) after_b.push_back(c);
-    else max_a_x = std::max(max_a_x, c.box.max().x());
+    if (c.mean.x() > 10.0)
+      after_b.push_back(c);
+    else
+      max_a_x = std::max(max_a_x, c.box.max().x());
   }
   EXPECT_GT(max_a_x, 6.5);  // A's frontier moved with its wall
   ASSERT_EQ(after_b.size(), before_b.size());
@@ -119,7 +122,7 @@ TEST(FuelFrontier, AnUpdateLeavesTheClustersOutsideTheChangedRegionUntouched) {
 
 TEST(FuelTour, TheGlobalTourVisitsEveryClusterOnceAndIsShortest) {
   // Eight viewpoints: the tour from the agent at the origin against brute force.
-  const std::vector<Eigen::Vector2d> p = {{3, 1}, {-2, 4}, {5, 5}, {1, -3},
+  const std::vector<Eigen::Vector2d> p = {{3, 1},   {-2, 4}, {5, 5}, {1, -3},
                                           {-4, -1}, {6, -2}, {0, 6}, {-3, 3}};
   std::vector<double> from_agent;
   for (const Eigen::Vector2d& q : p) from_agent.push_back(q.norm());
@@ -214,8 +217,18 @@ TEST(FuelPlanner, ValidateNamesTheField) {
 // A hand-built box world: two 6 x 8 m rooms joined by a 2 m door in the wall between.
 World two_rooms() {
   floorplan::EnvironmentPlan env;
-  env.plan.free.outer = {{{0, 0}, {6, 0}, {6, 3}, {6.3, 3}, {6.3, 0}, {12.3, 0}, {12.3, 8},
-                          {6.3, 8}, {6.3, 5}, {6, 5}, {6, 8}, {0, 8}}};
+  env.plan.free.outer = {{{0, 0},
+                          {6, 0},
+                          {6, 3},
+                          {6.3, 3},
+                          {6.3, 0},
+                          {12.3, 0},
+                          {12.3, 8},
+                          {6.3, 8},
+                          {6.3, 5},
+                          {6, 5},
+                          {6, 8},
+                          {0, 8}}};
   return World(std::move(env), {}, 7);
 }
 

@@ -34,17 +34,19 @@ bool is_frontier(const VoxelMap& map, long ix, long iy, long iz) {
   return false;
 }
 
-// Known free at p, vertical_clearance above and below, and on a disc of the clearance.
+// Known free at p, vertical_clearance above and below, and on a disc of the
+// clearance plus the path margin.
 bool viewpoint_free(const VoxelMap& map, const Eigen::Vector3d& p, const FuelConfig& config) {
   const double h = map.config().resolution_m;
   const Eigen::Vector3d up(0.0, 0.0, config.vertical_clearance_m);
   if (map.state(p + up) != VoxelState::kFree || map.state(p - up) != VoxelState::kFree)
     return false;
-  const int r = static_cast<int>(std::ceil(config.clearance_m / h));
+  const double clearance = config.clearance_m + config.path_margin_m;  // as the path grid's
+  const int r = static_cast<int>(std::ceil(clearance / h));
   for (int dj = -r; dj <= r; ++dj)
     for (int di = -r; di <= r; ++di) {
       const Eigen::Vector3d d(di * h, dj * h, 0.0);
-      if (d.squaredNorm() > config.clearance_m * config.clearance_m) continue;
+      if (d.squaredNorm() > clearance * clearance) continue;
       if (map.state(p + d) != VoxelState::kFree) return false;
     }
   return true;
@@ -130,8 +132,8 @@ FrontierUpdateStats FrontierClusters::update(const VoxelMap& map,
   for (FrontierCluster& grown : grow(map, region, iz)) {
     if (static_cast<int>(grown.cells.size()) < config_.min_cluster_cells) continue;
     for (FrontierCluster& part : split(std::move(grown), h)) {
-      part.viewpoints = near_visited(part.mean) ? std::vector<FuelViewpoint>{}
-                                                : viewpoints(map, part, z);
+      part.viewpoints =
+          near_visited(part.mean) ? std::vector<FuelViewpoint>{} : viewpoints(map, part, z);
       if (part.viewpoints.empty()) {
         ++stats.dropped;
         continue;
@@ -180,9 +182,10 @@ std::vector<FrontierCluster> FrontierClusters::grow(const VoxelMap& map,
     }
   // The structure stays in the grid's cell order: sort each cluster's cells.
   for (FrontierCluster& c : out)
-    std::sort(c.cells.begin(), c.cells.end(), [](const Eigen::Vector2i& a, const Eigen::Vector2i& b) {
-      return a.y() != b.y() ? a.y() < b.y() : a.x() < b.x();
-    });
+    std::sort(c.cells.begin(), c.cells.end(),
+              [](const Eigen::Vector2i& a, const Eigen::Vector2i& b) {
+                return a.y() != b.y() ? a.y() < b.y() : a.x() < b.x();
+              });
   return out;
 }
 

@@ -77,13 +77,18 @@ Waypoint FuelPlanner::next(AgentView& view, std::optional<double> max_segment_m)
   if (target_ && !clusters_.find(target_->cluster)) {
     route_.clear();  // the target cluster is gone (seen, or changed): plan again
     target_.reset();
-  } else if (route_.empty() && target_) {
-    finish_target();
+  } else if (route_.empty() && target_ && !target_->route_refused) {
+    finish_target();  // the route was flown
   }
   if (route_.empty()) {
+    const std::optional<Target> refused = target_;
     target_.reset();
     escape_target_.reset();
     if (!plan(view, agent)) return fallback(view, agent);
+    // Planned to the same viewpoint again: it keeps its count of refusals.
+    if (refused && refused->cluster == target_->cluster &&
+        (refused->viewpoint.position - target_->viewpoint.position).norm() < 1e-9)
+      target_->refusals = refused->refusals;
   }
   return pop_leg(agent, max_segment_m);
 }
@@ -115,8 +120,8 @@ void FuelPlanner::fill_pair_lengths(const PathGrid& grid,
       const bool swap = nodes[i]->id > nodes[j]->id;
       const Eigen::Vector2d pa = views[swap ? j : i].position.head<2>();
       const Eigen::Vector2d pb = views[swap ? i : j].position.head<2>();
-      PairLength& cached =
-          pair_lengths_[{std::min(nodes[i]->id, nodes[j]->id), std::max(nodes[i]->id, nodes[j]->id)}];
+      PairLength& cached = pair_lengths_[{std::min(nodes[i]->id, nodes[j]->id),
+                                          std::max(nodes[i]->id, nodes[j]->id)}];
       if (cached.length_m > 0.0 && (cached.a - pa).norm() < 1e-9 && (cached.b - pb).norm() < 1e-9)
         continue;
       double length = (pb - pa).norm();
@@ -145,7 +150,7 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
   bounds = Eigen::AlignedBox2d(bounds.min().array() - config_.grid_margin_m,
                                bounds.max().array() + config_.grid_margin_m);
   const PathGrid grid(view.map(), &view.obstacles(), bounds, z,
-                      {config_.clearance_m, config_.vertical_clearance_m});
+                      {config_.clearance_m + config_.path_margin_m, config_.vertical_clearance_m});
   // An agent its map puts inside a wall's clearance starts with a step out.
   std::optional<Eigen::Vector2d> escape;
   Eigen::Vector2d start = agent.position.head<2>();
@@ -192,17 +197,19 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
         layers[k].push_back(v.pose);
   const std::optional<Waypoint> then =
       tour.size() > refined ? std::optional(node_view[tour[refined]]) : std::nullopt;
-  const std::vector<std::size_t> chosen = refine_viewpoints(
-      agent, layers, then, [&](const Waypoint& a, const Waypoint& b) {
+  const std::vector<std::size_t> chosen =
+      refine_viewpoints(agent, layers, then, [&](const Waypoint& a, const Waypoint& b) {
         const bool from_agent_pose = (a.position - agent.position).norm() < 1e-9;
-        const double length = from_agent_pose ? grid.distance(field, b.position.head<2>())
-                                              : grid.path_length(a.position.head<2>(),
-                                                                 b.position.head<2>());
+        const double length = from_agent_pose
+                                  ? grid.distance(field, b.position.head<2>())
+                                  : grid.path_length(a.position.head<2>(), b.position.head<2>());
         return time(length, a.yaw, b.yaw);
       });
   const Waypoint goal = layers[0][chosen[0]];
-  std::vector<Waypoint> flight = legs(view, grid, field, agent, escape, goal);
-  if (flight.empty()) return false;
+  std::vector<Eigen::Vector2d> cells = grid.path(field, goal.position.head<2>());
+  if (cells.empty()) return false;
+  cells.back() = goal.position.head<2>();
+  std::vector<Waypoint> flight = legs(view, grid, agent, escape, cells, goal.yaw);
   ++stats_.global_routes;
   turns_left_ = config_.fallback_turns;
   target_ = Target{nodes[tour[0]]->id, goal, 0};
@@ -212,15 +219,14 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
 }
 
 std::vector<Waypoint> FuelPlanner::legs(AgentView& view, const PathGrid& grid,
-                                        const DistanceField& field, const Waypoint& agent,
+                                        const Waypoint& agent,
                                         const std::optional<Eigen::Vector2d>& escape,
-                                        const Waypoint& goal) const {
+                                        const std::vector<Eigen::Vector2d>& cells,
+                                        double goal_yaw) const {
   const double z = grid.z();
-  std::vector<Eigen::Vector2d> cells = grid.path(field, goal.position.head<2>());
-  if (cells.empty()) return {};
-  cells.back() = goal.position.head<2>();
   std::vector<Waypoint> out;
-  if (escape) out.push_back({at_height(*escape, z), heading(agent.position, at_height(*escape, z))});
+  if (escape)
+    out.push_back({at_height(*escape, z), heading(agent.position, at_height(*escape, z))});
   std::size_t from = 0;
   while (from + 1 < cells.size()) {
     // Legs start where the agent will be; each is merged while it stays
@@ -234,11 +240,11 @@ std::vector<Waypoint> FuelPlanner::legs(AgentView& view, const PathGrid& grid,
     out.push_back({at_height(cells[to], z), 0.0});
     from = to;
   }
-  if (out.empty()) out.push_back({at_height(goal.position.head<2>(), z), goal.yaw});
+  if (out.empty()) out.push_back({at_height(cells.back(), z), goal_yaw});
   // Each waypoint faces the leg after it; the last one the view.
   for (std::size_t k = 0; k + 1 < out.size(); ++k)
     out[k].yaw = heading(out[k].position, out[k + 1].position);
-  out.back().yaw = goal.yaw;
+  out.back().yaw = goal_yaw;
   return out;
 }
 
@@ -271,8 +277,9 @@ bool FuelPlanner::segment_clear(AgentView& view, const Eigen::Vector3d& a,
   if (escape_target_ && (b - *escape_target_).norm() < 1e-9)
     return view.obstacles().clear(a, b, kEscapeClearanceShare * config_.clearance_m);
   if (view.segment_clear(a, b, config_.clearance_m)) return true;
-  // A refused leg: plan again; a target refused twice loses that viewpoint.
+  // A refused leg: plan again; a viewpoint refused twice is removed.
   route_.clear();
+  if (target_) target_->route_refused = true;
   if (target_ && ++target_->refusals >= 2) {
     if (const FrontierCluster* c = clusters_.find(target_->cluster))
       for (std::size_t k = 0; k < c->viewpoints.size(); ++k)
@@ -294,7 +301,8 @@ void FuelPlanner::apply_correction(const geometry::SE3& C) {
   if (!changed_.isEmpty()) {
     Eigen::AlignedBox2d moved;
     for (int corner = 0; corner < 4; ++corner) {
-      const Eigen::Vector2d p = changed_.corner(static_cast<Eigen::AlignedBox2d::CornerType>(corner));
+      const Eigen::Vector2d p =
+          changed_.corner(static_cast<Eigen::AlignedBox2d::CornerType>(corner));
       moved.extend((C * Eigen::Vector3d(p.x(), p.y(), *flight_z_)).head<2>());
     }
     changed_ = moved;

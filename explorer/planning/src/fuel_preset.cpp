@@ -43,6 +43,7 @@ std::map<std::string, Parser> fuel_fields(const std::string& path, PlannerConfig
   number("v_max_mps", f.v_max_mps);
   number("yaw_rate_max_degps", f.yaw_rate_max_radps, kDeg);
   number("clearance_m", f.clearance_m);
+  number("path_margin_m", f.path_margin_m);
   number("vertical_clearance_m", f.vertical_clearance_m);
   number("max_leg_m", f.max_leg_m);
   integer("min_cluster_cells", f.min_cluster_cells);
@@ -101,7 +102,8 @@ PlannerConfig read_fuel_preset(const YAML::Node& doc, const std::string& path) {
       throw InputError(path, "'" + key + "' has the wrong type");
     }
   }
-  if (!doc["name"]) throw InputError(path, "missing key 'name' (a fuel preset names: name, planner)");
+  if (!doc["name"])
+    throw InputError(path, "missing key 'name' (a fuel preset names: name, planner)");
   try {
     c.fuel.validate();
   } catch (const std::invalid_argument& e) {

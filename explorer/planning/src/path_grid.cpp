@@ -78,7 +78,8 @@ void PathGrid::mark_passable(const VoxelMap& map, const ObstacleMemory* obstacle
       }
       if (!border) continue;
       for (const auto& [di, dj] : disc)
-        if (inside(i + di, j + dj)) passable_[static_cast<std::size_t>((j + dj) * nx_ + i + di)] = 0;
+        if (inside(i + di, j + dj))
+          passable_[static_cast<std::size_t>((j + dj) * nx_ + i + di)] = 0;
     }
 }
 

@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "fpx/explorer/planning/planner_validate.hpp"
-#include "fuel_preset.hpp"
 #include "fpx/floorplan/assets.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/path_checks.hpp"
+#include "fuel_preset.hpp"
 
 namespace fpx::explorer {
 

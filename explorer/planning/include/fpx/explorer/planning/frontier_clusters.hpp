@@ -22,13 +22,13 @@
 namespace fpx::explorer {
 
 struct FuelViewpoint {
-  Waypoint pose;             ///< at the flight height, facing the cluster (agent frame)
-  int visible_cells = 0;     ///< of the cluster's evaluated cells [-]
+  Waypoint pose;          ///< at the flight height, facing the cluster (agent frame)
+  int visible_cells = 0;  ///< of the cluster's evaluated cells [-]
 };
 
 struct FrontierCluster {
-  std::uint64_t id = 0;                ///< unique within the structure's life [-]
-  std::vector<Eigen::Vector2i> cells;  ///< voxel indices (x, y) of the slice
+  std::uint64_t id = 0;                            ///< unique within the structure's life [-]
+  std::vector<Eigen::Vector2i> cells;              ///< voxel indices (x, y) of the slice
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();  ///< of the cell centres [m]
   Eigen::AlignedBox2d box;                         ///< of the cell centres [m]
   std::vector<FuelViewpoint> viewpoints;           ///< best first, never empty

@@ -9,37 +9,42 @@ struct FuelConfig {
   // The flight and its time model (FUEL's lower bound of a move's time).
   double v_max_mps = 1.0;            ///< the MAV's top speed (explore() sets the simulator's) [m/s]
   double yaw_rate_max_radps = 1.57;  ///< the MAV's top yaw rate (explore() sets it too) [rad/s]
-  double clearance_m = 0.4;           ///< every leg and viewpoint keeps this from obstacles [m]
+  double clearance_m = 0.4;          ///< every leg and viewpoint keeps this from obstacles [m]
+  /// Paths and viewpoints keep this much more on the grid than the leg check
+  /// asks, so a shortest path does not hug the limit and its legs can be
+  /// merged into long straight ones that pass the check [m].
+  double path_margin_m = 0.15;
   double vertical_clearance_m = 0.3;  ///< a passable cell is also free this far above/below [m]
-  double max_leg_m = 6.0;             ///< longest straight leg handed to the executor [m]
+  double max_leg_m = 4.0;             ///< longest straight leg handed to the executor [m]
 
   // The frontier information structure.
-  int min_cluster_cells = 10;        ///< smaller frontier clusters are ignored [-]
+  int min_cluster_cells = 10;         ///< smaller frontier clusters are ignored [-]
   double cluster_max_extent_m = 2.0;  ///< a cluster with a cell farther from its mean is split [m]
   double sensor_range_m = 4.5;        ///< a viewpoint sees cells this near; the changed region's
                                       ///< reach around the agent's path [m]
   double camera_half_fov_rad = 0.7;   ///< a viewpoint sees cells this far off its yaw [rad]
 
   // Candidate viewpoints on rings around a cluster's mean.
-  double viewpoint_radius_min_m = 1.0;   ///< innermost ring [m]
-  double viewpoint_radius_max_m = 3.5;   ///< outermost ring [m]
-  double viewpoint_radius_step_m = 0.5;  ///< ring spacing [m]
+  double viewpoint_radius_min_m = 1.0;                   ///< innermost ring [m]
+  double viewpoint_radius_max_m = 3.5;                   ///< outermost ring [m]
+  double viewpoint_radius_step_m = 0.5;                  ///< ring spacing [m]
   double viewpoint_angle_step_rad = 0.2617993877991494;  ///< spacing on a ring (15 deg) [rad]
-  int viewpoints_per_cluster = 5;   ///< candidates kept per cluster, best first [-]
-  int min_visible_cells = 5;        ///< a viewpoint must see this many of its cluster's cells [-]
-  int max_evaluated_cells = 40;     ///< cells per cluster a viewpoint is scored on [-]
-  double visited_radius_m = 1.0;    ///< new clusters this near a reached target's cluster: dropped [m]
+  int viewpoints_per_cluster = 5;  ///< candidates kept per cluster, best first [-]
+  int min_visible_cells = 5;       ///< a viewpoint must see this many of its cluster's cells [-]
+  int max_evaluated_cells = 40;    ///< cells per cluster a viewpoint is scored on [-]
+  double visited_radius_m =
+      1.0;  ///< new clusters this near a reached target's cluster: dropped [m]
 
   // The tour and the local refinement.
-  int tsp_iterations = 200;   ///< double-bridge kicks of the global tour's TSP [-]
-  int refined_clusters = 3;   ///< clusters of the tour whose viewpoints are refined together [-]
+  int tsp_iterations = 200;    ///< double-bridge kicks of the global tour's TSP [-]
+  int refined_clusters = 3;    ///< clusters of the tour whose viewpoints are refined together [-]
   double grid_margin_m = 3.0;  ///< the path grid spans the agent and viewpoints plus this [m]
 
   // When no cluster has a reachable viewpoint.
-  int fallback_turns = 4;                ///< quarter turns in place before the global search [-]
-  double route_search_radius_m = 60.0;   ///< the global frontier search's window [m]
-  double route_min_gain_m3 = 0.005;      ///< its goal must see this much unknown [m^3]
-  double route_leg_m = 3.0;              ///< its longest leg [m]
+  int fallback_turns = 4;               ///< quarter turns in place before the global search [-]
+  double route_search_radius_m = 60.0;  ///< the global frontier search's window [m]
+  double route_min_gain_m3 = 0.005;     ///< its goal must see this much unknown [m^3]
+  double route_leg_m = 3.0;             ///< its longest leg [m]
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const;

@@ -48,7 +48,8 @@ class FuelPlanner final : public ExplorationPlanner {
   struct Target {
     std::uint64_t cluster = 0;
     Waypoint viewpoint;
-    int refusals = 0;  // legs refused on the way to it
+    int refusals = 0;            // legs refused on the way to it
+    bool route_refused = false;  // the current route ended in a refusal
   };
   // A cached path length between two clusters' representative viewpoints.
   struct PairLength {
@@ -60,9 +61,10 @@ class FuelPlanner final : public ExplorationPlanner {
   void update_frontier(AgentView& view);
   void finish_target();
   bool plan(AgentView& view, const Waypoint& agent);
-  std::vector<Waypoint> legs(AgentView& view, const PathGrid& grid, const DistanceField& field,
-                             const Waypoint& agent, const std::optional<Eigen::Vector2d>& escape,
-                             const Waypoint& goal) const;
+  // The cell path cut into long straight legs that pass the segment check.
+  std::vector<Waypoint> legs(AgentView& view, const PathGrid& grid, const Waypoint& agent,
+                             const std::optional<Eigen::Vector2d>& escape,
+                             const std::vector<Eigen::Vector2d>& cells, double goal_yaw) const;
   Waypoint fallback(AgentView& view, const Waypoint& agent);
   Waypoint pop_leg(const Waypoint& agent, std::optional<double> max_segment_m);
   // Caches the path lengths between the tour's viewpoints that are new or moved.
@@ -72,9 +74,9 @@ class FuelPlanner final : public ExplorationPlanner {
 
   FuelConfig config_;
   FrontierClusters clusters_;
-  std::optional<double> flight_z_;           // the slice height [m], agent frame
-  Eigen::AlignedBox2d changed_;              // the agent's path since the last update [m]
-  std::deque<Waypoint> route_;               // legs still to fly, next first
+  std::optional<double> flight_z_;  // the slice height [m], agent frame
+  Eigen::AlignedBox2d changed_;     // the agent's path since the last update [m]
+  std::deque<Waypoint> route_;      // legs still to fly, next first
   std::optional<Target> target_;
   std::optional<Eigen::Vector3d> escape_target_;  // a first leg out of a wall's clearance
   std::map<std::pair<std::uint64_t, std::uint64_t>, PairLength> pair_lengths_;

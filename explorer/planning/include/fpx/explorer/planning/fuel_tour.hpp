@@ -23,9 +23,9 @@ double time_lower_bound(double length_m, double yaw_a, double yaw_b, double v_ma
 /// The global tour: `from_agent[i]` the cost from the agent to node i,
 /// `between(i, j)` the symmetric cost between nodes (both finite). Returns
 /// every node once, in tour order (the agent not included).
-std::vector<std::size_t> solve_global_tour(const std::vector<double>& from_agent,
-                                           const std::function<double(std::size_t, std::size_t)>& between,
-                                           int tsp_iterations);
+std::vector<std::size_t> solve_global_tour(
+    const std::vector<double>& from_agent,
+    const std::function<double(std::size_t, std::size_t)>& between, int tsp_iterations);
 
 /// The cost of a move between two poses [s] (infinity: no path).
 using PoseCost = std::function<double(const Waypoint&, const Waypoint&)>;
