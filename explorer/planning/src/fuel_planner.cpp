@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // The share of the clearance an escape step out of a wall's clearance keeps
-// from the obstacle memory (the tree planners' rule).
+// (the tree planners' share, there from the obstacle memory only).
 constexpr double kEscapeClearanceShare = 0.75;
 
 Eigen::Vector3d at_height(const Eigen::Vector2d& p, double z) { return {p.x(), p.y(), z}; }
@@ -156,7 +156,10 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
   Eigen::Vector2d start = agent.position.head<2>();
   if (!grid.passable(start)) {
     escape = grid.nearest_passable(start, 1.0);
-    if (!escape) return false;
+    // Checked here: a step this short is flown without the executor's check.
+    if (!escape || !view.segment_clear(agent.position, at_height(*escape, z),
+                                       kEscapeClearanceShare * config_.clearance_m))
+      return false;
     start = *escape;
   }
   const DistanceField field = grid.distances_from(start);
@@ -256,7 +259,10 @@ Waypoint FuelPlanner::fallback(AgentView& view, const Waypoint& agent) {
     rc.min_gain_m3 = config_.route_min_gain_m3;
     rc.leg_m = config_.route_leg_m;
     const FrontierRoute route = view.route_to_frontier(rc);
-    if (!route.waypoints.empty()) {
+    const bool escape_ok = !route.starts_with_escape ||
+                           view.segment_clear(agent.position, route.waypoints.front().position,
+                                              kEscapeClearanceShare * config_.clearance_m);
+    if (!route.waypoints.empty() && escape_ok) {
       ++stats_.global_routes;
       turns_left_ = config_.fallback_turns;
       route_.assign(route.waypoints.begin(), route.waypoints.end());
@@ -274,8 +280,13 @@ Waypoint FuelPlanner::fallback(AgentView& view, const Waypoint& agent) {
 
 bool FuelPlanner::segment_clear(AgentView& view, const Eigen::Vector3d& a,
                                 const Eigen::Vector3d& b) {
-  if (escape_target_ && (b - *escape_target_).norm() < 1e-9)
-    return view.obstacles().clear(a, b, kEscapeClearanceShare * config_.clearance_m);
+  // A step out of a wall's clearance: through known free voxels, keeping
+  // part of the clearance from the map and from the obstacle memory.
+  if (escape_target_ && (b - *escape_target_).norm() < 1e-9) {
+    if (view.segment_clear(a, b, kEscapeClearanceShare * config_.clearance_m)) return true;
+    route_.clear();  // the route starts where the agent did not get to
+    return false;
+  }
   if (view.segment_clear(a, b, config_.clearance_m)) return true;
   // A refused leg: plan again; a viewpoint refused twice is removed.
   route_.clear();
