@@ -72,6 +72,17 @@ void FuelPlanner::finish_target() {
 
 Waypoint FuelPlanner::next(AgentView& view, std::optional<double> max_segment_m) {
   const Waypoint agent = view.estimate();
+  // Every move is checked here: the executor checks only those it turns to face.
+  const Waypoint move = next_move(view, agent, max_segment_m);
+  if ((move.position - agent.position).norm() < 1e-9 ||
+      segment_clear(view, agent.position, move.position))
+    return move;
+  ++stats_.backtracks;
+  return {agent.position, agent.yaw + std::numbers::pi / 2.0};  // look elsewhere, plan again
+}
+
+Waypoint FuelPlanner::next_move(AgentView& view, const Waypoint& agent,
+                                std::optional<double> max_segment_m) {
   note_position(agent);
   update_frontier(view);
   if (target_ && !clusters_.find(target_->cluster)) {

@@ -57,6 +57,8 @@ class FuelPlanner final : public ExplorationPlanner {
     double length_m = 0.0;
   };
 
+  // The next move before its check (a leg of the route, planned anew if need be).
+  Waypoint next_move(AgentView& view, const Waypoint& agent, std::optional<double> max_segment_m);
   void note_position(const Waypoint& agent);
   void update_frontier(AgentView& view);
   void finish_target();
