@@ -1,45 +1,28 @@
 #include "fuel_preset.hpp"
 
 #include <cmath>
-#include <functional>
-#include <map>
 #include <numbers>
 #include <stdexcept>
 
 #include "fpx/geometry/input_error.hpp"
+#include "preset_fields.hpp"
 
 namespace fpx::explorer {
 
 namespace {
 
 using geometry::InputError;
-using Parser = std::function<void(const YAML::Node&)>;
-
-std::map<std::string, Parser> fuel_fields(const std::string& path, PlannerConfig& c) {
-  std::map<std::string, Parser> fields;
+// FuelConfig's keys (angles in _deg).
+PresetFields fuel_fields(const std::string& path, PlannerConfig& c) {
+  PresetFields fields(path);
   auto number = [&](const std::string& key, double& out, double scale = 1.0) {
-    fields[key] = [&path, &out, key, scale](const YAML::Node& n) {
-      try {
-        out = n.as<double>() * scale;
-      } catch (const YAML::Exception&) {
-        throw InputError(path, "'" + key + "' is not a number");
-      }
-      if (!std::isfinite(out)) throw InputError(path, "'" + key + "' is not finite");
-    };
+    fields.number(key, out, scale);
   };
-  auto integer = [&](const std::string& key, int& out) {
-    fields[key] = [&path, &out, key](const YAML::Node& n) {
-      try {
-        out = n.as<int>();
-      } catch (const YAML::Exception&) {
-        throw InputError(path, "'" + key + "' is not an integer");
-      }
-    };
-  };
+  auto integer = [&](const std::string& key, int& out) { fields.integer(key, out); };
   constexpr double kDeg = std::numbers::pi / 180.0;
   FuelConfig& f = c.fuel;
-  fields["name"] = [&c](const YAML::Node& n) { c.name = n.as<std::string>(); };
-  fields["planner"] = [](const YAML::Node&) {};  // read by read_planner_kind
+  fields.custom("name", [&c](const YAML::Node& n) { c.name = n.as<std::string>(); });
+  fields.custom("planner", [](const YAML::Node&) {});  // read by read_planner_kind
   number("v_max_mps", f.v_max_mps);
   number("yaw_rate_max_degps", f.yaw_rate_max_radps, kDeg);
   number("clearance_m", f.clearance_m);
@@ -82,26 +65,12 @@ PlannerKind read_planner_kind(const YAML::Node& doc, const std::string& path) {
 PlannerConfig read_fuel_preset(const YAML::Node& doc, const std::string& path) {
   PlannerConfig c;
   c.kind = PlannerKind::kFuel;
-  const std::map<std::string, Parser> fields = fuel_fields(path, c);
-  for (const auto& kv : doc) {
-    if (!kv.first.IsScalar()) throw InputError(path, "a key is not a plain name");
-    const std::string key = kv.first.as<std::string>();
+  fuel_fields(path, c).apply(doc, [&path](const std::string& key) {
     if (key == "tree" || key == "value" || key == "cost" || key == "gain")
       throw InputError(path, "'" + key +
                                  "' is a tree-planner key: a fuel preset names none of tree, "
                                  "value, cost, gain");
-    const auto it = fields.find(key);
-    if (it == fields.end()) {
-      std::string list;
-      for (const auto& [name, parse] : fields) list += (list.empty() ? "" : ", ") + name;
-      throw InputError(path, "unknown key '" + key + "' (valid: " + list + ")");
-    }
-    try {
-      it->second(kv.second);
-    } catch (const YAML::Exception&) {
-      throw InputError(path, "'" + key + "' has the wrong type");
-    }
-  }
+  });
   if (!doc["name"])
     throw InputError(path, "missing key 'name' (a fuel preset names: name, planner)");
   try {

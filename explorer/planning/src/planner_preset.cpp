@@ -18,6 +18,7 @@
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/geometry/path_checks.hpp"
 #include "fuel_preset.hpp"
+#include "preset_fields.hpp"
 
 namespace fpx::explorer {
 
@@ -64,36 +65,24 @@ PlannerConfig read_planner_preset(const std::string& path) {
   PlannerConfig c;
   constexpr double kDeg = std::numbers::pi / 180.0;
   // Every key with its parser; unknown keys are listed with the valid ones.
-  std::map<std::string, std::function<void(const YAML::Node&)>> fields;
+  PresetFields table(path);
   auto number = [&](const std::string& key, double& out, double scale = 1.0) {
-    fields[key] = [&, key, scale](const YAML::Node& n) {
-      try {
-        out = n.as<double>() * scale;
-      } catch (const YAML::Exception&) {
-        throw InputError(path, "'" + key + "' is not a number");
-      }
-      if (!std::isfinite(out)) throw InputError(path, "'" + key + "' is not finite");
-    };
+    table.number(key, out, scale);
   };
-  auto integer = [&](const std::string& key, int& out) {
-    fields[key] = [&, key](const YAML::Node& n) {
-      try {
-        out = n.as<int>();
-      } catch (const YAML::Exception&) {
-        throw InputError(path, "'" + key + "' is not an integer");
-      }
-    };
+  auto integer = [&](const std::string& key, int& out) { table.integer(key, out); };
+  const auto field = [&](const std::string& key, PresetFields::Parser parse) {
+    table.custom(key, std::move(parse));
   };
   bool oracle = false;
-  fields["name"] = [&](const YAML::Node& n) { c.name = n.as<std::string>(); };
-  fields["oracle"] = [&](const YAML::Node& n) { oracle = n.as<bool>(); };
-  fields["planner"] = [](const YAML::Node&) {};  // tree (read_planner_kind)
-  fields["tree"] = [&](const YAML::Node& n) {
+  field("name", [&](const YAML::Node& n) { c.name = n.as<std::string>(); });
+  field("oracle", [&](const YAML::Node& n) { oracle = n.as<bool>(); });
+  field("planner", [](const YAML::Node&) {});  // tree (read_planner_kind)
+  field("tree", [&](const YAML::Node& n) {
     c.tree.kind =
         parse_enum<TreeKind>(path, "tree", n.as<std::string>(),
                              {{"rrt", TreeKind::kRrtRebuild}, {"rrt_star", TreeKind::kRrtStar}});
-  };
-  fields["value"] = [&](const YAML::Node& n) {
+  });
+  field("value", [&](const YAML::Node& n) {
     c.value.kind =
         parse_enum<ValueKind>(path, "value", n.as<std::string>(),
                               {{"global_normalized", ValueKind::kGlobalNormalized},
@@ -101,25 +90,25 @@ PlannerConfig read_planner_preset(const std::string& path) {
                                {"exponential_discount", ValueKind::kExponentialDiscount},
                                {"nearest_frontier", ValueKind::kNearestFrontier},
                                {"uncertainty_normalized", ValueKind::kUncertaintyNormalized}});
-  };
-  fields["cost"] = [&](const YAML::Node& n) {
+  });
+  field("cost", [&](const YAML::Node& n) {
     c.cost.kind = parse_enum<CostKind>(path, "cost", n.as<std::string>(),
                                        {{"time", CostKind::kTime},
                                         {"drift", CostKind::kDrift},
                                         {"tour_distance", CostKind::kTourDistance},
                                         {"uncertainty", CostKind::kUncertainty},
                                         {"tour_uncertainty", CostKind::kTourUncertainty}});
-  };
-  fields["reference"] = [&](const YAML::Node& n) {
+  });
+  field("reference", [&](const YAML::Node& n) {
     c.cost.reference = parse_enum<ReferenceKind>(
         path, "reference", n.as<std::string>(),
         {{"true_pose", ReferenceKind::kTruePose}, {"floor_plan", ReferenceKind::kFloorPlan}});
-  };
-  fields["gain"] = [&](const YAML::Node& n) {
+  });
+  field("gain", [&](const YAML::Node& n) {
     c.gain.kind =
         parse_enum<GainKind>(path, "gain", n.as<std::string>(),
                              {{"naive", GainKind::kNaive}, {"frontier", GainKind::kFrontier}});
-  };
+  });
   number("ray_spacing_deg", c.gain.ray_spacing_rad, kDeg);
   number("vertical_fov_deg", c.gain.vertical_fov_rad, kDeg);
   number("gain_range_m", c.gain.max_range_m);
@@ -141,9 +130,8 @@ PlannerConfig read_planner_preset(const std::string& path) {
   number("cost_weight", c.value.cost_weight);
   number("min_gain_m3", c.value.min_gain_m3);
   number("tree_min_gain_m3", c.value.tree_min_gain_m3);
-  fields["global_frontier"] = [&](const YAML::Node& n) {
-    c.back_tracker.global_frontier = n.as<bool>();
-  };
+  field("global_frontier",
+        [&](const YAML::Node& n) { c.back_tracker.global_frontier = n.as<bool>(); });
   number("global_search_radius_m", c.back_tracker.global_search_radius_m);
   integer("back_track_turns", c.back_tracker.turns);
   number("drift_lambda", c.cost.drift_lambda);
@@ -165,21 +153,7 @@ PlannerConfig read_planner_preset(const std::string& path) {
   number("uncertainty_active_exploration_share", u.active_exploration_share);
   integer("uncertainty_refresh_keyframes", u.refresh_keyframes);
   number("uncertainty_tried_radius_m", u.tried_radius_m);
-  for (const auto& kv : doc) {
-    if (!kv.first.IsScalar()) throw InputError(path, "a key is not a plain name");
-    const std::string key = kv.first.as<std::string>();
-    const auto it = fields.find(key);
-    if (it == fields.end()) {
-      std::string list;
-      for (const auto& [name, f] : fields) list += (list.empty() ? "" : ", ") + name;
-      throw InputError(path, "unknown key '" + key + "' (valid: " + list + ")");
-    }
-    try {
-      it->second(kv.second);
-    } catch (const YAML::Exception&) {
-      throw InputError(path, "'" + key + "' has the wrong type");
-    }
-  }
+  table.apply(doc);
   require_keys(doc, path, c.cost.kind);
   if (doc["reference"] && !reads_reference(c))
     throw InputError(path, "'reference' applies to a drift or tour_distance cost only, not '" +
