@@ -162,11 +162,7 @@ void Planner::evaluate_gain(const VoxelMap& map, int node) {
   n.gain = g.gain_m3;
   n.yaw = g.yaw_rad;
   n.gain_valid = true;
-  if (config_.value.kind == ValueKind::kUncertaintyNormalized) {
-    const Revisit r = uncertainty_->revisit(n.position, tried_);
-    n.revisit_m3 = config_.uncertainty.revisit_weight_m2 * revisit_success() * r.removed_m;
-    if (n.revisit_m3 > exploration_weight() * n.gain) n.yaw = r.yaw_rad;
-  }
+  if (config_.value.kind == ValueKind::kUncertaintyNormalized) set_revisit(n, exploration_weight());
   ++stats_.gain_evaluations;
   stats_.voxels_traced += g.visited;
 }
@@ -207,15 +203,16 @@ double Planner::node_gain(const PlannerNode& n) const {
   return exploration_weight() * n.gain + n.revisit_m3;
 }
 
+void Planner::set_revisit(PlannerNode& n, double exploration_weight) const {
+  const Revisit r = uncertainty_->revisit(n.position, tried_);
+  n.revisit_m3 = config_.uncertainty.revisit_weight_m2 * revisit_success() * r.removed_m;
+  if (n.revisit_m3 > exploration_weight * n.gain) n.yaw = r.yaw_rad;  // face the old landmarks
+}
+
 void Planner::refresh_revisits() {
   if (config_.value.kind != ValueKind::kUncertaintyNormalized || nodes_.empty()) return;
   const double w = exploration_weight();
-  for (std::size_t k = 1; k < nodes_.size(); ++k) {
-    PlannerNode& n = nodes_[k];
-    const Revisit r = uncertainty_->revisit(n.position, tried_);
-    n.revisit_m3 = config_.uncertainty.revisit_weight_m2 * revisit_success() * r.removed_m;
-    if (n.revisit_m3 > w * n.gain) n.yaw = r.yaw_rad;
-  }
+  for (std::size_t k = 1; k < nodes_.size(); ++k) set_revisit(nodes_[k], w);
   update_path_sums(0);
 }
 

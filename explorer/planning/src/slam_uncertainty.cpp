@@ -47,6 +47,13 @@ void validate(const UncertaintyConfig& c) {
 UncertaintyModel::UncertaintyModel(const UncertaintyConfig& config, const DriftModel& drift)
     : config_(config), drift_(drift) {
   validate(config_);
+  // The drift model's u^2 per metre and per radian with all landmarks tracked.
+  const double L2 = config_.yaw_lever_m * config_.yaw_lever_m;
+  const DriftModel& m = drift_;
+  variance_per_m_ = m.sigma_position_per_sqrt_m * m.sigma_position_per_sqrt_m +
+                    L2 * m.sigma_yaw_per_sqrt_m * m.sigma_yaw_per_sqrt_m;
+  variance_per_rad_ = m.sigma_position_per_sqrt_rad * m.sigma_position_per_sqrt_rad +
+                      L2 * m.sigma_yaw_per_sqrt_rad * m.sigma_yaw_per_sqrt_rad;
 }
 
 std::int64_t UncertaintyModel::key(double x, double y) const {
@@ -149,11 +156,12 @@ double UncertaintyModel::predicted_landmarks(const Eigen::Vector3d& p) const {
   if (!seen(p))
     return tracked_count_ > 0 ? tracked_sum_ / static_cast<double>(tracked_count_)
                               : config_.reference_landmarks;
-  // The share of the mapped landmarks around a pose the VIO tracks there
-  // (learnt; a camera's field of view is about a quarter of the circle).
-  const double share =
-      view_share_count_ > 0 ? view_share_sum_ / static_cast<double>(view_share_count_) : 0.25;
-  return share * landmarks_within(p, config_.landmark_range_m);
+  return view_share() * landmarks_within(p, config_.landmark_range_m);
+}
+
+double UncertaintyModel::view_share() const {
+  // Learnt; a camera's field of view is about a quarter of the circle.
+  return view_share_count_ > 0 ? view_share_sum_ / static_cast<double>(view_share_count_) : 0.25;
 }
 
 double UncertaintyModel::tracking_factor(double n) const {
@@ -164,24 +172,14 @@ double UncertaintyModel::edge_variance(const Eigen::Vector3d& from, const Eigen:
                                        double turn_rad) const {
   // u^2 = ((s_pd^2 + L^2 s_yd^2) d + (s_pr^2 + L^2 s_yr^2) theta) f^2 with the
   // tracking the worse of the middle and the end of the move predicts.
-  const double L2 = config_.yaw_lever_m * config_.yaw_lever_m;
-  const DriftModel& m = drift_;
-  const double per_m = m.sigma_position_per_sqrt_m * m.sigma_position_per_sqrt_m +
-                       L2 * m.sigma_yaw_per_sqrt_m * m.sigma_yaw_per_sqrt_m;
-  const double per_rad = m.sigma_position_per_sqrt_rad * m.sigma_position_per_sqrt_rad +
-                         L2 * m.sigma_yaw_per_sqrt_rad * m.sigma_yaw_per_sqrt_rad;
   const double n = std::min(predicted_landmarks(0.5 * (from + to)), predicted_landmarks(to));
   const double f = tracking_factor(n);
-  return (per_m * (to - from).norm() + per_rad * std::abs(turn_rad)) * f * f;
+  return (variance_per_m_ * (to - from).norm() + variance_per_rad_ * std::abs(turn_rad)) * f * f;
 }
 
 double UncertaintyModel::reference_variance_per_s(double v_max) const {
-  const double L2 = config_.yaw_lever_m * config_.yaw_lever_m;
-  const DriftModel& m = drift_;
-  const double per_m = m.sigma_position_per_sqrt_m * m.sigma_position_per_sqrt_m +
-                       L2 * m.sigma_yaw_per_sqrt_m * m.sigma_yaw_per_sqrt_m;
   const double f = tracking_factor(config_.reference_landmarks);
-  return per_m * v_max * f * f;
+  return variance_per_m_ * v_max * f * f;
 }
 
 Revisit UncertaintyModel::revisit(const Eigen::Vector3d& p,
@@ -208,9 +206,7 @@ Revisit UncertaintyModel::revisit(const Eigen::Vector3d& p,
       sum += c.old_sum;
     }
   if (old <= 0.0 || u_now2 <= config_.revisit_min_sigma_m * config_.revisit_min_sigma_m) return {};
-  const double share =
-      view_share_count_ > 0 ? view_share_sum_ / static_cast<double>(view_share_count_) : 0.25;
-  const double p_close = std::min(1.0, share * old / config_.loop_landmarks);
+  const double p_close = std::min(1.0, view_share() * old / config_.loop_landmarks);
   const double s2 = config_.loop_sigma_m * config_.loop_sigma_m;
   const double L2 = config_.yaw_lever_m * config_.yaw_lever_m;
   const double u_loop2 = 2.0 * s2 + L2 * config_.loop_sigma_yaw_rad * config_.loop_sigma_yaw_rad;

@@ -266,6 +266,8 @@ class Planner {
   // uap: the share of revisit moves that closed a loop, learnt with a
   // uniform prior, (closures + 1) / (moves + 2): it scales the revisit value.
   double revisit_success() const;
+  // uap: a node's revisit value, and its yaw where closing a loop is worth more.
+  void set_revisit(PlannerNode& n, double exploration_weight) const;
   // Values that are subtree maxima of path gain / path cost.
   bool subtree_valued() const {
     return config_.value.kind == ValueKind::kGlobalNormalized ||

@@ -144,9 +144,13 @@ class UncertaintyModel {
   bool seen(const Eigen::Vector3d& p) const;
   // f = 1 + k / max(1, n).
   double tracking_factor(double n) const;
+  // The share of the mapped landmarks around a pose the VIO tracks there.
+  double view_share() const;
 
   UncertaintyConfig config_;
   DriftModel drift_;
+  double variance_per_m_ = 0.0;    // (s_pd^2 + L^2 s_yd^2) [m^2/m]
+  double variance_per_rad_ = 0.0;  // (s_pr^2 + L^2 s_yr^2) [m^2/rad]
   std::vector<double> variances_;  // u^2 per keyframe [m^2]
   std::unordered_map<std::int64_t, Cell> cells_;
   std::unordered_set<std::int64_t> seen_;
