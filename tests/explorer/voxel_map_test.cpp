@@ -10,8 +10,10 @@
 
 #include <filesystem>
 #include <numbers>
+#include <sstream>
 
 #include "box_world.hpp"
+#include "fpx/geometry/stderr_capture.hpp"
 #include "fpx/render/depth_camera.hpp"
 #include "temp_path.hpp"
 
@@ -91,6 +93,65 @@ TEST_P(RoomMap, WallsOccupiedInsideFreeBehindUnknown) {
   const VoxelCounts counts = map.counts();
   EXPECT_LE(counts.free_volume_m3, 72.0 + 1e-9);
   EXPECT_GT(counts.free_volume_m3, 20.0);
+}
+
+// The insertion against OctoMap's own insertPointCloud on the same scans: the
+// same .bt bytes and the same occupancy at every voxel of the room. Rays
+// longer than max_range (which only clear space) and keys outside the dense
+// mirror (which take the hash-set path) both occur.
+TEST_P(RoomMap, InsertionMatchesOctomapsInsertPointCloud) {
+  VoxelMapConfig config;
+  config.resolution_m = 0.1;
+  config.max_range_m = 3.0;
+  config.discretize = GetParam();
+  config.dense_bounds = Eigen::AlignedBox3d(at(1, 1, 0), at(4, 3, 2));
+  VoxelMap map(config);
+  octomap::OcTree reference(config.resolution_m);
+  reference.setProbHit(config.prob_hit);
+  reference.setProbMiss(config.prob_miss);
+  reference.setClampingThresMin(config.clamping_min);
+  reference.setClampingThresMax(config.clamping_max);
+  reference.setOccupancyThres(config.occupancy_threshold);
+
+  geometry::TriangleMesh mesh;
+  test::add_box_faces(mesh, kRoom, true, geometry::TextureClass::kTextured,
+                      geometry::TextureClass::kTextured);
+  const render::Scene scene(mesh);
+  render::DepthCameraConfig cc;
+  cc.width = 96;
+  cc.height = 72;
+  cc.max_range_m = 8.0;
+  const render::DepthCamera camera(cc);
+  for (int k = 0; k < 12; ++k) {
+    const double yaw = 0.7 * k;
+    const geometry::SE3 T_W_B(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())),
+                              at(1.0 + 0.35 * k, 1.0 + 0.15 * k, 1.2 + 0.05 * k));
+    const geometry::SE3 T_W_C = T_W_B * cc.T_B_C;
+    const auto points = camera.to_points(camera.render(scene, T_W_C), T_W_C);
+    map.insert(T_W_C.translation, points);
+    octomap::Pointcloud cloud;
+    for (const auto& p : points) cloud.push_back(p.x(), p.y(), p.z());
+    const Eigen::Vector3d& o = T_W_C.translation;
+    reference.insertPointCloud(cloud, octomap::point3d(o.x(), o.y(), o.z()), config.max_range_m,
+                               false, config.discretize);
+  }
+  std::ostringstream expected(std::ios::binary);
+  {
+    const geometry::StderrCapture quiet;  // octomap reports " done." on stderr
+    ASSERT_TRUE(reference.writeBinaryConst(expected));
+  }
+  EXPECT_TRUE(map.binary() == expected.str());
+  int compared = 0;
+  for (double x = -0.25; x < 6.4; x += 0.1)
+    for (double y = -0.25; y < 4.4; y += 0.1)
+      for (double z = -0.25; z < 3.4; z += 0.1) {
+        const Eigen::Vector3d p = at(x, y, z);
+        const octomap::OcTreeNode* node = reference.search(p.x(), p.y(), p.z());
+        ASSERT_EQ(map.probability(p), node == nullptr ? -1.0 : node->getOccupancy())
+            << p.transpose();
+        compared += node != nullptr;
+      }
+  EXPECT_GT(compared, 10000);
 }
 
 INSTANTIATE_TEST_SUITE_P(Insertion, RoomMap, ::testing::Values(false, true),

@@ -14,7 +14,6 @@ namespace fpx::explorer {
 struct VoxelMap::Impl {
   explicit Impl(double resolution) : tree(resolution) {}
   octomap::OcTree tree;
-  octomap::Pointcloud scratch;
   mutable octomap::KeyRay ray;  // scratch for the const queries (single-threaded use)
   std::size_t scans = 0;
   // Dense mirror: VoxelState per key in [lo, lo + dims).
@@ -22,10 +21,16 @@ struct VoxelMap::Impl {
   int nx = 0, ny = 0, nz = 0;
   std::vector<std::uint8_t> dense;
 
-  std::uint8_t* cell(const octomap::OcTreeKey& k) {
+  // The mirror's index of a key, or kOutside.
+  static constexpr std::size_t kOutside = ~std::size_t{0};
+  std::size_t index(const octomap::OcTreeKey& k) const {
     const int x = int(k[0]) - int(lo[0]), y = int(k[1]) - int(lo[1]), z = int(k[2]) - int(lo[2]);
-    if (dense.empty() || x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) return nullptr;
-    return &dense[(static_cast<std::size_t>(z) * ny + y) * nx + x];
+    if (dense.empty() || x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) return kOutside;
+    return (static_cast<std::size_t>(z) * ny + y) * nx + x;
+  }
+  std::uint8_t* cell(const octomap::OcTreeKey& k) {
+    const std::size_t i = index(k);
+    return i == kOutside ? nullptr : &dense[i];
   }
   // The state of a key: the mirror when it covers the key, else the octree.
   VoxelState state(const octomap::OcTreeKey& k) const {
@@ -41,6 +46,37 @@ struct VoxelMap::Impl {
       *c = static_cast<std::uint8_t>(tree.isNodeOccupied(n) ? VoxelState::kOccupied
                                                             : VoxelState::kFree);
   }
+
+  // One scan's insertion scratch, reused so that no scan allocates. What
+  // OctoMap's computeUpdate collects in hash sets is collected here in
+  // first-seen order, each key marked once: in `marks` (a byte per dense
+  // voxel, cleared after the scan) or, outside the dense box, in `outside`.
+  enum Mark : std::uint8_t { kEndpoint = 1, kFreeKey = 2, kOccupiedKey = 4 };
+  std::vector<std::uint8_t> marks;
+  octomap::KeySet outside[3];
+  octomap::KeyRay insert_ray;
+  octomap::Pointcloud ends;
+  std::vector<octomap::OcTreeKey> endpoint_keys, free_keys, occupied_keys;
+
+  // Marks `k` with `flag`; false when it already was (this scan).
+  bool mark(const octomap::OcTreeKey& k, Mark flag) {
+    const std::size_t i = index(k);
+    if (i == kOutside) return outside[flag >> 1].insert(k).second;
+    if (marks[i] & flag) return false;
+    marks[i] |= flag;
+    return true;
+  }
+  bool marked(const octomap::OcTreeKey& k, Mark flag) const {
+    const std::size_t i = index(k);
+    if (i == kOutside) return outside[flag >> 1].count(k) > 0;
+    return (marks[i] & flag) != 0;
+  }
+  void unmark(const std::vector<octomap::OcTreeKey>& keys) {
+    for (const auto& k : keys)
+      if (const std::size_t i = index(k); i != kOutside) marks[i] = 0;
+  }
+  void collect(const octomap::point3d& origin, double max_range);
+  void apply_and_clear();
 };
 
 namespace {
@@ -77,6 +113,7 @@ VoxelMap::VoxelMap(const VoxelMapConfig& config) : config_(config) {
       const std::size_t cells = static_cast<std::size_t>(impl_->nx) * impl_->ny * impl_->nz;
       if (cells > 400'000'000) throw std::invalid_argument("voxel map: dense bounds too large");
       impl_->dense.assign(cells, static_cast<std::uint8_t>(VoxelState::kUnknown));
+      impl_->marks.assign(cells, 0);
     }
   }
   tree.setProbHit(config.prob_hit);
@@ -90,24 +127,65 @@ VoxelMap::~VoxelMap() = default;
 VoxelMap::VoxelMap(VoxelMap&&) noexcept = default;
 VoxelMap& VoxelMap::operator=(VoxelMap&&) noexcept = default;
 
+// computeUpdate's sets, gathered without hashing: the free keys of every ray
+// (origin to the endpoint, or to max_range along it) and the endpoints' keys.
+// No BBX limit is set on the tree, so its BBX branch does not apply.
+void VoxelMap::Impl::collect(const octomap::point3d& origin, double max_range) {
+  for (const octomap::point3d& p : ends) {
+    const bool in_range = max_range < 0.0 || (p - origin).norm() <= max_range;
+    const octomap::point3d end =
+        in_range ? p : origin + (p - origin).normalized() * static_cast<float>(max_range);
+    if (tree.computeRayKeys(origin, end, insert_ray))
+      for (const auto& k : insert_ray)
+        if (mark(k, kFreeKey)) free_keys.push_back(k);
+    octomap::OcTreeKey key;
+    if (in_range && tree.coordToKeyChecked(p, key) && mark(key, kOccupiedKey))
+      occupied_keys.push_back(key);
+  }
+}
+
+// insertPointCloud's updates: the free keys that are no endpoint, then the
+// endpoints. Every key is updated once per scan and a node's pruning and
+// inner occupancy are settled by the last update below it, so the tree does
+// not depend on the order of the keys within each set (OctoMap's own order is
+// its hash sets'; a test checks the bytes against insertPointCloud).
+void VoxelMap::Impl::apply_and_clear() {
+  for (const auto& k : free_keys)
+    if (!marked(k, kOccupiedKey)) update(k, false);
+  for (const auto& k : occupied_keys) update(k, true);
+  unmark(endpoint_keys);
+  unmark(free_keys);
+  unmark(occupied_keys);
+  for (auto& set : outside)
+    if (!set.empty()) set.clear();
+  endpoint_keys.clear();
+  free_keys.clear();
+  occupied_keys.clear();
+}
+
 void VoxelMap::insert(const Eigen::Vector3d& origin_W, std::span<const Eigen::Vector3f> points_W) {
-  octomap::Pointcloud& cloud = impl_->scratch;
-  cloud.clear();
-  cloud.reserve(points_W.size());
-  for (const auto& p : points_W) cloud.push_back(p.x(), p.y(), p.z());
+  Impl& m = *impl_;
   const octomap::point3d origin(static_cast<float>(origin_W.x()), static_cast<float>(origin_W.y()),
                                 static_cast<float>(origin_W.z()));
-  // What insertPointCloud does, with the mirror kept in step: the same
-  // update sets in the same order.
-  octomap::KeySet free_cells, occupied_cells;
-  if (config_.discretize)
-    impl_->tree.computeDiscreteUpdate(cloud, origin, free_cells, occupied_cells,
-                                      config_.max_range_m);
-  else
-    impl_->tree.computeUpdate(cloud, origin, free_cells, occupied_cells, config_.max_range_m);
-  for (const auto& k : free_cells) impl_->update(k, false);
-  for (const auto& k : occupied_cells) impl_->update(k, true);
-  ++impl_->scans;
+  // computeDiscreteUpdate: one ray per endpoint voxel, to its centre, in the
+  // order the voxels are first hit.
+  m.ends.clear();
+  m.ends.reserve(points_W.size());
+  for (const auto& p : points_W) {
+    const octomap::point3d q(p.x(), p.y(), p.z());
+    if (!config_.discretize) {
+      m.ends.push_back(q);
+      continue;
+    }
+    const octomap::OcTreeKey k = m.tree.coordToKey(q);
+    if (m.mark(k, Impl::kEndpoint)) {
+      m.endpoint_keys.push_back(k);
+      m.ends.push_back(m.tree.keyToCoord(k));
+    }
+  }
+  m.collect(origin, config_.max_range_m);
+  m.apply_and_clear();
+  ++m.scans;
 }
 
 void VoxelMap::mark_free(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
