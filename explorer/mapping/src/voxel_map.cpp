@@ -35,16 +35,30 @@ struct VoxelMap::Impl {
   // The state of a key: the mirror when it covers the key, else the octree.
   VoxelState state(const octomap::OcTreeKey& k) const {
     const std::uint8_t* c = const_cast<Impl*>(this)->cell(k);
-    if (c != nullptr) return static_cast<VoxelState>(*c);
+    if (c != nullptr) return static_cast<VoxelState>(*c & kStateBits);
     const octomap::OcTreeNode* n = tree.search(k);
     if (n == nullptr) return VoxelState::kUnknown;
     return tree.isNodeOccupied(n) ? VoxelState::kOccupied : VoxelState::kFree;
   }
+  // A mirror byte: the VoxelState in the low bits, and whether the voxel's
+  // log-odds sit at a clamping bound.
+  static constexpr std::uint8_t kStateBits = 3, kAtMax = 4, kAtMin = 8;
+  std::uint8_t mirror_byte(const octomap::OcTreeNode* n) const {
+    const float l = n->getLogOdds();
+    return static_cast<std::uint8_t>(
+        static_cast<std::uint8_t>(tree.isNodeOccupied(n) ? VoxelState::kOccupied
+                                                         : VoxelState::kFree) |
+        (l >= tree.getClampingThresMaxLog() ? kAtMax : 0) |
+        (l <= tree.getClampingThresMinLog() ? kAtMin : 0));
+  }
   void update(const octomap::OcTreeKey& k, bool occupied) {
+    std::uint8_t* c = cell(k);
+    // The update OctoMap's updateNode would abort (a raise at the upper
+    // bound, a lowering at the lower one), without its search.
+    const float u = occupied ? tree.getProbHitLog() : tree.getProbMissLog();
+    if (c != nullptr && ((u >= 0 && (*c & kAtMax)) || (u <= 0 && (*c & kAtMin)))) return;
     const octomap::OcTreeNode* n = tree.updateNode(k, occupied, false);
-    if (std::uint8_t* c = cell(k))
-      *c = static_cast<std::uint8_t>(tree.isNodeOccupied(n) ? VoxelState::kOccupied
-                                                            : VoxelState::kFree);
+    if (c != nullptr) *c = mirror_byte(n);
   }
 
   // One scan's insertion scratch, reused so that no scan allocates. What
@@ -197,8 +211,9 @@ void VoxelMap::mark_free(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
         if (x < lo.x() || y < lo.y() || z < lo.z()) continue;
         octomap::OcTreeKey key;
         if (!tree.coordToKeyChecked(x, y, z, key)) continue;
-        tree.updateNode(key, static_cast<float>(tree.getClampingThresMinLog() - 1.0), false);
-        if (std::uint8_t* c = impl_->cell(key)) *c = static_cast<std::uint8_t>(VoxelState::kFree);
+        const octomap::OcTreeNode* n =
+            tree.updateNode(key, static_cast<float>(tree.getClampingThresMinLog() - 1.0), false);
+        if (std::uint8_t* c = impl_->cell(key)) *c = impl_->mirror_byte(n);
       }
 }
 
