@@ -3,6 +3,7 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,7 +15,6 @@ namespace fpx::explorer {
 struct VoxelMap::Impl {
   explicit Impl(double resolution) : tree(resolution) {}
   octomap::OcTree tree;
-  mutable octomap::KeyRay ray;  // scratch for the const queries (single-threaded use)
   std::size_t scans = 0;
   // Dense mirror: VoxelState per key in [lo, lo + dims).
   octomap::OcTreeKey lo;
@@ -45,11 +45,11 @@ struct VoxelMap::Impl {
   static constexpr std::uint8_t kStateBits = 3, kAtMax = 4, kAtMin = 8;
   std::uint8_t mirror_byte(const octomap::OcTreeNode* n) const {
     const float l = n->getLogOdds();
-    return static_cast<std::uint8_t>(
-        static_cast<std::uint8_t>(tree.isNodeOccupied(n) ? VoxelState::kOccupied
-                                                         : VoxelState::kFree) |
-        (l >= tree.getClampingThresMaxLog() ? kAtMax : 0) |
-        (l <= tree.getClampingThresMinLog() ? kAtMin : 0));
+    return static_cast<std::uint8_t>(static_cast<std::uint8_t>(tree.isNodeOccupied(n)
+                                                                   ? VoxelState::kOccupied
+                                                                   : VoxelState::kFree) |
+                                     (l >= tree.getClampingThresMaxLog() ? kAtMax : 0) |
+                                     (l <= tree.getClampingThresMinLog() ? kAtMin : 0));
   }
   void update(const octomap::OcTreeKey& k, bool occupied) {
     std::uint8_t* c = cell(k);
@@ -68,7 +68,6 @@ struct VoxelMap::Impl {
   enum Mark : std::uint8_t { kEndpoint = 1, kFreeKey = 2, kOccupiedKey = 4 };
   std::vector<std::uint8_t> marks;
   octomap::KeySet outside[3];
-  octomap::KeyRay insert_ray;
   octomap::Pointcloud ends;
   std::vector<octomap::OcTreeKey> endpoint_keys, free_keys, occupied_keys;
 
@@ -101,6 +100,49 @@ std::uint64_t pack(const octomap::OcTreeKey& k) {
 
 octomap::point3d point(const Eigen::Vector3d& p) {
   return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
+}
+
+// OctoMap's computeRayKeys (the 3D DDA of Amanatides & Woo) with the same
+// arithmetic, so the same keys, handed to `visit` as they are walked instead
+// of collected: the origin's voxel, then every voxel up to the end's (which
+// is excluded), until `visit` returns false. False when an endpoint lies
+// outside the tree (computeRayKeys' failure, without its warning).
+template <class Visit>
+bool walk_ray(const octomap::OcTree& tree, const octomap::point3d& origin,
+              const octomap::point3d& end, Visit&& visit) {
+  octomap::OcTreeKey key_origin, key_end;
+  if (!tree.coordToKeyChecked(origin, key_origin) || !tree.coordToKeyChecked(end, key_end))
+    return false;
+  if (key_origin == key_end) return true;
+  if (!visit(key_origin)) return true;
+  octomap::point3d direction = end - origin;
+  const float length = static_cast<float>(direction.norm());
+  direction /= length;
+  const double resolution = tree.getResolution();
+  int step[3];
+  double t_max[3], t_delta[3];  // ray length to the next voxel border, and per voxel [m]
+  octomap::OcTreeKey key = key_origin;
+  for (unsigned i = 0; i < 3; ++i) {
+    step[i] = direction(i) > 0.0 ? 1 : (direction(i) < 0.0 ? -1 : 0);
+    if (step[i] == 0) {
+      t_max[i] = t_delta[i] = std::numeric_limits<double>::max();
+      continue;
+    }
+    double border = tree.keyToCoord(key[i]);
+    border += static_cast<float>(step[i] * resolution * 0.5);
+    t_max[i] = (border - origin(i)) / direction(i);
+    t_delta[i] = resolution / std::fabs(direction(i));
+  }
+  for (;;) {
+    const unsigned dim =
+        t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    key[dim] = static_cast<octomap::key_type>(key[dim] + step[dim]);
+    t_max[dim] += t_delta[dim];
+    if (key == key_end) return true;
+    // Past the end without reaching its voxel (rounding): stop, as OctoMap does.
+    if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) return true;
+    if (!visit(key)) return true;
+  }
 }
 
 }  // namespace
@@ -149,9 +191,10 @@ void VoxelMap::Impl::collect(const octomap::point3d& origin, double max_range) {
     const bool in_range = max_range < 0.0 || (p - origin).norm() <= max_range;
     const octomap::point3d end =
         in_range ? p : origin + (p - origin).normalized() * static_cast<float>(max_range);
-    if (tree.computeRayKeys(origin, end, insert_ray))
-      for (const auto& k : insert_ray)
-        if (mark(k, kFreeKey)) free_keys.push_back(k);
+    walk_ray(tree, origin, end, [&](const octomap::OcTreeKey& k) {
+      if (mark(k, kFreeKey)) free_keys.push_back(k);
+      return true;
+    });
     octomap::OcTreeKey key;
     if (in_range && tree.coordToKeyChecked(p, key) && mark(key, kOccupiedKey))
       occupied_keys.push_back(key);
@@ -250,13 +293,8 @@ VoxelCounts VoxelMap::counts() const {
 std::size_t VoxelMap::trace_unknown(const Eigen::Vector3d& origin, const Eigen::Vector3d& end,
                                     bool frontier_only, std::vector<std::uint64_t>& out) const {
   const auto& tree = impl_->tree;
-  auto& ray = impl_->ray;
-  if (!tree.computeRayKeys(point(origin), point(end), ray)) return 0;
   std::size_t visited = 0;
   const Impl& m = *impl_;
-  // computeRayKeys excludes the end voxel; walk it too.
-  octomap::OcTreeKey end_key;
-  const bool has_end = tree.coordToKeyChecked(point(end), end_key);
   auto visit = [&](const octomap::OcTreeKey& k) {
     ++visited;
     const VoxelState s = m.state(k);
@@ -277,30 +315,35 @@ std::size_t VoxelMap::trace_unknown(const Eigen::Vector3d& origin, const Eigen::
       }
     return true;
   };
-  bool first = true;
-  for (const auto& k : ray) {
-    if (first) {  // the origin's voxel
-      first = false;
-      continue;
+  bool walked = false, blocked = false;
+  const bool inside = walk_ray(tree, point(origin), point(end), [&](const octomap::OcTreeKey& k) {
+    if (!walked) {  // the origin's voxel
+      walked = true;
+      return true;
     }
-    if (!visit(k)) return visited;
-  }
-  if (has_end && !first) visit(end_key);
+    blocked = !visit(k);
+    return !blocked;
+  });
+  if (!inside) return 0;
+  // The walk excludes the end voxel; visit it too (when the ray left the
+  // origin's voxel and nothing blocked it).
+  if (walked && !blocked) visit(tree.coordToKey(point(end)));
   return visited;
 }
 
 bool VoxelMap::segment_free(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
   const auto& tree = impl_->tree;
-  auto& ray = impl_->ray;
   auto free = [&](const octomap::OcTreeKey& k) { return impl_->state(k) == VoxelState::kFree; };
   octomap::OcTreeKey a, b;
   if (!tree.coordToKeyChecked(point(from), a) || !tree.coordToKeyChecked(point(to), b))
     return false;
   if (!free(a) || !free(b)) return false;
-  if (!tree.computeRayKeys(point(from), point(to), ray)) return false;
-  for (const auto& k : ray)
-    if (!free(k)) return false;
-  return true;
+  bool all_free = true;
+  walk_ray(tree, point(from), point(to), [&](const octomap::OcTreeKey& k) {
+    all_free = free(k);
+    return all_free;
+  });
+  return all_free;
 }
 
 Eigen::Vector3d VoxelMap::key_centre(std::uint64_t packed) const {
