@@ -133,14 +133,27 @@ bool walk_ray(const octomap::OcTree& tree, const octomap::point3d& origin,
     t_max[i] = (border - origin(i)) / direction(i);
     t_delta[i] = resolution / std::fabs(direction(i));
   }
+  // The axis with the nearest border steps (ties as OctoMap breaks them);
+  // scalars rather than the arrays keep the loop in registers.
+  double t0 = t_max[0], t1 = t_max[1], t2 = t_max[2];
+  const double d0 = t_delta[0], d1 = t_delta[1], d2 = t_delta[2];
+  const auto k_step = [](octomap::key_type& k, int s) {
+    k = static_cast<octomap::key_type>(k + s);
+  };
   for (;;) {
-    const unsigned dim =
-        t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-    key[dim] = static_cast<octomap::key_type>(key[dim] + step[dim]);
-    t_max[dim] += t_delta[dim];
+    if (t0 < t1 && t0 < t2) {
+      k_step(key[0], step[0]);
+      t0 += d0;
+    } else if (!(t0 < t1) && t1 < t2) {
+      k_step(key[1], step[1]);
+      t1 += d1;
+    } else {
+      k_step(key[2], step[2]);
+      t2 += d2;
+    }
     if (key == key_end) return true;
     // Past the end without reaching its voxel (rounding): stop, as OctoMap does.
-    if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) return true;
+    if (std::min(std::min(t0, t1), t2) > length) return true;
     if (!visit(key)) return true;
   }
 }
