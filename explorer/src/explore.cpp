@@ -10,6 +10,7 @@
 #include "fpx/coverage/route.hpp"
 #include "fpx/explorer/planning/fuel_planner.hpp"
 #include "fpx/explorer/sim/observed_area.hpp"
+#include "fpx/explorer/sim/ordered_worker.hpp"
 #include "fpx/explorer/sim/pose_graph.hpp"
 
 namespace fpx::explorer {
@@ -157,11 +158,16 @@ class Run {
   Run(const World& world, const ExploreConfig& config, std::uint64_t seed)
       : config_(config),
         sim_(world, config.simulation, seed, {world.start().position, world.start().yaw_rad}),
-        observed_(world.plan(), config.observed_cell_m) {
+        observed_(world.plan(), config.observed_cell_m),
+        observing_(config.simulation.mapping.background_insertion) {
     sim_.clear_start({0.6, 0.6, 0.6});
-    sim_.set_scan_observer(
-        [this](const geometry::SE3& T_W_C, const render::DepthImage& image,
-               const render::DepthCamera& camera) { observed_.add_scan(T_W_C, image, camera); });
+    // The evaluation's raster of the true views, kept on a worker: nothing
+    // but the once-per-second coverage sample reads it.
+    sim_.set_scan_observer([this](const geometry::SE3& T_W_C, const render::DepthImage& image,
+                                  const render::DepthCamera& camera) {
+      observing_.submit(
+          [this, T_W_C, image, &camera] { observed_.add_scan(T_W_C, image, camera); });
+    });
   }
 
   FlightSimulator& sim() { return sim_; }
@@ -172,11 +178,19 @@ class Run {
   ExploreResult fly(ExplorationPlanner& planner, const ExploreProgress& progress);
 
  private:
+  // The coverage of the true views so far, once the queued ones are in.
+  void sample_coverage() {
+    observing_.drain();
+    result_.observed_fraction.push_back(observed_.fraction());
+    result_.observed_wall_fraction.push_back(observed_.wall_fraction());
+  }
+
   const ExploreConfig& config_;
   FlightSimulator sim_;
   ObservedArea observed_;
   ExploreResult result_;
   std::optional<Waypoint> pending_fix_;
+  OrderedWorker observing_;  // last: its jobs stop before the members they use go
 };
 
 ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progress) {
@@ -186,8 +200,7 @@ ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progres
   geometry::SE3 T_W_O = sim_.odometry().correction();
   const auto per_second = static_cast<std::int64_t>(std::llround(1.0 / sim_.config().dt));
   const auto end = static_cast<std::int64_t>(std::llround(config_.duration_s / sim_.config().dt));
-  result_.observed_fraction.push_back(observed_.fraction());
-  result_.observed_wall_fraction.push_back(observed_.wall_fraction());
+  sample_coverage();
   while (sim_.ticks() < end) {
     if (sim_.ticks() % per_second == 0) planner.think(view);  // one simulated second's budget
     // A diverged estimator (the agent knows: its tracking is lost) makes the
@@ -205,9 +218,8 @@ ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progres
       T_W_O = now;
     }
     if (sim_.ticks() % per_second == 0) {
-      result_.observed_fraction.push_back(observed_.fraction());
-      result_.observed_wall_fraction.push_back(observed_.wall_fraction());
-      if (progress) progress(sim_.time(), observed_.fraction());
+      sample_coverage();
+      if (progress) progress(sim_.time(), result_.observed_fraction.back());
     }
   }
   result_.planner = planner.stats();

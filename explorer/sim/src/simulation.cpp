@@ -3,12 +3,9 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
+#include "fpx/explorer/sim/ordered_worker.hpp"
 #include "fpx/explorer/sim/pose_graph.hpp"
 #include "fpx/explorer/sim/scene_line_of_sight.hpp"
 #include "fpx/geometry/portable_random.hpp"
@@ -69,80 +66,6 @@ std::size_t image_points(const render::DepthCamera& camera, const render::DepthI
   return out.size();
 }
 
-// Scans inserted into the map in submission order, on a worker thread when
-// enabled (a bounded queue keeps the memory flat).
-class ScanInserter {
- public:
-  ScanInserter(VoxelMap& map, bool background) : map_(map) {
-    if (background) worker_ = std::thread([this] { run(); });
-  }
-  ~ScanInserter() { finish(); }
-  ScanInserter(const ScanInserter&) = delete;
-  ScanInserter& operator=(const ScanInserter&) = delete;
-
-  void submit(const Eigen::Vector3d& origin, std::vector<Eigen::Vector3f> points) {
-    if (!worker_.joinable()) {
-      map_.insert(origin, points);
-      return;
-    }
-    std::unique_lock lock(mutex_);
-    space_.wait(lock, [&] { return queue_.size() < kMaxQueued; });
-    queue_.push_back({origin, std::move(points)});
-    ready_.notify_one();
-  }
-  /// Waits until every submitted scan is in the map (the worker keeps running).
-  void drain() {
-    if (!worker_.joinable()) return;
-    std::unique_lock lock(mutex_);
-    space_.wait(lock, [&] { return queue_.empty() && !busy_; });
-  }
-  /// Waits until every submitted scan is in the map and stops the worker.
-  void finish() {
-    if (!worker_.joinable()) return;
-    {
-      std::lock_guard lock(mutex_);
-      done_ = true;
-    }
-    ready_.notify_one();
-    worker_.join();
-  }
-
- private:
-  struct Scan {
-    Eigen::Vector3d origin;
-    std::vector<Eigen::Vector3f> points;
-  };
-  static constexpr std::size_t kMaxQueued = 4;
-
-  void run() {
-    while (true) {
-      Scan scan;
-      {
-        std::unique_lock lock(mutex_);
-        ready_.wait(lock, [&] { return done_ || !queue_.empty(); });
-        if (queue_.empty()) return;  // done and drained
-        scan = std::move(queue_.front());
-        queue_.pop_front();
-        busy_ = true;
-      }
-      map_.insert(scan.origin, scan.points);
-      {
-        std::lock_guard lock(mutex_);
-        busy_ = false;
-      }
-      space_.notify_all();
-    }
-  }
-
-  VoxelMap& map_;
-  std::mutex mutex_;
-  std::condition_variable ready_, space_;
-  std::deque<Scan> queue_;
-  bool done_ = false;
-  bool busy_ = false;  // a scan is being inserted
-  std::thread worker_;
-};
-
 }  // namespace
 
 struct FlightSimulator::Impl {
@@ -178,7 +101,7 @@ struct FlightSimulator::Impl {
                           world.environment().world.wall_height_m + margin));
     }
     result.map = std::make_unique<VoxelMap>(voxels);
-    inserter = std::make_unique<ScanInserter>(*result.map, config.mapping.background_insertion);
+    inserter = std::make_unique<OrderedWorker>(config.mapping.background_insertion);
     last_position = T_W_B_start.translation;
     integrate(T_W_B_start, odometry.estimate());
     log_poses(0, T_W_B_start, odometry.estimate());
@@ -204,7 +127,9 @@ struct FlightSimulator::Impl {
     obstacles.add_scan(static_cast<double>(follower.state().tick) * config.dt,
                        odometry.odometry_pose() * T_B_C, image, camera);
     result.stats.rays += image_points(camera, image, T_W_C_est, config.mapping, points);
-    inserter->submit(T_W_C_est.translation, std::move(points));
+    // Scans go into the map in submission order (on the worker when enabled).
+    inserter->submit([map = result.map.get(), origin = T_W_C_est.translation,
+                      points = std::move(points)] { map->insert(origin, points); });
     points = {};
     ++result.stats.scans;
   }
@@ -262,7 +187,7 @@ struct FlightSimulator::Impl {
   std::array<std::uint8_t, 13> hit{};
   bool in_contact = false;
   SimulationResult result;
-  std::unique_ptr<ScanInserter> inserter;
+  std::unique_ptr<OrderedWorker> inserter;
   ObstacleMemory obstacles;
   std::vector<Eigen::Vector3f> points;
   std::size_t tracked_now = 0;
