@@ -97,6 +97,26 @@ TEST(FrontierCellPlanner, ExploresTheRingRoom) {
   EXPECT_GT(r.planner.segments, 10u);
 }
 
+// The scan insertion and the observed-area raster run on workers by default;
+// on the caller's thread the run must be the same, coverage samples included.
+TEST(FrontierCellPlanner, WorkerThreadsChangeNothing) {
+  const World world = ring_room();
+  ExploreConfig c;
+  c.simulation.follow = FollowMode::kEstimate;
+  c.duration_s = 60.0;
+  FrontierCellPlanner threaded, serial;
+  const ExploreResult a = explore(world, c, 5, threaded);
+  c.simulation.mapping.background_insertion = false;
+  const ExploreResult b = explore(world, c, 5, serial);
+  EXPECT_EQ(a.observed_fraction, b.observed_fraction);
+  EXPECT_EQ(a.observed_wall_fraction, b.observed_wall_fraction);
+  EXPECT_EQ(a.simulation.map->binary(), b.simulation.map->binary());
+  ASSERT_EQ(a.simulation.estimate.poses.size(), b.simulation.estimate.poses.size());
+  EXPECT_EQ(a.simulation.estimate.poses.back().translation,
+            b.simulation.estimate.poses.back().translation);
+  EXPECT_GT(a.observed_fraction.back(), a.observed_fraction.front());
+}
+
 TEST(FrontierCellPlanner, ValidateNamesTheField) {
   FrontierCellPlannerConfig config;
   config.standoff_m = -1.0;
