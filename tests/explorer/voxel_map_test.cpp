@@ -26,15 +26,24 @@ constexpr double kShift = 0.05;
 const test::Box kRoom{{kShift, kShift, kShift}, {6 + kShift, 4 + kShift, 3 + kShift}};
 Eigen::Vector3d at(double x, double y, double z) { return {x + kShift, y + kShift, z + kShift}; }
 
-VoxelMap scanned_room(const VoxelMapConfig& config) {
+render::Scene room_scene() {
   geometry::TriangleMesh mesh;
   test::add_box_faces(mesh, kRoom, true, geometry::TextureClass::kTextured,
                       geometry::TextureClass::kTextured);
-  const render::Scene scene(mesh);
+  return render::Scene(mesh);
+}
+
+render::DepthCameraConfig room_camera(int width, int height) {
   render::DepthCameraConfig cc;
-  cc.width = 160;
-  cc.height = 120;
+  cc.width = width;
+  cc.height = height;
   cc.max_range_m = 8.0;
+  return cc;
+}
+
+VoxelMap scanned_room(const VoxelMapConfig& config) {
+  const render::Scene scene = room_scene();
+  const render::DepthCameraConfig cc = room_camera(160, 120);
   const render::DepthCamera camera(cc);
   VoxelMap map(config);
   // Turn on the spot at the centre, 1.5 m up: 16 headings.
@@ -113,14 +122,8 @@ TEST_P(RoomMap, InsertionMatchesOctomapsInsertPointCloud) {
   reference.setClampingThresMax(config.clamping_max);
   reference.setOccupancyThres(config.occupancy_threshold);
 
-  geometry::TriangleMesh mesh;
-  test::add_box_faces(mesh, kRoom, true, geometry::TextureClass::kTextured,
-                      geometry::TextureClass::kTextured);
-  const render::Scene scene(mesh);
-  render::DepthCameraConfig cc;
-  cc.width = 96;
-  cc.height = 72;
-  cc.max_range_m = 8.0;
+  const render::Scene scene = room_scene();
+  const render::DepthCameraConfig cc = room_camera(96, 72);
   const render::DepthCamera camera(cc);
   for (int k = 0; k < 12; ++k) {
     const double yaw = 0.7 * k;
