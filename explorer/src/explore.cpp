@@ -1,5 +1,6 @@
 #include "fpx/explorer/explore.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -178,11 +179,14 @@ class Run {
   ExploreResult fly(ExplorationPlanner& planner, const ExploreProgress& progress);
 
  private:
-  // The coverage of the true views so far, once the queued ones are in.
+  // The coverage of the true views so far, sampled on the raster's worker
+  // after the views queued before it: the simulation never waits for it.
   void sample_coverage() {
-    observing_.drain();
-    result_.observed_fraction.push_back(observed_.fraction());
-    result_.observed_wall_fraction.push_back(observed_.wall_fraction());
+    observing_.submit([this] {
+      result_.observed_fraction.push_back(observed_.fraction());
+      result_.observed_wall_fraction.push_back(observed_.wall_fraction());
+      latest_fraction_.store(result_.observed_fraction.back());
+    });
   }
 
   const ExploreConfig& config_;
@@ -190,7 +194,8 @@ class Run {
   ObservedArea observed_;
   ExploreResult result_;
   std::optional<Waypoint> pending_fix_;
-  OrderedWorker observing_;  // last: its jobs stop before the members they use go
+  std::atomic<double> latest_fraction_ = 0.0;  // the newest sample, for progress displays
+  OrderedWorker observing_;                    // last: its jobs stop before the members they use go
 };
 
 ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progress) {
@@ -219,9 +224,11 @@ ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progres
     }
     if (sim_.ticks() % per_second == 0) {
       sample_coverage();
-      if (progress) progress(sim_.time(), result_.observed_fraction.back());
+      // The newest sample the worker has taken (this second's or an earlier one).
+      if (progress) progress(sim_.time(), latest_fraction_.load());
     }
   }
+  observing_.drain();
   result_.planner = planner.stats();
   result_.timing = planner.timing();
   result_.simulation = sim_.finish();

@@ -48,7 +48,9 @@ struct ExploreResult {
   FloorPlanReferenceStats floorplan_stats;
 };
 
-/// (simulated seconds, observed fraction).
+/// (simulated seconds, observed fraction): once per simulated second, for a
+/// progress display; the fraction is the newest sample taken so far (the
+/// result's curve has the exact one of every second).
 using ExploreProgress = std::function<void(double, double)>;
 
 /// A run of the built-in planner `config.planner`.
