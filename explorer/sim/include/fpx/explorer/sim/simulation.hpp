@@ -54,7 +54,8 @@ struct MappingConfig {
   /// space along their ray up to the voxel map's max range.
   bool clear_no_return = true;
   /// Insert the scans on a second thread, in order (nothing reads the map
-  /// during the flight), so the map is the same bytes either way.
+  /// during the flight), so the map is the same bytes either way. explore()
+  /// also keeps its evaluation's observed-area raster on a worker by it.
   bool background_insertion = true;
   ObstacleMemoryConfig obstacles;  ///< the short-term obstacle memory of the safety check
 };
