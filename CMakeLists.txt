@@ -53,6 +53,9 @@ find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+# Clipper (polygon offsets) ships a pkg-config file only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(polyclipping REQUIRED IMPORTED_TARGET GLOBAL polyclipping)
 
 include(GNUInstallDirs)
 include(cmake/FpxModule.cmake)

@@ -17,7 +17,7 @@ fi
 
 PACKAGES=(
   cmake ninja-build g++ pkg-config
-  libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev libpolyclipping-dev
   libeigen3-dev libopencv-dev libembree-dev liboctomap-dev libpcl-dev libceres-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libbenchmark-dev
