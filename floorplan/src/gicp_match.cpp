@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "single_thread_kdtree.hpp"
+
 namespace fpx::floorplan::detail {
 
 namespace {
@@ -52,6 +54,8 @@ GicpResult gicp_align(const std::vector<Eigen::Vector2d>& source,
 
   const QuietPcl quiet;
   pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
+  gicp.setSearchMethodTarget(std::make_shared<SingleThreadKdTree>());
+  gicp.setSearchMethodSource(std::make_shared<SingleThreadKdTree>());
   gicp.setInputSource(layered(s, layer_spacing_m));
   gicp.setInputTarget(layered(t, layer_spacing_m));
   gicp.setMaxCorrespondenceDistance(max_correspondence_m);

@@ -293,6 +293,20 @@ TEST(Planner, TourCostPullsTowardsTheNextTourVertex) {
   EXPECT_GT(planner.nodes()[2].value, planner.nodes()[1].value);
 }
 
+// A run's output folder named like the planner (`-o rcp`, then `--planner rcp`
+// from the same directory) is not a preset file: the built-in one is read, and
+// the folder itself read as a preset is a one-line input error.
+TEST(PlannerPreset, ADirectoryNamedLikeABuiltInIsNotAPreset) {
+  const auto dir = std::filesystem::temp_directory_path() / "fpx_preset_dir_test";
+  std::filesystem::create_directories(dir / "rcp");
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  EXPECT_EQ(load_planner_preset("rcp").name, "rcp");
+  EXPECT_THROW(read_planner_preset("rcp"), geometry::InputError);
+  std::filesystem::current_path(cwd);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(PlannerPreset, BuiltInPresetsLoadAndUnknownKeysAreRejected) {
   for (const char* name : {"rcp", "aep", "rh-nbvp", "frontier", "dap", "dap-tsp", "dafp",
                            "dafp-tsp", "uap", "uap-tsp"})

@@ -52,6 +52,7 @@ void require_keys(const YAML::Node& doc, const std::string& path, CostKind cost)
 }  // namespace
 
 PlannerConfig read_planner_preset(const std::string& path) {
+  if (!geometry::is_file(path)) throw InputError(path, "not a readable preset file");
   YAML::Node doc;
   try {
     doc = YAML::LoadFile(path);
@@ -166,10 +167,12 @@ PlannerConfig read_planner_preset(const std::string& path) {
 }
 
 PlannerConfig load_planner_preset(const std::string& name_or_path) {
-  if (geometry::path_exists(name_or_path)) return read_planner_preset(name_or_path);
+  // A file of that name first; a directory named like a built-in (a run's
+  // output folder, say) is not a preset.
+  if (geometry::is_file(name_or_path)) return read_planner_preset(name_or_path);
   const auto dir = floorplan::assets_dir() / "planners";
   const auto path = dir / (name_or_path + ".yaml");
-  if (!geometry::path_exists(path))
+  if (!geometry::is_file(path))
     throw InputError(name_or_path,
                      "no such preset file nor built-in planner (in " + dir.string() + ")");
   return read_planner_preset(path.string());
