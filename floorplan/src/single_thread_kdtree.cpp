@@ -28,8 +28,7 @@ void SingleThreadKdTree::setInputCloud(const PointCloudConstPtr& cloud,
 int SingleThreadKdTree::nearestKSearch(const pcl::PointXYZ& point, int k, pcl::Indices& k_indices,
                                        std::vector<float>& k_sqr_distances) const {
   if (!index_ || k > KNN_HEAP_THRESHOLD)  // FLANN would use its heap result set
-    return pcl::search::KdTree<pcl::PointXYZ>::nearestKSearch(point, k, k_indices,
-                                                              k_sqr_distances);
+    return pcl::search::KdTree<pcl::PointXYZ>::nearestKSearch(point, k, k_indices, k_sqr_distances);
   // pcl::KdTreeFLANN::nearestKSearch: k clamped to the cloud, outputs sized k.
   const auto n = static_cast<int>(xyz_.size() / 3);
   k = std::clamp(k, 0, n);

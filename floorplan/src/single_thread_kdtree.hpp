@@ -1,10 +1,10 @@
 #pragma once
 // Internal to the floor-plan matching (PCL headers stay out of public ones).
 
-#include <flann/flann.hpp>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
 
+#include <flann/flann.hpp>
 #include <memory>
 #include <vector>
 

@@ -1,8 +1,7 @@
 #include "fpx/geometry/offset.hpp"
 
-#include <polyclipping/clipper.hpp>
-
 #include <cmath>
+#include <polyclipping/clipper.hpp>
 #include <stdexcept>
 
 #include "fpx/geometry/validate.hpp"

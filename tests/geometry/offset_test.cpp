@@ -97,10 +97,10 @@ bool in_any(const std::vector<PolygonWithHoles>& regions, const Point2& p) {
 // a 2 cm grid over a room with an L-shaped outline and sharp, square and
 // many-sided pillars.
 TEST(Offset, AgreesWithTheDistanceToTheWalls) {
-  PolygonWithHoles room{Ring{{{0, 0}, {12, 0}, {12, 5}, {7, 5}, {7, 9}, {0, 9}}},
-                        {pillar(2.0, 2.0, 0.6, 3, 0.3), pillar(5.0, 2.5, 0.5, 4, 0.0),
-                         pillar(9.5, 2.5, 0.7, 7, 0.1), pillar(3.0, 6.5, 0.4, 12, 0.0),
-                         pillar(5.5, 7.0, 0.8, 3, 2.0)}};
+  PolygonWithHoles room{
+      Ring{{{0, 0}, {12, 0}, {12, 5}, {7, 5}, {7, 9}, {0, 9}}},
+      {pillar(2.0, 2.0, 0.6, 3, 0.3), pillar(5.0, 2.5, 0.5, 4, 0.0), pillar(9.5, 2.5, 0.7, 7, 0.1),
+       pillar(3.0, 6.5, 0.4, 12, 0.0), pillar(5.5, 7.0, 0.8, 3, 2.0)}};
   ASSERT_FALSE(find_polygon_problem(room));
   const double r = 0.45;
   const auto out = shrink(room, r);
