@@ -30,6 +30,12 @@ if(TARGET explorer_test)
   target_include_directories(explorer_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})
   target_link_libraries(explorer_test PRIVATE ${OCTOMAP_LIBRARIES})
 endif()
+if(TARGET floorplan_test)
+  # single_thread_kdtree_test checks an internal PCL adapter against PCL's own tree.
+  target_include_directories(floorplan_test PRIVATE ${CMAKE_SOURCE_DIR}/floorplan/src)
+  target_include_directories(floorplan_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(floorplan_test PRIVATE ${PCL_LIBRARIES})
+endif()
 if(TARGET coverage_test)
   # The route free-space test reads the source maps itself (OpenCV, yaml-cpp), not via fpx.
   target_link_libraries(coverage_test PRIVATE opencv_core opencv_imgcodecs yaml-cpp)
