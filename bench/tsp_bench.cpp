@@ -3,6 +3,7 @@
 //
 //   tsp_bench [OUTPUT.md] [--time-limit S] [--max-iterations N] [--seed N]
 //             [--extra DIR]... [--baseline FILE.csv]
+//             [--kick-max-segment N] [--global-kick-one-in N] [--min-n N]
 //
 // Instances come from $FPX_DATA_DIR/tsplib (else the FPX_DATA_DIR baked in at
 // build time) and from every --extra DIR (also $FPX_TSPLIB_EXTRA, directories
@@ -53,6 +54,7 @@ struct Instance {
   fs::path file;
   std::string name, source;
   long long optimum = 0;
+  std::size_t dimension = 0;  // as optimal_values.csv states it [nodes]
 };
 
 struct Baseline {
@@ -84,7 +86,8 @@ std::vector<Instance> list_instances(const fs::path& dir, const std::string& sou
   while (std::getline(csv, line)) {
     const auto f = split(line, ',');
     if (f.size() < 4) continue;
-    out.push_back({dir / (f[0] + ".tsp"), f[0], f.size() > 4 ? f[4] : source, std::stoll(f[3])});
+    out.push_back({dir / (f[0] + ".tsp"), f[0], f.size() > 4 ? f[4] : source, std::stoll(f[3]),
+                   std::stoull(f[1])});
   }
   return out;
 }
@@ -187,6 +190,7 @@ int main(int argc, char** argv) {
   if (const char* env = std::getenv("FPX_TSPLIB_EXTRA"); env && *env) extra_dirs = split(env, ':');
   fpx::coverage::TspConfig config;
   bool iterations_given = false;
+  std::size_t min_n = 0;  // skip smaller instances [nodes]
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--max-iterations" && i + 1 < argc) {
@@ -196,6 +200,12 @@ int main(int argc, char** argv) {
       config.time_limit_s = std::stod(argv[++i]);
     } else if (a == "--seed" && i + 1 < argc) {
       config.seed = std::stoull(argv[++i]);
+    } else if (a == "--kick-max-segment" && i + 1 < argc) {
+      config.kick_max_segment = std::stoull(argv[++i]);
+    } else if (a == "--global-kick-one-in" && i + 1 < argc) {
+      config.global_kick_one_in = std::stoull(argv[++i]);
+    } else if (a == "--min-n" && i + 1 < argc) {
+      min_n = std::stoull(argv[++i]);
     } else if (a == "--extra" && i + 1 < argc) {
       extra_dirs.push_back(argv[++i]);
     } else if (a == "--baseline" && i + 1 < argc) {
@@ -225,6 +235,7 @@ int main(int argc, char** argv) {
       baseline_path.empty() ? std::map<std::string, Baseline>{} : read_baseline(baseline_path);
   std::vector<Row> rows;
   for (const Instance& instance : instances) {
+    if (instance.dimension < min_n) continue;
     rows.push_back(solve(instance, config));
     const Row& r = rows.back();
     std::fprintf(stderr,
@@ -239,7 +250,9 @@ int main(int argc, char** argv) {
      << (config.max_iterations == std::numeric_limits<std::uint64_t>::max()
              ? std::string("unbounded")
              : std::to_string(config.max_iterations))
-     << ", seed = " << config.seed << ", other TspConfig fields at their defaults.\n\n"
+     << ", seed = " << config.seed << ", kick_max_segment = " << config.kick_max_segment
+     << ", global_kick_one_in = " << config.global_kick_one_in
+     << ", other TspConfig fields at their defaults.\n\n"
      << table(rows, old) << "\n"
      << summary(rows, old, 0) << summary(rows, old, 100);
   std::cout << md.str();
