@@ -4,6 +4,7 @@
 //   tsp_bench [OUTPUT.md] [--time-limit S] [--max-iterations N] [--seed N]
 //             [--extra DIR]... [--baseline FILE.csv]
 //             [--kick-max-segment N] [--global-kick-one-in N] [--min-n N]
+//             [--neighbours N]
 //
 // Instances come from $FPX_DATA_DIR/tsplib (else the FPX_DATA_DIR baked in at
 // build time) and from every --extra DIR (also $FPX_TSPLIB_EXTRA, directories
@@ -204,6 +205,8 @@ int main(int argc, char** argv) {
       config.kick_max_segment = std::stoull(argv[++i]);
     } else if (a == "--global-kick-one-in" && i + 1 < argc) {
       config.global_kick_one_in = std::stoull(argv[++i]);
+    } else if (a == "--neighbours" && i + 1 < argc) {
+      config.neighbours = std::stoull(argv[++i]);
     } else if (a == "--min-n" && i + 1 < argc) {
       min_n = std::stoull(argv[++i]);
     } else if (a == "--extra" && i + 1 < argc) {
@@ -252,6 +255,7 @@ int main(int argc, char** argv) {
              : std::to_string(config.max_iterations))
      << ", seed = " << config.seed << ", kick_max_segment = " << config.kick_max_segment
      << ", global_kick_one_in = " << config.global_kick_one_in
+     << ", neighbours = " << config.neighbours
      << ", other TspConfig fields at their defaults.\n\n"
      << table(rows, old) << "\n"
      << summary(rows, old, 0) << summary(rows, old, 100);
