@@ -255,8 +255,7 @@ int main(int argc, char** argv) {
              : std::to_string(config.max_iterations))
      << ", seed = " << config.seed << ", kick_max_segment = " << config.kick_max_segment
      << ", global_kick_one_in = " << config.global_kick_one_in
-     << ", neighbours = " << config.neighbours
-     << ", other TspConfig fields at their defaults.\n\n"
+     << ", neighbours = " << config.neighbours << ", other TspConfig fields at their defaults.\n\n"
      << table(rows, old) << "\n"
      << summary(rows, old, 0) << summary(rows, old, 100);
   std::cout << md.str();
