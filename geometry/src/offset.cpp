@@ -69,7 +69,15 @@ std::vector<PolygonWithHoles> shrink(const PolygonWithHoles& region, double radi
   if (const auto problem = find_polygon_problem(region))
     throw std::invalid_argument("shrink: invalid region: " + *problem);
   if (radius_m == 0.0) return {region};
-  const Frame frame{bounding_box(region).center()};
+  const Eigen::AlignedBox2d box = bounding_box(region);
+  // Every point of the region is within half the box's smaller side of a wall.
+  if (radius_m > 0.5 * box.sizes().minCoeff()) return {};
+  // Clipper's coordinates reach 4.6e18 units; beyond ~1e11 m the integers
+  // would overflow before Clipper could reject them.
+  constexpr double kMaxHalfExtent_m = 1e11;
+  if (0.5 * box.sizes().maxCoeff() + radius_m > kMaxHalfExtent_m)
+    throw std::invalid_argument("shrink: the region is too large (more than 1e11 m across)");
+  const Frame frame{box.center()};
   ClipperLib::ClipperOffset offset(kMiterLimit);
   offset.AddPath(to_path(region.outer, frame), ClipperLib::jtMiter, ClipperLib::etClosedPolygon);
   for (const Ring& hole : region.holes)
@@ -78,7 +86,7 @@ std::vector<PolygonWithHoles> shrink(const PolygonWithHoles& region, double radi
   try {
     offset.Execute(tree, -radius_m / kUnit_m);
   } catch (const ClipperLib::clipperException&) {
-    throw std::invalid_argument("shrink: the region's coordinates are too large (beyond 4e11 m)");
+    throw std::invalid_argument("shrink: the polygon offset failed on this region");
   }
   std::vector<PolygonWithHoles> result;
   collect(tree, frame, result);

@@ -139,6 +139,9 @@ TEST(Offset, ZeroAndInvalidRadius) {
   EXPECT_THROW(shrink(square, -0.1), std::invalid_argument);
   EXPECT_THROW(shrink(square, std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
   EXPECT_THROW(shrink({rect(0, 0, 2, 2, false), {}}, 0.1), std::invalid_argument);
+  // Beyond Clipper's integer range: rejected, not overflowed.
+  EXPECT_THROW(shrink({rect(0, 0, 1e12, 1e12), {}}, 0.1), std::invalid_argument);
+  EXPECT_TRUE(shrink({rect(0, 0, 2, 2), {}}, 1e12).empty());
 }
 
 }  // namespace
