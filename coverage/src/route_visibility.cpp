@@ -28,7 +28,7 @@ RouteResult plan_visibility_route(const floorplan::Plan& plan, const RouteStart&
     throw std::invalid_argument("VisibilityGraph: robot_radius_m must be >= 0");
   if (const auto problem = geometry::find_polygon_problem(plan.free))
     throw std::invalid_argument("VisibilityGraph: invalid free region: " + *problem);
-  // The eroded space once: the straight skeleton is the costliest step on SLAM maps.
+  // The eroded space once (geometry::shrink), shared with the start search.
   std::vector<geometry::PolygonWithHoles> eroded =
       !resolved.eroded.empty() && resolved.robot_radius_m == config.robot_radius_m ? resolved.eroded
       : config.robot_radius_m > 0.0 ? geometry::shrink(plan.free, config.robot_radius_m)

@@ -138,7 +138,7 @@ PolygonSet face_region(Arrangement::Face_const_handle face,
 // `tolerance_m` (Minkowski sum with a square of side 2t, exact). Features drawn to meet
 // (a wall ending on a window, a door edge on a wall face) rarely meet exactly once
 // projected to metres: a T-junction misses by 1e-10 m, and the Boolean difference would
-// leave a sliver that no robot fits and later stages (straight skeletons) cannot digest.
+// leave a sliver that no robot fits and later stages (the erosion, visibility) cannot digest.
 std::vector<CgalPwh> validated(const std::vector<geometry::PolygonWithHoles>& polygons,
                                double tolerance_m, const std::string& what,
                                const std::string& file) {
