@@ -1,6 +1,7 @@
 #include "single_thread_kdtree.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace fpx::floorplan::detail {
@@ -43,7 +44,7 @@ int SingleThreadKdTree::nearestKSearch(const pcl::PointXYZ& point, int k, pcl::I
   result.clear();
   index_->findNeighbors(result, query, params);
   const std::size_t found = std::min(result.size(), static_cast<std::size_t>(k));
-  std::vector<std::size_t> ids(found);
+  std::array<std::size_t, KNN_HEAP_THRESHOLD> ids;  // k <= the threshold: no allocation per query
   result.copy(ids.data(), k_sqr_distances.data(), found, true);
   for (std::size_t i = 0; i < found; ++i) k_indices[i] = static_cast<pcl::index_t>(ids[i]);
   return static_cast<int>(found);

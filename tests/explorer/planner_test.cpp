@@ -19,6 +19,7 @@
 #include "fpx/explorer/sim/observed_area.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "fpx/render/depth_camera.hpp"
+#include "temp_path.hpp"
 
 namespace fpx::explorer {
 namespace {
@@ -297,7 +298,7 @@ TEST(Planner, TourCostPullsTowardsTheNextTourVertex) {
 // from the same directory) is not a preset file: the built-in one is read, and
 // the folder itself read as a preset is a one-line input error.
 TEST(PlannerPreset, ADirectoryNamedLikeABuiltInIsNotAPreset) {
-  const auto dir = std::filesystem::temp_directory_path() / "fpx_preset_dir_test";
+  const auto dir = fpx::test::temp_path("preset_dir_test");
   std::filesystem::create_directories(dir / "rcp");
   const auto cwd = std::filesystem::current_path();
   std::filesystem::current_path(dir);
