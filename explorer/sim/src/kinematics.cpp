@@ -72,9 +72,35 @@ void WaypointFollower::push(const std::vector<Waypoint>& waypoints) {
   queue_.insert(queue_.end(), waypoints.begin(), waypoints.end());
 }
 
+void WaypointFollower::fly_through(const std::vector<Waypoint>& waypoints,
+                                   const CornerPathConfig& corners, double last_leg_cone_rad) {
+  if (!idle()) throw std::logic_error("WaypointFollower::fly_through: the MAV is not idle");
+  CornerPath path(config_, corners, rest_, waypoints, last_leg_cone_rad);
+  path_start_ = static_cast<double>(state_.tick) * config_.dt;
+  path_ = std::move(path);
+}
+
 void WaypointFollower::clear_queue() { queue_.clear(); }
 
-bool WaypointFollower::idle() const { return !active_ && queue_.empty(); }
+bool WaypointFollower::idle() const { return !active_ && !path_ && queue_.empty(); }
+
+void WaypointFollower::step_path(double t) {
+  const double tau = t - path_start_;
+  const CornerPath::Sample s = path_->at(tau);
+  // The yaw turns towards the commanded one at yaw_rate_max at most.
+  const double step = config_.yaw_rate_max * config_.dt;
+  const double turn = std::clamp(s.commanded_yaw - state_.yaw, -step, step);
+  const double yaw = std::abs(s.commanded_yaw - state_.yaw) <= step ? s.commanded_yaw
+                                                                    : state_.yaw + turn;
+  state_.yaw_rate = (yaw - state_.yaw) / config_.dt;
+  state_.yaw = yaw;
+  state_.T_W_B = pose_of(s.position, yaw);
+  state_.velocity = s.velocity;
+  if (tau >= path_->duration() && yaw == s.commanded_yaw) {
+    rest_ = {s.position, yaw};
+    path_.reset();
+  }
+}
 
 bool WaypointFollower::start_next_segment(double start_time) {
   if (queue_.empty()) return false;
@@ -111,6 +137,10 @@ void WaypointFollower::evaluate(double t) {
 const MavState& WaypointFollower::step() {
   ++state_.tick;
   const double t = static_cast<double>(state_.tick) * config_.dt;
+  if (path_) {
+    step_path(t);
+    return state_;
+  }
   if (!active_ && !start_next_segment(t - config_.dt)) {
     state_.velocity.setZero();
     state_.yaw_rate = 0.0;

@@ -207,15 +207,23 @@ FlightSimulator::~FlightSimulator() {
 
 bool FlightSimulator::idle() const { return impl_->follower.idle(); }
 
-void FlightSimulator::command(const Waypoint& target_in) {
-  Waypoint target = target_in;
-  if (impl_->config.follow == FollowMode::kEstimate) {
-    // Drift D = T_W_B_true T_W_B_est^-1 (yaw and translation only).
-    const geometry::SE3 D = impl_->follower.state().T_W_B * impl_->odometry.estimate().inverse();
-    target.position = D * target.position;
-    target.yaw += yaw_of(D.rotation_matrix());
-  }
-  impl_->follower.push(target);
+Waypoint FlightSimulator::to_true_frame(const Waypoint& target) const {
+  if (impl_->config.follow != FollowMode::kEstimate) return target;
+  // Drift D = T_W_B_true T_W_B_est^-1 (yaw and translation only).
+  const geometry::SE3 D = impl_->follower.state().T_W_B * impl_->odometry.estimate().inverse();
+  return {D * target.position, target.yaw + yaw_of(D.rotation_matrix())};
+}
+
+void FlightSimulator::command(const Waypoint& target) {
+  impl_->follower.push(to_true_frame(target));
+}
+
+void FlightSimulator::command_path(const std::vector<Waypoint>& waypoints,
+                                   const CornerPathConfig& corners, double last_leg_cone_rad) {
+  std::vector<Waypoint> path;
+  path.reserve(waypoints.size());
+  for (const Waypoint& w : waypoints) path.push_back(to_true_frame(w));
+  impl_->follower.fly_through(path, corners, last_leg_cone_rad);
 }
 
 void FlightSimulator::tick() { impl_->tick(); }

@@ -7,32 +7,14 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <vector>
 
+#include "fpx/explorer/sim/corner_path.hpp"
+#include "fpx/explorer/sim/motion.hpp"
 #include "fpx/geometry/se3.hpp"
 
 namespace fpx::explorer {
-
-struct KinematicsConfig {
-  double v_max = 1.0;          ///< maximum speed along a segment [m/s], > 0
-  double a_max = 1.0;          ///< maximum acceleration / deceleration [m/s^2], > 0
-  double yaw_rate_max = 1.57;  ///< maximum yaw rate [rad/s], > 0
-  double dt = 0.05;            ///< fixed simulation step [s], > 0
-};
-
-struct Waypoint {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m], world frame
-  double yaw = 0.0;                                    ///< heading about world z [rad]
-};
-
-/// True MAV state at one tick (simulator side: this is ground truth).
-struct MavState {
-  std::int64_t tick = 0;                               ///< [-]
-  geometry::SE3 T_W_B;                                 ///< true body pose (body x forward)
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< [m/s], world frame
-  double yaw = 0.0;                                    ///< [rad], unwrapped
-  double yaw_rate = 0.0;                               ///< [rad/s]
-};
 
 /// Closed-form rest-to-rest trapezoid (triangle when too short to reach v_max).
 struct TrapezoidProfile {
@@ -58,9 +40,13 @@ class WaypointFollower {
 
   void push(const Waypoint& waypoint);
   void push(const std::vector<Waypoint>& waypoints);
+  /// Flies through `waypoints` without stopping at their corners (CornerPath),
+  /// the yaw following the commanded one within yaw_rate_max; only when idle.
+  void fly_through(const std::vector<Waypoint>& waypoints, const CornerPathConfig& corners,
+                   double last_leg_cone_rad);
   /// Drops the queued waypoints (the current segment is finished first).
   void clear_queue();
-  /// True when no segment is active and none is queued.
+  /// True when no segment or path is active and none is queued.
   bool idle() const;
   /// Advances one tick and returns the new state.
   const MavState& step();
@@ -79,6 +65,7 @@ class WaypointFollower {
   };
   bool start_next_segment(double start_time);
   void evaluate(double t);
+  void step_path(double t);
 
   KinematicsConfig config_;
   MavState state_;
@@ -86,6 +73,8 @@ class WaypointFollower {
   std::deque<Waypoint> queue_;
   Segment segment_;
   bool active_ = false;
+  std::optional<CornerPath> path_;  // a fly-through path in flight
+  double path_start_ = 0.0;         // [s] since the follower was created
 };
 
 }  // namespace fpx::explorer

@@ -127,6 +127,11 @@ class FlightSimulator {
   /// Queues a waypoint; with FollowMode::kEstimate it is in the agent's frame
   /// and mapped through the current drift.
   void command(const Waypoint& target);
+  /// Flies through `waypoints` without stopping at their corners (CornerPath;
+  /// the yaw on the last leg turns towards its yaw within `last_leg_cone_rad`).
+  /// Only when idle; the waypoints are mapped like command()'s.
+  void command_path(const std::vector<Waypoint>& waypoints, const CornerPathConfig& corners,
+                    double last_leg_cone_rad);
   void tick();
 
   std::int64_t ticks() const;
@@ -168,6 +173,9 @@ class FlightSimulator {
   SimulationResult finish();
 
  private:
+  // A waypoint of the agent's frame where the follower must fly to.
+  Waypoint to_true_frame(const Waypoint& target) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,70 @@
+#pragma once
+// A flight through a polyline of waypoints that does not stop at its corners:
+// straight legs with linear segments and parabolic blends (LSPB, Craig,
+// "Introduction to Robotics", ch. 7). Each corner is rounded by one piece of
+// constant acceleration; the corner speed is the highest one whose blend
+// stays within a_max, lets the yaw turn within yaw_rate_max and cuts the
+// corner by at most `corner_deviation_max_m`. Between the blends each leg
+// runs a trapezoid from one corner speed to the next. The path starts and
+// ends at rest. Position and velocity are closed-form functions of time.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "fpx/explorer/sim/motion.hpp"
+
+namespace fpx::explorer {
+
+struct CornerPathConfig {
+  /// The farthest the blend may pass from a corner: the chord cut of a blend
+  /// of duration t_b and velocity change dv is |dv| t_b / 8 [m], > 0.
+  double corner_deviation_max_m = 0.1;
+  /// Corners turning by less than this are flown at full speed [rad], >= 0.
+  double straight_angle_rad = 1e-6;
+};
+
+class CornerPath {
+ public:
+  /// One piece of constant acceleration: p(tau) = p0 + v0 tau + acc tau^2 / 2,
+  /// and the yaw the camera is commanded to, linear from yaw0 to yaw1.
+  struct Piece {
+    double t0 = 0.0;        ///< start time since the path began [s]
+    double duration = 0.0;  ///< [s]
+    Eigen::Vector3d p0 = Eigen::Vector3d::Zero();   ///< [m]
+    Eigen::Vector3d v0 = Eigen::Vector3d::Zero();   ///< [m/s]
+    Eigen::Vector3d acc = Eigen::Vector3d::Zero();  ///< [m/s^2]
+    double yaw0 = 0.0;                              ///< commanded yaw at the start [rad]
+    double yaw1 = 0.0;                              ///< ... at the end [rad]
+  };
+
+  /// From rest at `start` through `waypoints` to rest at the last one. The
+  /// commanded yaw faces each leg (unwrapped from start.yaw); on the last leg
+  /// it is the last waypoint's yaw as far as `last_leg_cone_rad` from the
+  /// leg's heading allows. Waypoints closer than 1 mm to the previous are dropped.
+  CornerPath(const KinematicsConfig& limits, const CornerPathConfig& config, const Waypoint& start,
+             const std::vector<Waypoint>& waypoints, double last_leg_cone_rad);
+
+  double duration() const { return duration_; }  ///< [s]
+  bool empty() const { return pieces_.empty(); }
+  const std::vector<Piece>& pieces() const { return pieces_; }
+  /// The speed at each interior corner, in order [m/s].
+  const std::vector<double>& corner_speeds() const { return corner_speeds_; }
+  /// Where the path ends and the yaw commanded there.
+  const Waypoint& end() const { return end_; }
+
+  struct Sample {
+    Eigen::Vector3d position;
+    Eigen::Vector3d velocity;
+    double commanded_yaw = 0.0;
+  };
+  /// The state at time t since the path began (clamped to [0, duration]).
+  Sample at(double t) const;
+
+ private:
+  std::vector<Piece> pieces_;
+  std::vector<double> corner_speeds_;
+  Waypoint end_;
+  double duration_ = 0.0;
+};
+
+}  // namespace fpx::explorer
