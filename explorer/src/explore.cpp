@@ -122,6 +122,13 @@ class TimedPlanner final : public ExplorationPlanner {
   bool segment_clear(AgentView& view, const Eigen::Vector3d& a, const Eigen::Vector3d& b) override {
     return inner_->segment_clear(view, a, b);
   }
+  std::vector<Waypoint> legs_ahead(AgentView& view, const Waypoint& from,
+                                   std::size_t max_legs) override {
+    const auto start = Clock::now();
+    std::vector<Waypoint> legs = inner_->legs_ahead(view, from, max_legs);
+    timing_.next_wall_s += seconds_since(start);
+    return legs;
+  }
   void apply_correction(const geometry::SE3& C) override { inner_->apply_correction(C); }
   PlannerStats stats() const override { return inner_->stats(); }
   const PlannerTiming& timing() const { return timing_; }
@@ -211,7 +218,12 @@ ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progres
     // A diverged estimator (the agent knows: its tracking is lost) makes the
     // agent hold its position for the rest of the run, as a real MAV would
     // rather than fly on a pose it cannot trust.
-    if (sim_.idle() && !sim_.odometry().divergence_detected()) executor.step(sim_, view, planner);
+    if (!sim_.odometry().divergence_detected()) {
+      if (sim_.idle())
+        executor.step(sim_, view, planner);
+      else
+        executor.monitor(sim_, view, planner);  // a fly-through path in flight
+    }
     sim_.tick();
     if (pending_fix_) {
       sim_.add_floorplan_fix(*pending_fix_);
@@ -242,7 +254,10 @@ ExploreResult explore_fuel(const World& world, const ExploreConfig& config, std:
   fuel.v_max_mps = config.simulation.kinematics.v_max;
   fuel.yaw_rate_max_radps = config.simulation.kinematics.yaw_rate_max;
   FuelPlanner planner(fuel);
-  Run run(world, config, seed);
+  ExploreConfig flight = config;
+  flight.executor.fly_through_corners = fuel.fly_through_corners;
+  flight.executor.corners.corner_deviation_max_m = fuel.corner_deviation_max_m;
+  Run run(world, flight, seed);
   return run.fly(planner, progress);
 }
 

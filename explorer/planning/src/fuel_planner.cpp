@@ -314,6 +314,22 @@ bool FuelPlanner::segment_clear(AgentView& view, const Eigen::Vector3d& a,
   return false;
 }
 
+std::vector<Waypoint> FuelPlanner::legs_ahead(AgentView& view, const Waypoint& from,
+                                             std::size_t max_legs) {
+  std::vector<Waypoint> out;
+  Eigen::Vector3d previous = from.position;
+  while (!route_.empty() && out.size() < max_legs) {
+    const Waypoint leg = route_.front();
+    // A refused leg clears the route: it is planned again where the path ends.
+    if (!segment_clear(view, previous, leg.position)) break;
+    route_.pop_front();
+    ++stats_.segments;
+    out.push_back(leg);
+    previous = leg.position;
+  }
+  return out;
+}
+
 void FuelPlanner::apply_correction(const geometry::SE3& C) {
   // The route and the agent's path are in the estimated frame; the clusters,
   // their viewpoints (the target's too) and the flight height are cells and

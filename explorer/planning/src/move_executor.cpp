@@ -24,13 +24,14 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
     case Phase::kLooking:
       if (sim.time() + 1e-9 < look_until_) break;  // hover until a new depth image is in
       if (planner.segment_clear(view, agent.position, goal_.position)) {
-        sim.command({goal_.position, heading_});
+        fly(sim, view, planner, heading_);
         phase_ = Phase::kFlying;
       } else {
         phase_ = Phase::kPlan;  // what the camera sees now blocks it: plan again
       }
       break;
     case Phase::kFlying:
+      path_.clear();
       if (config_.turn_to_view_yaw)
         sim.command({agent.position, goal_.yaw});  // the view the node was chosen for
       phase_ = Phase::kPlan;
@@ -38,22 +39,43 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
   }
 }
 
+void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
+  if (path_.empty() || braking_ || sim.next_scan_tick() != sim.ticks()) return;
+  const std::optional<std::size_t> leg = sim.path_leg();
+  if (!leg) return;
+  Eigen::Vector3d from = view.estimate().position;
+  for (std::size_t j = *leg; j < std::min(path_.size(), *leg + 2); ++j) {
+    if (!planner.segment_clear(view, from, path_[j].position)) {
+      sim.brake();
+      braking_ = true;
+      phase_ = Phase::kPlan;  // at rest: plan again from there
+      return;
+    }
+    from = path_[j].position;
+  }
+}
+
 void MoveExecutor::plan(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
+  path_.clear();
+  braking_ = false;
   const Waypoint agent = view.estimate();
   // A well-tracked move may be long, short and unfaced, and may yaw on the way.
   const bool well_tracked = view.tracked_landmarks() >= config_.well_tracked_min_landmarks;
+  well_tracked_ = well_tracked;
   goal_ = planner.next(
       view, well_tracked ? std::nullopt : std::optional(config_.max_segment_few_landmarks_m));
   const Eigen::Vector2d move = (goal_.position - agent.position).head<2>();
   const double unfaced_max_m =
       well_tracked ? config_.turn_min_distance_m : config_.turn_min_distance_few_landmarks_m;
+  // This move's flight cone: none while the VIO tracks few landmarks.
+  const double flight_cone = well_tracked ? config_.flight_cone_rad() : 0.0;
+  flight_cone_ = flight_cone;
   if (!config_.face_the_move || move.norm() <= unfaced_max_m) {
-    sim.command(goal_);
+    // Short moves fly unfaced; a path then turns to the view at its end.
+    if (fly(sim, view, planner, goal_.yaw)) phase_ = Phase::kFlying;
     return;
   }
   const double move_heading = std::atan2(move.y(), move.x());
-  // This move's flight cone: none while the VIO tracks few landmarks.
-  const double flight_cone = well_tracked ? config_.flight_cone_rad() : 0.0;
   const double cone = config_.look_ahead_half_angle_rad;
   const double off = std::remainder(agent.yaw - move_heading, 2.0 * std::numbers::pi);
   // Fly towards the node's view yaw as far as the flight cone allows:
@@ -69,6 +91,24 @@ void MoveExecutor::plan(FlightSimulator& sim, AgentView& view, ExplorationPlanne
   // Turn until the move lies on the flight cone's near edge.
   sim.command({agent.position, move_heading + std::copysign(flight_cone, off)});
   phase_ = Phase::kTurned;
+}
+
+bool MoveExecutor::fly(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner,
+                       double yaw) {
+  if (config_.fly_through_corners && well_tracked_ && config_.fly_through_max_legs >= 2) {
+    std::vector<Waypoint> path{goal_};
+    const std::vector<Waypoint> ahead =
+        planner.legs_ahead(view, goal_, config_.fly_through_max_legs - 1);
+    if (!ahead.empty()) {
+      path.insert(path.end(), ahead.begin(), ahead.end());
+      sim.command_path(path, config_.corners, flight_cone_);
+      path_ = path;
+      goal_ = path.back();  // its view yaw is turned to at the end
+      return true;
+    }
+  }
+  sim.command({goal_.position, yaw});
+  return false;
 }
 
 }  // namespace fpx::explorer

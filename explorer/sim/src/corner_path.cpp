@@ -104,14 +104,16 @@ CornerPath::CornerPath(const KinematicsConfig& limits, const CornerPathConfig& c
   corner_speeds_.assign(v.begin() + 1, v.end() - 1);
 
   double t = 0.0;
+  std::size_t leg = 0;
   const auto add = [&](double duration, const Eigen::Vector3d& p0, const Eigen::Vector3d& v0,
                        const Eigen::Vector3d& acc, double yaw0, double yaw1) {
     if (duration <= 0.0) return;
-    pieces_.push_back({t, duration, p0, v0, acc, yaw0, yaw1});
+    pieces_.push_back({t, duration, p0, v0, acc, yaw0, yaw1, leg});
     t += duration;
   };
   const double a = limits.a_max;
   for (std::size_t j = 0; j < legs; ++j) {
+    leg = j;
     const double yaw = j + 1 == legs ? last_yaw : heading[j];
     // The straight part: va -> v_peak -> vb, v_peak^2 = min(v_max^2, a L' + (va^2 + vb^2) / 2).
     const double va = v[j], vb = v[j + 1];
@@ -131,19 +133,41 @@ CornerPath::CornerPath(const KinematicsConfig& limits, const CornerPathConfig& c
     // The blend round corner j + 1: velocity vb u_j -> vb u_{j+1}.
     const double tb = blend.blend_time(corner[j + 1], vb);
     const double next_yaw = j + 2 == legs ? last_yaw : heading[j + 1];
+    leg = j + 1;
     add(tb, points[j + 1] - u[j] * h1, u[j] * vb, vb * (u[j + 1] - u[j]) / std::max(tb, 1e-12),
         yaw, next_yaw);
   }
   duration_ = t;
 }
 
-CornerPath::Sample CornerPath::at(double t) const {
-  if (pieces_.empty()) return {end_.position, Eigen::Vector3d::Zero(), end_.yaw};
-  if (t >= duration_) return {end_.position, Eigen::Vector3d::Zero(), pieces_.back().yaw1};
+CornerPath CornerPath::braking(const Eigen::Vector3d& p, const Eigen::Vector3d& v, double yaw,
+                               double a_max) {
+  CornerPath path;
+  const double speed = v.norm();
+  // x(tau) = p + v tau - a v^ tau^2 / 2 until tau = |v| / a, |v|^2 / (2 a) on.
+  path.end_ = {speed > 0.0 ? Eigen::Vector3d(p + (0.5 * speed / a_max) * v) : p, yaw};
+  if (speed > 0.0) {
+    path.pieces_.push_back({0.0, speed / a_max, p, v, -(a_max / speed) * v, yaw, yaw, 0});
+    path.duration_ = speed / a_max;
+  }
+  return path;
+}
+
+const CornerPath::Piece& CornerPath::piece_at(double t) const {
   // The last piece starting at or before t.
   auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
                              [](double time, const Piece& p) { return time < p.t0; });
-  const Piece& p = it == pieces_.begin() ? pieces_.front() : *std::prev(it);
+  return it == pieces_.begin() ? pieces_.front() : *std::prev(it);
+}
+
+std::size_t CornerPath::leg_at(double t) const {
+  return pieces_.empty() ? 0 : piece_at(std::min(t, duration_)).leg;
+}
+
+CornerPath::Sample CornerPath::at(double t) const {
+  if (pieces_.empty()) return {end_.position, Eigen::Vector3d::Zero(), end_.yaw};
+  if (t >= duration_) return {end_.position, Eigen::Vector3d::Zero(), pieces_.back().yaw1};
+  const Piece& p = piece_at(t);
   const double tau = std::clamp(t - p.t0, 0.0, p.duration);
   return {p.p0 + p.v0 * tau + 0.5 * p.acc * tau * tau, p.v0 + p.acc * tau,
           p.yaw0 + (p.yaw1 - p.yaw0) * (tau / p.duration)};

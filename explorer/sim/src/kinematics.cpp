@@ -80,6 +80,18 @@ void WaypointFollower::fly_through(const std::vector<Waypoint>& waypoints,
   path_ = std::move(path);
 }
 
+std::optional<std::size_t> WaypointFollower::path_leg() const {
+  if (!path_) return std::nullopt;
+  return path_->leg_at(static_cast<double>(state_.tick) * config_.dt - path_start_);
+}
+
+void WaypointFollower::brake() {
+  if (!path_) return;
+  path_ = CornerPath::braking(state_.T_W_B.translation, state_.velocity, state_.yaw,
+                              config_.a_max);
+  path_start_ = static_cast<double>(state_.tick) * config_.dt;
+}
+
 void WaypointFollower::clear_queue() { queue_.clear(); }
 
 bool WaypointFollower::idle() const { return !active_ && !path_ && queue_.empty(); }

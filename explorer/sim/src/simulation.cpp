@@ -226,6 +226,10 @@ void FlightSimulator::command_path(const std::vector<Waypoint>& waypoints,
   impl_->follower.fly_through(path, corners, last_leg_cone_rad);
 }
 
+std::optional<std::size_t> FlightSimulator::path_leg() const {
+  return impl_->follower.path_leg();
+}
+void FlightSimulator::brake() { impl_->follower.brake(); }
 void FlightSimulator::tick() { impl_->tick(); }
 const ObstacleMemory& FlightSimulator::obstacles() const { return impl_->obstacles; }
 void FlightSimulator::set_agent_scan_observer(AgentScanObserver observer) {

@@ -79,6 +79,14 @@ class ExplorationPlanner {
   /// cancels it and asks next() again.
   virtual bool segment_clear(AgentView& view, const Eigen::Vector3d& a,
                              const Eigen::Vector3d& b) = 0;
+  /// The legs planned after the move next() returned, for an executor that
+  /// flies through their corners: at most `max_legs`, each having passed the
+  /// planner's segment check from the end of the one before (`from` first).
+  /// They are handed over: next() does not return them again. Default: none.
+  virtual std::vector<Waypoint> legs_ahead(AgentView& view, const Waypoint& from,
+                                           std::size_t max_legs) {
+    return {};
+  }
   /// A loop closure moved the estimate: T_W_B_est' = C T_W_B_est.
   virtual void apply_correction(const geometry::SE3& C) {}
   virtual PlannerStats stats() const { return {}; }

@@ -16,6 +16,11 @@ struct FuelConfig {
   double path_margin_m = 0.15;
   double vertical_clearance_m = 0.3;  ///< a passable cell is also free this far above/below [m]
   double max_leg_m = 4.0;             ///< longest straight leg handed to the executor [m]
+  /// Minimum-time flight: the route's legs are flown through their corners
+  /// without stopping (the executor's fly-through paths, CornerPath), each
+  /// corner cut by at most corner_deviation_max_m; false: rest to rest.
+  bool fly_through_corners = true;
+  double corner_deviation_max_m = 0.1;  ///< within path_margin_m of the legs' check [m], > 0
 
   // The frontier information structure.
   int min_cluster_cells = 10;         ///< smaller frontier clusters are ignored [-]

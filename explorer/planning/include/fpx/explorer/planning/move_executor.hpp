@@ -6,6 +6,7 @@
 // turns to the node's view yaw.
 
 #include <cstddef>
+#include <vector>
 
 #include "fpx/explorer/planning/exploration_planner.hpp"
 #include "fpx/explorer/sim/kinematics.hpp"
@@ -53,6 +54,14 @@ struct MoveExecutorConfig {
   double max_segment_few_landmarks_m = 1.5;
   /// No turn when the move already lies within this of the camera axis [rad].
   double look_ahead_half_angle_rad = 0.52;
+  /// Fly through the corners of a planner's route (CornerPath) instead of
+  /// stopping at the end of every leg: once a well-tracked move has passed
+  /// its check, the legs the planner planned after it (legs_ahead) are flown
+  /// with it in one path, and the MAV turns to the view yaw at the end.
+  /// false: rest to rest, one leg at a time.
+  bool fly_through_corners = false;
+  std::size_t fly_through_max_legs = 8;  ///< legs of one fly-through path at most [-], >= 2
+  CornerPathConfig corners;              ///< the corner blends of a fly-through path
 
   /// How far off the move the camera may point during a well-tracked
   /// flight: the look-ahead cone when yawing while flying, else none [rad].
@@ -65,15 +74,26 @@ class MoveExecutor {
   /// One step while the MAV is idle: asks `planner` for a move or carries
   /// the current one on (turn, look, fly, turn to the view) through `sim`.
   void step(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
+  /// While a fly-through path is in flight, with every new depth image: the
+  /// leg flown and the one after it are checked again (planner.segment_clear)
+  /// and the MAV brakes when one is blocked, then plans again at rest.
+  void monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
 
  private:
   void plan(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
+  // Flies goal_ (facing `yaw` on the way), with the legs after it when
+  // flying through corners; true when it became a path.
+  bool fly(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner, double yaw);
 
   enum class Phase { kPlan, kTurned, kLooking, kFlying };
   MoveExecutorConfig config_;
   Phase phase_ = Phase::kPlan;
   Waypoint goal_;
   double heading_ = 0.0;     // yaw of the flight [rad]
+  double flight_cone_ = 0.0;  // how far off the move the camera may point [rad]
+  bool well_tracked_ = false;
+  std::vector<Waypoint> path_;  // the fly-through path in flight (agent frame), else empty
+  bool braking_ = false;
   double look_until_ = 0.0;  // hover until this simulated time [s]
 };
 

@@ -9,6 +9,7 @@
 // ends at rest. Position and velocity are closed-form functions of time.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <vector>
 
 #include "fpx/explorer/sim/motion.hpp"
@@ -35,6 +36,7 @@ class CornerPath {
     Eigen::Vector3d acc = Eigen::Vector3d::Zero();  ///< [m/s^2]
     double yaw0 = 0.0;                              ///< commanded yaw at the start [rad]
     double yaw1 = 0.0;                              ///< ... at the end [rad]
+    std::size_t leg = 0;  ///< the leg it flies (a blend: the leg it turns into) [-]
   };
 
   /// From rest at `start` through `waypoints` to rest at the last one. The
@@ -43,6 +45,11 @@ class CornerPath {
   /// leg's heading allows. Waypoints closer than 1 mm to the previous are dropped.
   CornerPath(const KinematicsConfig& limits, const CornerPathConfig& config, const Waypoint& start,
              const std::vector<Waypoint>& waypoints, double last_leg_cone_rad);
+
+  /// Braking from p at velocity v in a straight line at a_max to rest, the
+  /// yaw commanded to stay at `yaw` (one piece of leg 0).
+  static CornerPath braking(const Eigen::Vector3d& p, const Eigen::Vector3d& v, double yaw,
+                            double a_max);
 
   double duration() const { return duration_; }  ///< [s]
   bool empty() const { return pieces_.empty(); }
@@ -59,8 +66,13 @@ class CornerPath {
   };
   /// The state at time t since the path began (clamped to [0, duration]).
   Sample at(double t) const;
+  /// The leg flown at time t [-].
+  std::size_t leg_at(double t) const;
 
  private:
+  CornerPath() = default;
+  const Piece& piece_at(double t) const;
+
   std::vector<Piece> pieces_;
   std::vector<double> corner_speeds_;
   Waypoint end_;

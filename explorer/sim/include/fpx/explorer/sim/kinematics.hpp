@@ -44,6 +44,10 @@ class WaypointFollower {
   /// the yaw following the commanded one within yaw_rate_max; only when idle.
   void fly_through(const std::vector<Waypoint>& waypoints, const CornerPathConfig& corners,
                    double last_leg_cone_rad);
+  /// The leg of the fly-through path in flight, if one is [-].
+  std::optional<std::size_t> path_leg() const;
+  /// Brakes a fly-through path at a_max in a straight line to rest.
+  void brake();
   /// Drops the queued waypoints (the current segment is finished first).
   void clear_queue();
   /// True when no segment or path is active and none is queued.

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "fpx/explorer/mapping/obstacle_memory.hpp"
@@ -132,6 +133,10 @@ class FlightSimulator {
   /// Only when idle; the waypoints are mapped like command()'s.
   void command_path(const std::vector<Waypoint>& waypoints, const CornerPathConfig& corners,
                     double last_leg_cone_rad);
+  /// The leg of the fly-through path in flight, if one is [-].
+  std::optional<std::size_t> path_leg() const;
+  /// Brakes a fly-through path to rest in a straight line at a_max.
+  void brake();
   void tick();
 
   std::int64_t ticks() const;
