@@ -122,6 +122,13 @@ class TimedPlanner final : public ExplorationPlanner {
   bool segment_clear(AgentView& view, const Eigen::Vector3d& a, const Eigen::Vector3d& b) override {
     return inner_->segment_clear(view, a, b);
   }
+  std::optional<Waypoint> next_ahead(AgentView& view) override {
+    const auto start = Clock::now();
+    const std::optional<Waypoint> w = inner_->next_ahead(view);
+    timing_.next_wall_s += seconds_since(start);
+    if (w) ++timing_.decisions;
+    return w;
+  }
   std::vector<Waypoint> legs_ahead(AgentView& view, const Waypoint& from,
                                    std::size_t max_legs) override {
     const auto start = Clock::now();
@@ -231,7 +238,9 @@ ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progres
     }
     if (const geometry::SE3& now = sim_.odometry().correction();
         now.translation != T_W_O.translation || now.rotation.coeffs() != T_W_O.rotation.coeffs()) {
-      planner.apply_correction(now * T_W_O.inverse());  // a loop closure moved the estimate
+      const geometry::SE3 C = now * T_W_O.inverse();  // a loop closure moved the estimate
+      planner.apply_correction(C);
+      executor.apply_correction(C);
       T_W_O = now;
     }
     if (sim_.ticks() % per_second == 0) {
@@ -257,6 +266,8 @@ ExploreResult explore_fuel(const World& world, const ExploreConfig& config, std:
   ExploreConfig flight = config;
   flight.executor.fly_through_corners = fuel.fly_through_corners;
   flight.executor.corners.corner_deviation_max_m = fuel.corner_deviation_max_m;
+  flight.executor.plan_ahead_m = fuel.plan_ahead_m;
+  flight.executor.corners.blind_corner_speed_mps = fuel.blind_corner_speed_mps;
   Run run(world, flight, seed);
   return run.fly(planner, progress);
 }

@@ -67,7 +67,8 @@ TEST(CornerPath, CollinearWaypointsAreOneTrapezoid) {
 TEST(CornerPath, RightAngleCornerAtTheSpeedItsCutAllows) {
   const KinematicsConfig k;
   const CornerPathConfig c;
-  const CornerPath path(k, c, {{0, 0, 1}, 0.0}, {{{5, 0, 1}, 0.0}, {{5, 5, 1}, 0.0}}, 0.5);
+  // No flight cone: the camera faces each leg.
+  const CornerPath path(k, c, {{0, 0, 1}, 0.0}, {{{5, 0, 1}, 0.0}, {{5, 5, 1}, 0.0}}, 0.0);
   // A 90 deg corner with w = 1.57 rad/s: the yaw needs t_b = (pi/2) / w, so
   // the cut dv t_b / 8 = d gives dv = 8 d w / (pi / 2) and v = dv / (2 sin 45 deg).
   const double tb = (std::numbers::pi / 2) / k.yaw_rate_max;
@@ -91,7 +92,7 @@ TEST(CornerPath, RightAngleCornerAtTheSpeedItsCutAllows) {
 TEST(CornerPath, ReversingCornerIsSlowedToTheYawTurn) {
   const KinematicsConfig k;
   const CornerPathConfig c;
-  const CornerPath path(k, c, {{0, 0, 1}, 0.0}, {{{3, 0, 1}, 0.0}, {{1, 0, 1}, 0.0}}, 0.5);
+  const CornerPath path(k, c, {{0, 0, 1}, 0.0}, {{{3, 0, 1}, 0.0}, {{1, 0, 1}, 0.0}}, 0.0);
   ASSERT_EQ(path.corner_speeds().size(), 1u);
   // Turning back at speed v changes the velocity by 2 v over the yaw's
   // t_b = pi / w and cuts 2 v t_b / 8 = d: v = 4 d w / pi.

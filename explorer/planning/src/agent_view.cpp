@@ -1,3 +1,4 @@
+#include <Eigen/Geometry>
 #include <map>
 
 #include "fpx/explorer/mapping/frontier_cells.hpp"
@@ -10,9 +11,16 @@ namespace fpx::explorer {
 
 double AgentView::time_s() const { return sim_->time(); }
 
-geometry::SE3 AgentView::T_W_B() const { return sim_->estimate(); }
+geometry::SE3 AgentView::T_W_B() const {
+  if (planned_)
+    return geometry::SE3(
+        Eigen::Quaterniond(Eigen::AngleAxisd(planned_->yaw, Eigen::Vector3d::UnitZ())),
+        planned_->position);
+  return sim_->estimate();
+}
 
 Waypoint AgentView::estimate() const {
+  if (planned_) return *planned_;
   const geometry::SE3 T = sim_->estimate();
   return {T.translation, yaw_of(T.rotation_matrix())};
 }

@@ -314,6 +314,13 @@ bool FuelPlanner::segment_clear(AgentView& view, const Eigen::Vector3d& a,
   return false;
 }
 
+std::optional<Waypoint> FuelPlanner::next_ahead(AgentView& view) {
+  if (!route_.empty()) return std::nullopt;  // the route goes on: its legs follow at rest
+  update_frontier(view);
+  if (target_ && clusters_.find(target_->cluster)) return std::nullopt;  // not seen yet
+  return next(view, std::nullopt);
+}
+
 std::vector<Waypoint> FuelPlanner::legs_ahead(AgentView& view, const Waypoint& from,
                                              std::size_t max_legs) {
   std::vector<Waypoint> out;

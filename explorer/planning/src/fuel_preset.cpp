@@ -31,6 +31,8 @@ PresetFields fuel_fields(const std::string& path, PlannerConfig& c) {
     f.fly_through_corners = n.Scalar() == "true";
   });
   fields.number("corner_deviation_max_m", f.corner_deviation_max_m);
+  fields.number("plan_ahead_m", f.plan_ahead_m);
+  fields.number("blind_corner_speed_mps", f.blind_corner_speed_mps);
   fields.integer("min_cluster_cells", f.min_cluster_cells);
   fields.number("cluster_max_extent_m", f.cluster_max_extent_m);
   fields.number("sensor_range_m", f.sensor_range_m);

@@ -27,6 +27,7 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
         fly(sim, view, planner, heading_);
         phase_ = Phase::kFlying;
       } else {
+        pending_.clear();
         phase_ = Phase::kPlan;  // what the camera sees now blocks it: plan again
       }
       break;
@@ -40,30 +41,84 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
 }
 
 void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
-  if (path_.empty() || braking_ || sim.next_scan_tick() != sim.ticks()) return;
+  if (path_.empty() || braking_) return;
+  plan_ahead(sim, view, planner);
   const std::optional<std::size_t> leg = sim.path_leg();
   if (!leg) return;
-  Eigen::Vector3d from = view.estimate().position;
-  for (std::size_t j = *leg; j < std::min(path_.size(), *leg + 2); ++j) {
-    if (!planner.segment_clear(view, from, path_[j].position)) {
-      sim.brake();
-      braking_ = true;
-      phase_ = Phase::kPlan;  // at rest: plan again from there
-      return;
+  if (sim.next_scan_tick() == sim.ticks()) {
+    Eigen::Vector3d from = view.estimate().position;
+    for (std::size_t j = *leg; j < std::min(path_.size(), *leg + 2); ++j) {
+      if (!planner.segment_clear(view, from, path_[j].position)) {
+        sim.brake();
+        braking_ = true;
+        pending_.clear();
+        phase_ = Phase::kPlan;  // at rest: plan again from there
+        return;
+      }
+      from = path_[j].position;
     }
-    from = path_[j].position;
   }
+}
+
+void MoveExecutor::apply_correction(const geometry::SE3& C) {
+  if (path_.empty() && pending_.empty()) return;  // rest-to-rest moves are flown as commanded
+  explorer::apply_correction(C, path_);
+  explorer::apply_correction(C, pending_);
+  goal_ = path_.empty() ? goal_ : path_.back();
+}
+
+void MoveExecutor::plan_ahead(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
+  if (config_.plan_ahead_m <= 0.0 || planned_ahead_ || path_.empty() || braking_ ||
+      view.tracked_landmarks() < config_.well_tracked_min_landmarks)
+    return;
+  const std::optional<double> remaining = sim.last_leg_remaining_m();
+  const KinematicsConfig& k = sim.config().kinematics;
+  if (!remaining || *remaining > config_.plan_ahead_m + k.v_max * k.v_max / (2.0 * k.a_max))
+    return;
+  if (sim.next_scan_tick() != sim.ticks()) return;  // asked again with every depth image
+  const Waypoint end = path_.back();
+  AgentView from_end(sim, end);
+  const std::optional<Waypoint> ahead_move = planner.next_ahead(from_end);
+  if (!ahead_move) return;  // not yet: the planner would stop there
+  planned_ahead_ = true;
+  const Waypoint next = *ahead_move;
+  // A turn in place or a short step is taken at rest, after the view turn.
+  if ((next.position - end.position).norm() <= config_.turn_min_distance_m) {
+    pending_ = {next};
+    return;
+  }
+  if (!planner.segment_clear(from_end, end.position, next.position)) return;  // plan at rest
+  std::vector<Waypoint> legs{next};
+  const std::vector<Waypoint> ahead =
+      planner.legs_ahead(from_end, next, config_.fly_through_max_legs - 1);
+  legs.insert(legs.end(), ahead.begin(), ahead.end());
+  if (!sim.extend_path(legs, config_.corners, flight_cone_)) {
+    pending_ = legs;  // flown from the end, after a stop
+    return;
+  }
+  ++extensions_;
+  path_ = {end};
+  path_.insert(path_.end(), legs.begin(), legs.end());
+  goal_ = path_.back();
+  planned_ahead_ = false;
 }
 
 void MoveExecutor::plan(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
   path_.clear();
   braking_ = false;
+  planned_ahead_ = false;
   const Waypoint agent = view.estimate();
   // A well-tracked move may be long, short and unfaced, and may yaw on the way.
   const bool well_tracked = view.tracked_landmarks() >= config_.well_tracked_min_landmarks;
   well_tracked_ = well_tracked;
-  goal_ = planner.next(
-      view, well_tracked ? std::nullopt : std::optional(config_.max_segment_few_landmarks_m));
+  if (!well_tracked) pending_.clear();  // planned for a well-tracked flight
+  if (!pending_.empty()) {
+    goal_ = pending_.front();  // planned ahead from here while flying in
+    pending_.erase(pending_.begin());
+  } else {
+    goal_ = planner.next(
+        view, well_tracked ? std::nullopt : std::optional(config_.max_segment_few_landmarks_m));
+  }
   const Eigen::Vector2d move = (goal_.position - agent.position).head<2>();
   const double unfaced_max_m =
       well_tracked ? config_.turn_min_distance_m : config_.turn_min_distance_few_landmarks_m;
@@ -95,10 +150,12 @@ void MoveExecutor::plan(FlightSimulator& sim, AgentView& view, ExplorationPlanne
 
 bool MoveExecutor::fly(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner,
                        double yaw) {
+  if (!(config_.fly_through_corners && well_tracked_)) pending_.clear();
   if (config_.fly_through_corners && well_tracked_ && config_.fly_through_max_legs >= 2) {
     std::vector<Waypoint> path{goal_};
-    const std::vector<Waypoint> ahead =
-        planner.legs_ahead(view, goal_, config_.fly_through_max_legs - 1);
+    std::vector<Waypoint> ahead;
+    ahead.swap(pending_);  // legs planned ahead with this move, if any
+    if (ahead.empty()) ahead = planner.legs_ahead(view, goal_, config_.fly_through_max_legs - 1);
     if (!ahead.empty()) {
       path.insert(path.end(), ahead.begin(), ahead.end());
       sim.command_path(path, config_.corners, flight_cone_);

@@ -73,16 +73,51 @@ void WaypointFollower::push(const std::vector<Waypoint>& waypoints) {
 }
 
 void WaypointFollower::fly_through(const std::vector<Waypoint>& waypoints,
-                                   const CornerPathConfig& corners, double last_leg_cone_rad) {
+                                   const CornerPathConfig& corners, double flight_cone_rad) {
   if (!idle()) throw std::logic_error("WaypointFollower::fly_through: the MAV is not idle");
-  CornerPath path(config_, corners, rest_, waypoints, last_leg_cone_rad);
+  CornerPath path(config_, corners, rest_, waypoints, flight_cone_rad);
   path_start_ = static_cast<double>(state_.tick) * config_.dt;
   path_ = std::move(path);
 }
 
+double WaypointFollower::path_time() const {
+  return static_cast<double>(state_.tick) * config_.dt - path_start_;
+}
+
 std::optional<std::size_t> WaypointFollower::path_leg() const {
-  if (!path_) return std::nullopt;
-  return path_->leg_at(static_cast<double>(state_.tick) * config_.dt - path_start_);
+  if (!path_ || path_->empty()) return std::nullopt;
+  return path_->piece_at(path_time()).leg;
+}
+
+std::optional<double> WaypointFollower::leg_remaining_m() const {
+  if (!path_ || path_->empty() || path_time() >= path_->duration()) return std::nullopt;
+  const CornerPath::Piece& piece = path_->piece_at(path_time());
+  if (piece.blend) return std::nullopt;
+  return (path_->leg_end(piece.leg) - state_.T_W_B.translation).norm();
+}
+
+std::optional<double> WaypointFollower::last_leg_remaining_m() const {
+  const std::optional<std::size_t> leg = path_leg();
+  if (!leg || *leg + 1 != path_->legs()) return std::nullopt;
+  return leg_remaining_m();
+}
+
+
+bool WaypointFollower::extend(const std::vector<Waypoint>& waypoints,
+                              const CornerPathConfig& corners, double flight_cone_rad) {
+  if (!last_leg_remaining_m()) return false;
+  std::vector<Waypoint> through{path_->end()};
+  through.insert(through.end(), waypoints.begin(), waypoints.end());
+  CornerPath path(config_, corners, {state_.T_W_B.translation, state_.yaw}, through,
+                  flight_cone_rad, state_.velocity.norm());
+  if (!path.feasible()) return false;
+  path_ = std::move(path);
+  path_start_ = static_cast<double>(state_.tick) * config_.dt;
+  return true;
+}
+
+void WaypointFollower::move_path(const geometry::SE3& T) {
+  if (path_) path_->transform(T);
 }
 
 void WaypointFollower::brake() {

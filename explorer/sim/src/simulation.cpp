@@ -142,7 +142,22 @@ struct FlightSimulator::Impl {
     result.tracked.push_back(static_cast<std::uint16_t>(std::min<std::size_t>(tracked_now, 65535)));
   }
 
+  // The raw odometry drift D_O = T_W_B_true T_O_B^-1: what moves a path
+  // flown on the estimate, loop closures aside (they move the estimate and
+  // the agent's path alike).
+  geometry::SE3 odometry_drift() const {
+    return follower.state().T_W_B * odometry.odometry_pose().inverse();
+  }
+
   void tick() {
+    // A fly-through path is flown on the estimate: it drifts with it.
+    if (!follower.flying_path()) {
+      path_drift.reset();
+    } else if (config.follow == FollowMode::kEstimate) {
+      const geometry::SE3 D = odometry_drift();
+      if (path_drift) follower.move_path(D * path_drift->inverse());
+      path_drift = D;
+    }
     const MavState& state = follower.step();
     const OdometryStep step = odometry.step(state.tick, state.T_W_B);
     tracked_sum += static_cast<double>(step.n_tracked);
@@ -192,6 +207,7 @@ struct FlightSimulator::Impl {
   std::vector<Eigen::Vector3f> points;
   std::size_t tracked_now = 0;
   double tracked_sum = 0.0;
+  std::optional<geometry::SE3> path_drift;  // D_O when the path in flight last moved
   Eigen::Vector3d last_position = Eigen::Vector3d::Zero();
   FlightSimulator::ScanObserver observer;
   FlightSimulator::AgentScanObserver agent_observer;
@@ -219,17 +235,30 @@ void FlightSimulator::command(const Waypoint& target) {
 }
 
 void FlightSimulator::command_path(const std::vector<Waypoint>& waypoints,
-                                   const CornerPathConfig& corners, double last_leg_cone_rad) {
+                                   const CornerPathConfig& corners, double flight_cone_rad) {
   std::vector<Waypoint> path;
   path.reserve(waypoints.size());
   for (const Waypoint& w : waypoints) path.push_back(to_true_frame(w));
-  impl_->follower.fly_through(path, corners, last_leg_cone_rad);
+  impl_->follower.fly_through(path, corners, flight_cone_rad);
 }
 
 std::optional<std::size_t> FlightSimulator::path_leg() const {
   return impl_->follower.path_leg();
 }
 void FlightSimulator::brake() { impl_->follower.brake(); }
+std::optional<double> FlightSimulator::leg_remaining_m() const {
+  return impl_->follower.leg_remaining_m();
+}
+std::optional<double> FlightSimulator::last_leg_remaining_m() const {
+  return impl_->follower.last_leg_remaining_m();
+}
+bool FlightSimulator::extend_path(const std::vector<Waypoint>& waypoints,
+                                  const CornerPathConfig& corners, double flight_cone_rad) {
+  std::vector<Waypoint> path;
+  path.reserve(waypoints.size());
+  for (const Waypoint& w : waypoints) path.push_back(to_true_frame(w));
+  return impl_->follower.extend(path, corners, flight_cone_rad);
+}
 void FlightSimulator::tick() { impl_->tick(); }
 const ObstacleMemory& FlightSimulator::obstacles() const { return impl_->obstacles; }
 void FlightSimulator::set_agent_scan_observer(AgentScanObserver observer) {

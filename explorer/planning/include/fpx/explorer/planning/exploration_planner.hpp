@@ -26,10 +26,14 @@ class FlightSimulator;
 class AgentView {
  public:
   explicit AgentView(FlightSimulator& sim) : sim_(&sim) {}
+  /// The view of an agent planning its next move while it flies to `planned`
+  /// (the end of its path, agent frame): estimate() and T_W_B() are that
+  /// pose; the map, the SLAM state and the time are the present ones.
+  AgentView(FlightSimulator& sim, const Waypoint& planned) : sim_(&sim), planned_(planned) {}
 
-  double time_s() const;                    ///< simulated time [s]
-  geometry::SE3 T_W_B() const;              ///< the online SLAM estimate of the body pose
-  Waypoint estimate() const;                ///< its position and yaw
+  double time_s() const;        ///< simulated time [s]
+  geometry::SE3 T_W_B() const;  ///< the online SLAM estimate of the body pose (or the planned one)
+  Waypoint estimate() const;    ///< its position and yaw
   const geometry::SE3& T_O_B() const;       ///< the raw odometry pose (never corrected)
   const VoxelMap& map() const;              ///< the agent's OctoMap (queued scans inserted)
   const ObstacleMemory& obstacles() const;  ///< recent surface points
@@ -51,6 +55,7 @@ class AgentView {
 
  private:
   FlightSimulator* sim_;
+  std::optional<Waypoint> planned_;
 };
 
 /// Moves waypoints planned in the estimated frame with the estimate when a
@@ -79,6 +84,11 @@ class ExplorationPlanner {
   /// cancels it and asks next() again.
   virtual bool segment_clear(AgentView& view, const Eigen::Vector3d& a,
                              const Eigen::Vector3d& b) = 0;
+  /// The next move from the end of the path in flight (`view`'s planned
+  /// pose), asked shortly before the MAV gets there so that it can fly on
+  /// without stopping; none: it stops there and next() is asked at rest
+  /// (e.g. while the view it flies to has not been taken). Default: none.
+  virtual std::optional<Waypoint> next_ahead(AgentView& view) { return std::nullopt; }
   /// The legs planned after the move next() returned, for an executor that
   /// flies through their corners: at most `max_legs`, each having passed the
   /// planner's segment check from the end of the one before (`from` first).

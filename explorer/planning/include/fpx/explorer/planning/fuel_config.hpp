@@ -21,6 +21,13 @@ struct FuelConfig {
   /// corner cut by at most corner_deviation_max_m; false: rest to rest.
   bool fly_through_corners = true;
   double corner_deviation_max_m = 0.1;  ///< within path_margin_m of the legs' check [m], > 0
+  /// The next route is planned from the end of the one in flight when the
+  /// MAV is this far plus its braking distance from it, and flown on without
+  /// a stop (FUEL's replanning before the trajectory ends) [m]; 0: stop.
+  double plan_ahead_m = 2.0;
+  /// Corners into a leg no depth image has looked along yet are flown this
+  /// slowly at most, to stop short when the first image shows it blocked [m/s].
+  double blind_corner_speed_mps = 0.45;
 
   // The frontier information structure.
   int min_cluster_cells = 10;         ///< smaller frontier clusters are ignored [-]

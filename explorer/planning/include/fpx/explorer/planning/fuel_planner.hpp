@@ -39,6 +39,9 @@ class FuelPlanner final : public ExplorationPlanner {
   void think(AgentView& view) override;
   Waypoint next(AgentView& view, std::optional<double> max_segment_m) override;
   bool segment_clear(AgentView& view, const Eigen::Vector3d& a, const Eigen::Vector3d& b) override;
+  /// The next route from the end of the one in flight once its target
+  /// cluster is gone from the frontier (its view taken on the way in).
+  std::optional<Waypoint> next_ahead(AgentView& view) override;
   std::vector<Waypoint> legs_ahead(AgentView& view, const Waypoint& from,
                                    std::size_t max_legs) override;
   void apply_correction(const geometry::SE3& C) override;

@@ -61,6 +61,12 @@ struct MoveExecutorConfig {
   /// false: rest to rest, one leg at a time.
   bool fly_through_corners = false;
   std::size_t fly_through_max_legs = 8;  ///< legs of one fly-through path at most [-], >= 2
+  /// With fly_through_corners: once a well-tracked MAV is within this plus
+  /// its braking distance at v_max of the path's end, the planner is asked
+  /// for the next move from that end (AgentView's planned pose) and the path
+  /// is extended through it instead of stopping there (FUEL replans before
+  /// the end of its trajectory). <= 0: every path ends at rest [m].
+  double plan_ahead_m = 0.0;
   CornerPathConfig corners;              ///< the corner blends of a fly-through path
 
   /// How far off the move the camera may point during a well-tracked
@@ -78,12 +84,20 @@ class MoveExecutor {
   /// leg flown and the one after it are checked again (planner.segment_clear)
   /// and the MAV brakes when one is blocked, then plans again at rest.
   void monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
+  /// A loop closure moved the estimate (T_W_B_est' = C T_W_B_est): the
+  /// fly-through path in flight and the moves planned ahead move with it.
+  void apply_correction(const geometry::SE3& C);
+  /// Fly-through paths extended on the way (plan_ahead_m) [-].
+  std::size_t extensions() const { return extensions_; }
 
  private:
   void plan(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
   // Flies goal_ (facing `yaw` on the way), with the legs after it when
   // flying through corners; true when it became a path.
   bool fly(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner, double yaw);
+  // Near the path's end: the next move from there, flown on without a stop.
+  void plan_ahead(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
+
 
   enum class Phase { kPlan, kTurned, kLooking, kFlying };
   MoveExecutorConfig config_;
@@ -94,6 +108,9 @@ class MoveExecutor {
   bool well_tracked_ = false;
   std::vector<Waypoint> path_;  // the fly-through path in flight (agent frame), else empty
   bool braking_ = false;
+  bool planned_ahead_ = false;     // this path's end was planned past already
+  std::vector<Waypoint> pending_;  // planned ahead but not flown on: the next move, legs after it
+  std::size_t extensions_ = 0;
   double look_until_ = 0.0;  // hover until this simulated time [s]
 };
 

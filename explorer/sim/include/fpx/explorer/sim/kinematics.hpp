@@ -43,9 +43,24 @@ class WaypointFollower {
   /// Flies through `waypoints` without stopping at their corners (CornerPath),
   /// the yaw following the commanded one within yaw_rate_max; only when idle.
   void fly_through(const std::vector<Waypoint>& waypoints, const CornerPathConfig& corners,
-                   double last_leg_cone_rad);
+                   double flight_cone_rad);
   /// The leg of the fly-through path in flight, if one is [-].
   std::optional<std::size_t> path_leg() const;
+  /// The distance left to the end of the leg whose straight part the MAV
+  /// flies (the commanded path, not a measurement); none in a blend [m].
+  std::optional<double> leg_remaining_m() const;
+  /// leg_remaining_m() on the path's last leg only [m].
+  std::optional<double> last_leg_remaining_m() const;
+
+  /// Extends the path in flight on the straight part of its last leg: from
+  /// the MAV's state through the path's end (now a corner) and `waypoints`.
+  /// False (and nothing changes) when it is elsewhere or cannot stop in time.
+  bool extend(const std::vector<Waypoint>& waypoints, const CornerPathConfig& corners,
+              double flight_cone_rad);
+  /// Moves the fly-through path in flight rigidly by T (a controller that
+  /// flies it on a drifting estimate); the MAV moves with it.
+  void move_path(const geometry::SE3& T);
+  bool flying_path() const { return path_.has_value(); }
   /// Brakes a fly-through path at a_max in a straight line to rest.
   void brake();
   /// Drops the queued waypoints (the current segment is finished first).
@@ -70,6 +85,7 @@ class WaypointFollower {
   bool start_next_segment(double start_time);
   void evaluate(double t);
   void step_path(double t);
+  double path_time() const;  // [s] since the path began
 
   KinematicsConfig config_;
   MavState state_;

@@ -129,12 +129,21 @@ class FlightSimulator {
   /// and mapped through the current drift.
   void command(const Waypoint& target);
   /// Flies through `waypoints` without stopping at their corners (CornerPath;
-  /// the yaw on the last leg turns towards its yaw within `last_leg_cone_rad`).
+  /// the camera on each leg turns towards its end's yaw within `flight_cone_rad`).
   /// Only when idle; the waypoints are mapped like command()'s.
   void command_path(const std::vector<Waypoint>& waypoints, const CornerPathConfig& corners,
-                    double last_leg_cone_rad);
+                    double flight_cone_rad);
   /// The leg of the fly-through path in flight, if one is [-].
   std::optional<std::size_t> path_leg() const;
+  /// The distance left on the straight part of the leg in flight [m].
+  std::optional<double> leg_remaining_m() const;
+  /// ... of the path's last leg only [m].
+  std::optional<double> last_leg_remaining_m() const;
+
+  /// Extends the path in flight through `waypoints` (mapped like command()'s)
+  /// without stopping at its end; false when it cannot (WaypointFollower::extend).
+  bool extend_path(const std::vector<Waypoint>& waypoints, const CornerPathConfig& corners,
+                   double flight_cone_rad);
   /// Brakes a fly-through path to rest in a straight line at a_max.
   void brake();
   void tick();
