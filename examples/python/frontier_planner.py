@@ -103,6 +103,11 @@ class FrontierPlanner:
         x, y, z = view.position
         return (x, y, z, view.yaw + self.turn_rad)
 
+    def next_ahead(self, view):
+        # Continuous flight (fpx.explore(..., continuous_flight=True)): the
+        # next move from where the flight in progress ends, view.position.
+        return self.next(view)
+
     def segment_clear(self, view, a, b):
         return view.segment_clear(a, b, self.clearance_m)
 
@@ -112,7 +117,8 @@ def main():
 
     env = sys.argv[1] if len(sys.argv) > 1 else "maze"
     duration_s = float(sys.argv[2]) if len(sys.argv) > 2 else 600.0
-    run = fpx.explore(env, planner=FrontierPlanner(), duration_s=duration_s, seed=1)
+    run = fpx.explore(env, planner=FrontierPlanner(), duration_s=duration_s, seed=1,
+                      continuous_flight=True)
     s = run["summary"]
     print(f"{s['planner']}: {s['simulated_s']:.0f} s simulated, {s['distance_m']:.1f} m flown, "
           f"coverage {100 * s['free_area_fraction']:.1f} %, {s['collisions']} collisions, "

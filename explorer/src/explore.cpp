@@ -264,10 +264,10 @@ ExploreResult explore_fuel(const World& world, const ExploreConfig& config, std:
   fuel.yaw_rate_max_radps = config.simulation.kinematics.yaw_rate_max;
   FuelPlanner planner(fuel);
   ExploreConfig flight = config;
-  flight.executor.fly_through_corners = fuel.fly_through_corners;
-  flight.executor.corners.corner_deviation_max_m = fuel.corner_deviation_max_m;
-  flight.executor.plan_ahead_m = fuel.plan_ahead_m;
-  flight.executor.corners.blind_corner_speed_mps = fuel.blind_corner_speed_mps;
+  if (fuel.fly_through_corners)
+    flight.executor = with_continuous_flight(
+        config.executor,
+        {fuel.corner_deviation_max_m, fuel.plan_ahead_m, fuel.blind_corner_speed_mps});
   Run run(world, flight, seed);
   return run.fly(planner, progress);
 }

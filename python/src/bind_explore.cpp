@@ -63,7 +63,7 @@ double seconds_since(Clock::time_point start) {
 py::dict explore(const std::string& env, const py::object& planner, double duration_s,
                  std::uint64_t seed, std::uint64_t world_seed, const std::string& fidelity_name,
                  bool floorplan_aided_slam, std::optional<std::string> out_dir,
-                 double clearance_m) {
+                 double clearance_m, bool continuous_flight) {
   if (!(duration_s > 0.0) || !std::isfinite(duration_s))
     throw py::value_error("explore(): duration_s must be a finite number > 0");
   explorer::ExploreConfig config;
@@ -93,6 +93,8 @@ py::dict explore(const std::string& env, const py::object& planner, double durat
   } else {
     if (floorplan_aided_slam)
       throw py::value_error("explore(): floorplan_aided_slam needs a built-in floor-plan planner");
+    if (continuous_flight)
+      config.executor = explorer::with_continuous_flight(config.executor, {});
     if (py::isinstance<explorer::FrontierCellPlanner>(planner)) {
       // A copy: the caller's object keeps no state of this run.
       explorer::FrontierCellPlanner p = planner.cast<explorer::FrontierCellPlanner>();
@@ -229,12 +231,14 @@ void bind_explore(py::module_& m) {
         py::arg("duration_s") = 600.0, py::arg("seed") = 1, py::arg("world_seed") = 0,
         py::arg("fidelity") = explorer::to_string(explorer::default_profile()),
         py::arg("floorplan_aided_slam") = false, py::arg("out_dir") = py::none(),
-        py::arg("clearance_m") = 0.4,
+        py::arg("clearance_m") = 0.4, py::arg("continuous_flight") = false,
         "One exploration run, as `fpx explore`. env: maze|warehouse, an environment YAML or a "
         "plan file. planner: a preset name or YAML (rcp, aep, rh-nbvp, frontier, dap, dap-tsp, "
         "dafp, dafp-tsp), an fpx.FrontierCellPlanner, or a Python planner (a callable view -> "
         "waypoint, or an object with next(view) and optionally think, segment_clear, "
-        "apply_correction; clearance_m is its default segment check's). Returns a dict: "
+        "apply_correction, next_ahead; clearance_m is its default segment check's; "
+        "continuous_flight: fly a returned list of waypoints through its corners and ask "
+        "next_ahead(view) shortly before a path ends, as fuel flies). Returns a dict: "
         "summary (summary.json's content), coverage curve, truth and estimate trajectories, "
         "planner stats, timing. out_dir: also write the CLI's files there.");
   m.def("simulate", &simulate, py::arg("env"), py::arg("trajectory"), py::arg("seed") = 1,

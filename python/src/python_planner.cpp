@@ -71,6 +71,7 @@ PythonPlanner::PythonPlanner(py::object planner, double clearance_m)
   think_ = attribute_or_none(planner_, "think");
   segment_clear_ = attribute_or_none(planner_, "segment_clear");
   apply_correction_ = attribute_or_none(planner_, "apply_correction");
+  next_ahead_ = attribute_or_none(planner_, "next_ahead");
 }
 
 template <typename... Args>
@@ -119,6 +120,35 @@ explorer::Waypoint PythonPlanner::next(explorer::AgentView& view,
   queued_.pop_front();
   ++stats_.segments;
   return w;
+}
+
+std::optional<explorer::Waypoint> PythonPlanner::next_ahead(explorer::AgentView& view) {
+  if (next_ahead_.is_none() || !queued_.empty()) return std::nullopt;
+  queue(call(next_ahead_, view, std::nullopt), view.estimate());
+  if (queued_.empty()) return std::nullopt;  // None: stop there first
+  const explorer::Waypoint w = queued_.front();
+  queued_.pop_front();
+  ++stats_.segments;
+  return w;
+}
+
+std::vector<explorer::Waypoint> PythonPlanner::legs_ahead(explorer::AgentView& view,
+                                                          const explorer::Waypoint& from,
+                                                          std::size_t max_legs) {
+  std::vector<explorer::Waypoint> out;
+  Eigen::Vector3d previous = from.position;
+  while (!queued_.empty() && out.size() < max_legs) {
+    const explorer::Waypoint leg = queued_.front();
+    if (!segment_clear(view, previous, leg.position)) {
+      queued_.clear();  // planned past a blocked leg: next() plans again at its end
+      break;
+    }
+    queued_.pop_front();
+    ++stats_.segments;
+    out.push_back(leg);
+    previous = leg.position;
+  }
+  return out;
 }
 
 bool PythonPlanner::segment_clear(explorer::AgentView& view, const Eigen::Vector3d& a,

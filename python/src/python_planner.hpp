@@ -7,7 +7,9 @@
 // The planner is a callable `planner(view) -> waypoint(s)` or an object with
 // `next(view)` and optionally `think(view)` (once per simulated second),
 // `segment_clear(view, a, b)` (the executor's check after looking along a
-// move) and `apply_correction(C)` (a loop closure moved the estimate: 4 x 4).
+// move), `apply_correction(C)` (a loop closure moved the estimate: 4 x 4) and
+// `next_ahead(view)` (continuous flight: the next move from the end of the
+// path in flight, view.position being that end; None: stop there first).
 // A waypoint is (x, y, z, yaw) in the agent's frame [m, rad], or (x, y, z)
 // facing the move; a list of them is flown in order; None hovers a tick.
 
@@ -35,6 +37,10 @@ class PythonPlanner final : public explorer::ExplorationPlanner {
   explorer::Waypoint next(explorer::AgentView& view, std::optional<double> max_segment_m) override;
   bool segment_clear(explorer::AgentView& view, const Eigen::Vector3d& a,
                      const Eigen::Vector3d& b) override;
+  std::optional<explorer::Waypoint> next_ahead(explorer::AgentView& view) override;
+  std::vector<explorer::Waypoint> legs_ahead(explorer::AgentView& view,
+                                             const explorer::Waypoint& from,
+                                             std::size_t max_legs) override;
   void apply_correction(const geometry::SE3& C) override;
   explorer::PlannerStats stats() const override { return stats_; }
 
@@ -46,7 +52,7 @@ class PythonPlanner final : public explorer::ExplorationPlanner {
   void queue(const py::object& returned, const explorer::Waypoint& agent);
 
   py::object planner_;
-  py::object next_, think_, segment_clear_, apply_correction_;  // None when absent
+  py::object next_, think_, segment_clear_, apply_correction_, next_ahead_;  // None when absent
   double clearance_m_;
   std::deque<explorer::Waypoint> queued_;
   explorer::PlannerStats stats_;

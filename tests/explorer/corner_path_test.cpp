@@ -66,7 +66,8 @@ TEST(CornerPath, CollinearWaypointsAreOneTrapezoid) {
 
 TEST(CornerPath, RightAngleCornerAtTheSpeedItsCutAllows) {
   const KinematicsConfig k;
-  const CornerPathConfig c;
+  CornerPathConfig c;
+  c.look_half_angle_rad = std::numbers::pi;  // no corner is blind
   // No flight cone: the camera faces each leg.
   const CornerPath path(k, c, {{0, 0, 1}, 0.0}, {{{5, 0, 1}, 0.0}, {{5, 5, 1}, 0.0}}, 0.0);
   // A 90 deg corner with w = 1.57 rad/s: the yaw needs t_b = (pi/2) / w, so
@@ -136,12 +137,83 @@ TEST(CornerPath, RandomPolylinesKeepTheLimitsAndTheCut) {
   }
 }
 
-TEST(WaypointFollower, FliesThroughCornersWithinTheYawRate) {
+TEST(CornerPath, BlindCornersAreSlowedToStopWithinCentimetres) {
+  const KinematicsConfig k;
+  CornerPathConfig c;
+  c.corner_deviation_max_m = 0.3;  // the cut alone would allow ~0.9 m/s at 45 deg
+  // Waypoint yaws face the next leg: the camera turns by at most the cone
+  // before each corner. 45 deg is within its look half angle of 30 deg plus
+  // the 30 deg cone; 90 deg is not.
+  const double q = std::numbers::pi / 4;
+  const CornerPath seen(k, c, {{0, 0, 1}, 0.0}, {{{4, 0, 1}, q}, {{8, 4, 1}, q}}, 0.52);
+  const CornerPath blind(k, c, {{0, 0, 1}, 0.0}, {{{4, 0, 1}, 2 * q}, {{4, 4, 1}, 2 * q}}, 0.52);
+  ASSERT_EQ(seen.corner_speeds().size(), 1u);
+  ASSERT_EQ(blind.corner_speeds().size(), 1u);
+  EXPECT_GT(seen.corner_speeds()[0], 0.6);
+  EXPECT_DOUBLE_EQ(blind.corner_speeds()[0], c.blind_corner_speed_mps);
+}
+
+TEST(CornerPath, StartsMovingAlongItsFirstLeg) {
+  const KinematicsConfig k;
+  const CornerPathConfig c;
+  // 0.8 m/s needs 0.32 m to stop: a 0.3 m first leg is too short.
+  EXPECT_FALSE(CornerPath(k, c, {{0, 0, 1}, 0.0}, {{{0.3, 0, 1}, 0.0}}, 0.5, 0.8).feasible());
+  const CornerPath path(k, c, {{0, 0, 1}, 0.0}, {{{2, 0, 1}, 0.0}, {{2, 2, 1}, 0.0}}, 0.5, 0.8);
+  ASSERT_TRUE(path.feasible());
+  EXPECT_NEAR((path.at(0.0).velocity - Eigen::Vector3d(0.8, 0, 0)).norm(), 0.0, 1e-12);
+  // Straight on at 0.8 m/s: up to 1 m/s, cruise, down to the corner.
+  const std::vector<Eigen::Vector3d> points{{0, 0, 1}, {2, 0, 1}, {2, 2, 1}};
+  for (const CornerPath::Piece& p : path.pieces()) EXPECT_LE(p.acc.norm(), k.a_max + 1e-9);
+  for (double t = 0.0; t <= path.duration(); t += 0.01) {
+    ASSERT_LE(path.at(t).velocity.norm(), k.v_max + 1e-9);
+    ASSERT_LE(distance_to_polyline(path.at(t).position, points), c.corner_deviation_max_m + 1e-9);
+  }
+  EXPECT_NEAR((path.at(path.duration()).position - points.back()).norm(), 0.0, 1e-9);
+}
+
+TEST(WaypointFollower, ExtendsAPathInFlightWithoutStopping) {
   KinematicsConfig k;
   WaypointFollower f(k, {{0, 0, 1}, 0.0});
+  f.fly_through({{{6, 0, 1}, 0.0}}, {}, 0.5);
+  // Fly until 1.5 m are left, then extend through (6, 0) to (6, 4).
+  while (!f.last_leg_remaining_m() || *f.last_leg_remaining_m() > 1.5) f.step();
+  ASSERT_TRUE(f.extend({{{6, 4, 1}, std::numbers::pi / 2}}, {}, 0.5));
+  double slowest = 1e9;
+  int ticks = 0;
+  while (!f.idle() && ++ticks < 1000) {
+    const MavState& s = f.step();
+    if ((s.T_W_B.translation - Eigen::Vector3d(6, 0, 1)).norm() < 0.3)
+      slowest = std::min(slowest, s.velocity.norm());
+  }
+  EXPECT_GT(slowest, 0.1);  // it did not stop at the old end
+  EXPECT_NEAR((f.state().T_W_B.translation - Eigen::Vector3d(6, 4, 1)).norm(), 0.0, 1e-9);
+  // Not on a straight part of the last leg (at rest): nothing to extend.
+  EXPECT_FALSE(f.extend({{{0, 4, 1}, 0.0}}, {}, 0.5));
+}
+
+TEST(WaypointFollower, APathMovesWithTheTransformGiven) {
+  KinematicsConfig k;
+  WaypointFollower f(k, {{0, 0, 1}, 0.0});
+  f.fly_through({{{3, 0, 1}, 0.0}}, {}, 0.5);
+  for (int i = 0; i < 10; ++i) f.step();
+  const Eigen::Vector3d before = f.state().T_W_B.translation;
+  geometry::SE3 shift;
+  shift.translation = Eigen::Vector3d(0.0, 0.2, 0.0);
+  f.move_path(shift);
+  f.step();
+  EXPECT_NEAR(f.state().T_W_B.translation.y() - before.y(), 0.2, 1e-12);
+  while (!f.idle()) f.step();
+  EXPECT_NEAR((f.state().T_W_B.translation - Eigen::Vector3d(3, 0.2, 1)).norm(), 0.0, 1e-12);
+}
+
+TEST(WaypointFollower, FliesThroughCornersWithinTheYawRate) {
+  KinematicsConfig k;
+  CornerPathConfig c;
+  c.look_half_angle_rad = std::numbers::pi;  // no corner is blind
+  WaypointFollower f(k, {{0, 0, 1}, 0.0});
   const std::vector<Waypoint> path{{{4, 0, 1}, 0.0}, {{4, 3, 1}, 0.0}, {{1, 3, 1}, 2.0}};
-  f.fly_through(path, {}, 0.5);
-  const CornerPath expect(k, {}, {{0, 0, 1}, 0.0}, path, 0.5);
+  f.fly_through(path, c, 0.5);
+  const CornerPath expect(k, c, {{0, 0, 1}, 0.0}, path, 0.5);
   int ticks = 0;
   double min_corner_speed = 1e9;
   while (!f.idle()) {

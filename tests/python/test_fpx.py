@@ -125,13 +125,38 @@ class Explore(unittest.TestCase):
                                      Path(d, "cli", name).read_bytes(), name)
 
     def test_example_python_planner_explores_the_maze_in_ten_minutes(self):
-        # Seeds 1-10 cover 47.9 % on average (rcp 43.0 %); seed 1 49.8 %.
-        run = fpx.explore("maze", planner=FrontierPlanner(), duration_s=600.0, seed=1)
+        # Flying continuously, seeds 1-10 cover 56.3 % on average (46.2-69.3 %;
+        # rcp 43.0 %), seed 1 55.1 %; stopping at every move's end 47.9 %.
+        run = fpx.explore("maze", planner=FrontierPlanner(), duration_s=600.0, seed=1,
+                          continuous_flight=True)
         s = run["summary"]
         self.assertEqual(s["planner"], "python-frontier")
-        self.assertGreaterEqual(s["free_area_fraction"], 0.45)
+        self.assertGreaterEqual(s["free_area_fraction"], 0.50)
         self.assertEqual(s["collisions"], 0)
         self.assertGreater(run["timing"]["decisions"], 10)
+
+    def test_continuous_flight_plans_ahead_from_the_end_of_the_flight(self):
+        class Ahead(FrontierPlanner):
+            def __init__(self):
+                super().__init__()
+                self.ahead = []
+
+            def next_ahead(self, view):
+                self.ahead.append((view.time_s, tuple(view.position)))
+                return super().next_ahead(view)
+
+        stop = fpx.explore("maze", planner=FrontierPlanner(), duration_s=120.0, seed=2)
+        planner = Ahead()
+        flown = fpx.explore("maze", planner=planner, duration_s=120.0, seed=2,
+                            continuous_flight=True)
+        self.assertGreater(len(planner.ahead), 5)
+        # Asked before the flight ends, from where it ends: not the estimate then.
+        est = flown["estimate"]
+        ahead_m = [np.linalg.norm(np.array(p) - est["position"][np.argmin(np.abs(est["t"] - t))])
+                   for t, p in planner.ahead]
+        self.assertGreater(np.median(ahead_m), 0.5)
+        self.assertGreater(flown["summary"]["distance_m"], stop["summary"]["distance_m"])
+        self.assertEqual(flown["summary"]["collisions"], 0)
 
     def test_python_twin_flies_the_cpp_planners_run(self):
         cpp = fpx.explore("maze", planner=fpx.FrontierCellPlanner(), duration_s=120.0, seed=2)

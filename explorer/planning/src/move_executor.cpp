@@ -9,6 +9,15 @@
 
 namespace fpx::explorer {
 
+MoveExecutorConfig with_continuous_flight(MoveExecutorConfig config,
+                                          const ContinuousFlightConfig& flight) {
+  config.fly_through_corners = true;
+  config.corners.corner_deviation_max_m = flight.corner_deviation_max_m;
+  config.corners.blind_corner_speed_mps = flight.blind_corner_speed_mps;
+  config.plan_ahead_m = flight.plan_ahead_m;
+  return config;
+}
+
 void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
   const Waypoint agent = view.estimate();
   switch (phase_) {

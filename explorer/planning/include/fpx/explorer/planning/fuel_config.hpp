@@ -16,17 +16,16 @@ struct FuelConfig {
   double path_margin_m = 0.15;
   double vertical_clearance_m = 0.3;  ///< a passable cell is also free this far above/below [m]
   double max_leg_m = 4.0;             ///< longest straight leg handed to the executor [m]
-  /// Minimum-time flight: the route's legs are flown through their corners
-  /// without stopping (the executor's fly-through paths, CornerPath), each
-  /// corner cut by at most corner_deviation_max_m; false: rest to rest.
+  /// Minimum-time flight: continuous flight (MoveExecutor's fly-through
+  /// paths and planning ahead, ContinuousFlightConfig); false: rest to rest.
   bool fly_through_corners = true;
-  double corner_deviation_max_m = 0.1;  ///< within path_margin_m of the legs' check [m], > 0
+  double corner_deviation_max_m = 0.1;  ///< a corner's cut, within path_margin_m [m], > 0
   /// The next route is planned from the end of the one in flight when the
   /// MAV is this far plus its braking distance from it, and flown on without
   /// a stop (FUEL's replanning before the trajectory ends) [m]; 0: stop.
   double plan_ahead_m = 2.0;
   /// Corners into a leg no depth image has looked along yet are flown this
-  /// slowly at most, to stop short when the first image shows it blocked [m/s].
+  /// slowly at most, to stop within 10 cm when the first image shows it blocked [m/s].
   double blind_corner_speed_mps = 0.45;
 
   // The frontier information structure.

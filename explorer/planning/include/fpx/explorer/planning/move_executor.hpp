@@ -74,6 +74,20 @@ struct MoveExecutorConfig {
   double flight_cone_rad() const { return yaw_while_flying ? look_ahead_half_angle_rad : 0.0; }
 };
 
+/// Continuous flight, fuel's by default: fly-through paths cutting corners by
+/// at most corner_deviation_max_m, the next move planned plan_ahead_m (plus
+/// the braking distance) before a path's end, blind corners at most
+/// blind_corner_speed_mps (tuned on maze seeds 101-120: bench/results/explore.md).
+struct ContinuousFlightConfig {
+  double corner_deviation_max_m = 0.1;  ///< [m], > 0
+  double plan_ahead_m = 2.0;            ///< [m], >= 0
+  double blind_corner_speed_mps = 0.45;  ///< braking distance 10 cm at 1 m/s^2 [m/s], >= 0
+};
+
+/// `config` flying continuously.
+MoveExecutorConfig with_continuous_flight(MoveExecutorConfig config,
+                                          const ContinuousFlightConfig& flight);
+
 class MoveExecutor {
  public:
   explicit MoveExecutor(const MoveExecutorConfig& config) : config_(config) {}
