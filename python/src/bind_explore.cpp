@@ -62,8 +62,8 @@ double seconds_since(Clock::time_point start) {
 
 py::dict explore(const std::string& env, const py::object& planner, double duration_s,
                  std::uint64_t seed, std::uint64_t world_seed, const std::string& fidelity_name,
-                 bool floorplan_aided_slam, std::optional<std::string> out_dir,
-                 double clearance_m, bool continuous_flight) {
+                 bool floorplan_aided_slam, std::optional<std::string> out_dir, double clearance_m,
+                 bool continuous_flight) {
   if (!(duration_s > 0.0) || !std::isfinite(duration_s))
     throw py::value_error("explore(): duration_s must be a finite number > 0");
   explorer::ExploreConfig config;
@@ -93,8 +93,7 @@ py::dict explore(const std::string& env, const py::object& planner, double durat
   } else {
     if (floorplan_aided_slam)
       throw py::value_error("explore(): floorplan_aided_slam needs a built-in floor-plan planner");
-    if (continuous_flight)
-      config.executor = explorer::with_continuous_flight(config.executor, {});
+    if (continuous_flight) config.executor = explorer::with_continuous_flight(config.executor, {});
     if (py::isinstance<explorer::FrontierCellPlanner>(planner)) {
       // A copy: the caller's object keeps no state of this run.
       explorer::FrontierCellPlanner p = planner.cast<explorer::FrontierCellPlanner>();

@@ -85,8 +85,8 @@ TEST(CornerPath, RightAngleCornerAtTheSpeedItsCutAllows) {
   EXPECT_LT(path.duration(), 2.0 * (5.0 + 1.0) + tb - 0.5);
   // The cut: at the blend's middle, dv t_b / 8 from the corner.
   const double t_mid = leg_time(5.0 - half, 0.0, v, k.v_max, k.a_max) + 0.5 * tb;
-  EXPECT_NEAR((path.at(t_mid).position - Eigen::Vector3d(5, 0, 1)).norm(),
-              c.corner_deviation_max_m, 1e-9);
+  EXPECT_NEAR((path.at(t_mid).position - Eigen::Vector3d(5, 0, 1)).norm(), c.corner_deviation_max_m,
+              1e-9);
   expect_sound(path, k, c, {{0, 0, 1}, {5, 0, 1}, {5, 5, 1}});
 }
 

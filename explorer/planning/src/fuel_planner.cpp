@@ -322,7 +322,7 @@ std::optional<Waypoint> FuelPlanner::next_ahead(AgentView& view) {
 }
 
 std::vector<Waypoint> FuelPlanner::legs_ahead(AgentView& view, const Waypoint& from,
-                                             std::size_t max_legs) {
+                                              std::size_t max_legs) {
   std::vector<Waypoint> out;
   Eigen::Vector3d previous = from.position;
   while (!route_.empty() && out.size() < max_legs) {

@@ -82,8 +82,7 @@ void MoveExecutor::plan_ahead(FlightSimulator& sim, AgentView& view, Exploration
     return;
   const std::optional<double> remaining = sim.last_leg_remaining_m();
   const KinematicsConfig& k = sim.config().kinematics;
-  if (!remaining || *remaining > config_.plan_ahead_m + k.v_max * k.v_max / (2.0 * k.a_max))
-    return;
+  if (!remaining || *remaining > config_.plan_ahead_m + k.v_max * k.v_max / (2.0 * k.a_max)) return;
   if (sim.next_scan_tick() != sim.ticks()) return;  // asked again with every depth image
   const Waypoint end = path_.back();
   AgentView from_end(sim, end);

@@ -35,7 +35,8 @@ struct BlendModel {
   double speed_cap(const Corner& c, double d, double straight_angle) const {
     if (c.theta <= straight_angle) return limits.v_max;
     double dv = std::sqrt(8.0 * limits.a_max * d);
-    if (dv / limits.a_max < c.dyaw / limits.yaw_rate_max) dv = 8.0 * d * limits.yaw_rate_max / c.dyaw;
+    if (dv / limits.a_max < c.dyaw / limits.yaw_rate_max)
+      dv = 8.0 * d * limits.yaw_rate_max / c.dyaw;
     return std::min(limits.v_max, dv / (2.0 * std::sin(0.5 * c.theta)));
   }
 };
@@ -92,8 +93,8 @@ CornerPath::CornerPath(const KinematicsConfig& limits, const CornerPathConfig& c
   // The camera on each leg: from its heading towards its end's yaw within the cone.
   std::vector<double> yaw(legs);
   for (std::size_t j = 0; j < legs; ++j)
-    yaw[j] = heading[j] +
-             std::clamp(wrap(end_yaw[j] - heading[j]), -flight_cone_rad, flight_cone_rad);
+    yaw[j] =
+        heading[j] + std::clamp(wrap(end_yaw[j] - heading[j]), -flight_cone_rad, flight_cone_rad);
   end_.yaw = yaw.back();
 
   // Corner speeds: capped by the cut, then lowered until every leg fits.
@@ -152,8 +153,7 @@ CornerPath::CornerPath(const KinematicsConfig& limits, const CornerPathConfig& c
     add((peak - va) / a, p_up, u[j] * va, u[j] * a, yaw[j], yaw[j], false);
     const Eigen::Vector3d p_cruise = p_up + u[j] * d_up;
     add(d_cruise / peak, p_cruise, u[j] * peak, Eigen::Vector3d::Zero(), yaw[j], yaw[j], false);
-    add((peak - vb) / a, p_cruise + u[j] * d_cruise, u[j] * peak, -u[j] * a, yaw[j], yaw[j],
-        false);
+    add((peak - vb) / a, p_cruise + u[j] * d_cruise, u[j] * peak, -u[j] * a, yaw[j], yaw[j], false);
     if (j + 1 == legs) break;
     // The blend round corner j + 1: velocity vb u_j -> vb u_{j+1}.
     const double tb = blend.blend_time(corner[j + 1], vb);

@@ -102,7 +102,6 @@ std::optional<double> WaypointFollower::last_leg_remaining_m() const {
   return leg_remaining_m();
 }
 
-
 bool WaypointFollower::extend(const std::vector<Waypoint>& waypoints,
                               const CornerPathConfig& corners, double flight_cone_rad) {
   if (!last_leg_remaining_m()) return false;
@@ -122,8 +121,7 @@ void WaypointFollower::move_path(const geometry::SE3& T) {
 
 void WaypointFollower::brake() {
   if (!path_) return;
-  path_ = CornerPath::braking(state_.T_W_B.translation, state_.velocity, state_.yaw,
-                              config_.a_max);
+  path_ = CornerPath::braking(state_.T_W_B.translation, state_.velocity, state_.yaw, config_.a_max);
   path_start_ = static_cast<double>(state_.tick) * config_.dt;
 }
 
@@ -137,8 +135,8 @@ void WaypointFollower::step_path(double t) {
   // The yaw turns towards the commanded one at yaw_rate_max at most.
   const double step = config_.yaw_rate_max * config_.dt;
   const double turn = std::clamp(s.commanded_yaw - state_.yaw, -step, step);
-  const double yaw = std::abs(s.commanded_yaw - state_.yaw) <= step ? s.commanded_yaw
-                                                                    : state_.yaw + turn;
+  const double yaw =
+      std::abs(s.commanded_yaw - state_.yaw) <= step ? s.commanded_yaw : state_.yaw + turn;
   state_.yaw_rate = (yaw - state_.yaw) / config_.dt;
   state_.yaw = yaw;
   state_.T_W_B = pose_of(s.position, yaw);

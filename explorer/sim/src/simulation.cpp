@@ -242,9 +242,7 @@ void FlightSimulator::command_path(const std::vector<Waypoint>& waypoints,
   impl_->follower.fly_through(path, corners, flight_cone_rad);
 }
 
-std::optional<std::size_t> FlightSimulator::path_leg() const {
-  return impl_->follower.path_leg();
-}
+std::optional<std::size_t> FlightSimulator::path_leg() const { return impl_->follower.path_leg(); }
 void FlightSimulator::brake() { impl_->follower.brake(); }
 std::optional<double> FlightSimulator::leg_remaining_m() const {
   return impl_->follower.leg_remaining_m();

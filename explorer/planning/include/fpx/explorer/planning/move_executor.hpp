@@ -67,7 +67,7 @@ struct MoveExecutorConfig {
   /// is extended through it instead of stopping there (FUEL replans before
   /// the end of its trajectory). <= 0: every path ends at rest [m].
   double plan_ahead_m = 0.0;
-  CornerPathConfig corners;              ///< the corner blends of a fly-through path
+  CornerPathConfig corners;  ///< the corner blends of a fly-through path
 
   /// How far off the move the camera may point during a well-tracked
   /// flight: the look-ahead cone when yawing while flying, else none [rad].
@@ -79,8 +79,8 @@ struct MoveExecutorConfig {
 /// the braking distance) before a path's end, blind corners at most
 /// blind_corner_speed_mps (tuned on maze seeds 101-120: bench/results/explore.md).
 struct ContinuousFlightConfig {
-  double corner_deviation_max_m = 0.1;  ///< [m], > 0
-  double plan_ahead_m = 2.0;            ///< [m], >= 0
+  double corner_deviation_max_m = 0.1;   ///< [m], > 0
+  double plan_ahead_m = 2.0;             ///< [m], >= 0
   double blind_corner_speed_mps = 0.45;  ///< braking distance 10 cm at 1 m/s^2 [m/s], >= 0
 };
 
@@ -112,12 +112,11 @@ class MoveExecutor {
   // Near the path's end: the next move from there, flown on without a stop.
   void plan_ahead(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
 
-
   enum class Phase { kPlan, kTurned, kLooking, kFlying };
   MoveExecutorConfig config_;
   Phase phase_ = Phase::kPlan;
   Waypoint goal_;
-  double heading_ = 0.0;     // yaw of the flight [rad]
+  double heading_ = 0.0;      // yaw of the flight [rad]
   double flight_cone_ = 0.0;  // how far off the move the camera may point [rad]
   bool well_tracked_ = false;
   std::vector<Waypoint> path_;  // the fly-through path in flight (agent frame), else empty

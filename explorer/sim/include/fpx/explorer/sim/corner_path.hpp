@@ -36,8 +36,8 @@ class CornerPath {
   /// One piece of constant acceleration: p(tau) = p0 + v0 tau + acc tau^2 / 2,
   /// and the yaw the camera is commanded to, linear from yaw0 to yaw1.
   struct Piece {
-    double t0 = 0.0;        ///< start time since the path began [s]
-    double duration = 0.0;  ///< [s]
+    double t0 = 0.0;                                ///< start time since the path began [s]
+    double duration = 0.0;                          ///< [s]
     Eigen::Vector3d p0 = Eigen::Vector3d::Zero();   ///< [m]
     Eigen::Vector3d v0 = Eigen::Vector3d::Zero();   ///< [m/s]
     Eigen::Vector3d acc = Eigen::Vector3d::Zero();  ///< [m/s^2]
