@@ -51,6 +51,14 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
 
 void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
   if (path_.empty() || braking_) return;
+  if (view.tracked_landmarks() < config_.well_tracked_min_landmarks) {
+    // Tracking got poor on the way: stop, and go on with the careful moves.
+    sim.brake();
+    braking_ = true;
+    pending_.clear();
+    phase_ = Phase::kPlan;
+    return;
+  }
   plan_ahead(sim, view, planner);
   const std::optional<std::size_t> leg = sim.path_leg();
   if (!leg) return;

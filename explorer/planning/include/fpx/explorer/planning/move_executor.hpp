@@ -96,7 +96,8 @@ class MoveExecutor {
   void step(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
   /// While a fly-through path is in flight, with every new depth image: the
   /// leg flown and the one after it are checked again (planner.segment_clear)
-  /// and the MAV brakes when one is blocked, then plans again at rest.
+  /// and the MAV brakes when one is blocked, then plans again at rest. It
+  /// also brakes when the VIO tracks fewer than well_tracked_min_landmarks.
   void monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
   /// A loop closure moved the estimate (T_W_B_est' = C T_W_B_est): the
   /// fly-through path in flight and the moves planned ahead move with it.
