@@ -51,8 +51,8 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
 
 void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
   if (path_.empty() || braking_) return;
-  if (view.tracked_landmarks() < config_.well_tracked_min_landmarks) {
-    // Tracking got poor on the way: stop, and go on with the careful moves.
+  if (view.tracked_landmarks() < config_.fly_through_min_landmarks) {
+    // Nearly blind on the way: stop, and go on with the careful moves.
     sim.brake();
     braking_ = true;
     pending_.clear();

@@ -61,6 +61,10 @@ struct MoveExecutorConfig {
   /// false: rest to rest, one leg at a time.
   bool fly_through_corners = false;
   std::size_t fly_through_max_legs = 8;  ///< legs of one fly-through path at most [-], >= 2
+  /// A fly-through path brakes when the VIO tracks fewer landmarks than this
+  /// (nearly blind: the walls it remembers drift by decimetres within
+  /// seconds); from rest the moves are those of a poorly tracked agent [-].
+  std::size_t fly_through_min_landmarks = 6;
   /// With fly_through_corners: once a well-tracked MAV is within this plus
   /// its braking distance at v_max of the path's end, the planner is asked
   /// for the next move from that end (AgentView's planned pose) and the path
@@ -97,7 +101,7 @@ class MoveExecutor {
   /// While a fly-through path is in flight, with every new depth image: the
   /// leg flown and the one after it are checked again (planner.segment_clear)
   /// and the MAV brakes when one is blocked, then plans again at rest. It
-  /// also brakes when the VIO tracks fewer than well_tracked_min_landmarks.
+  /// also brakes when the VIO tracks fewer than fly_through_min_landmarks.
   void monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
   /// A loop closure moved the estimate (T_W_B_est' = C T_W_B_est): the
   /// fly-through path in flight and the moves planned ahead move with it.
