@@ -64,7 +64,7 @@ struct MoveExecutorConfig {
   /// A fly-through path brakes when the VIO tracks fewer landmarks than this
   /// (nearly blind: the walls it remembers drift by decimetres within
   /// seconds); from rest the moves are those of a poorly tracked agent [-].
-  std::size_t fly_through_min_landmarks = 6;
+  std::size_t fly_through_min_landmarks = 12;
   /// With fly_through_corners: once a well-tracked MAV is within this plus
   /// its braking distance at v_max of the path's end, the planner is asked
   /// for the next move from that end (AgentView's planned pose) and the path
