@@ -2,7 +2,8 @@
 # (clusters with ring-sampled viewpoints, recomputed only where the map
 # changed), a global TSP tour through one viewpoint per cluster with the time
 # lower bound max(L / v_max, |dyaw| / yaw_rate) as cost, the local refinement
-# of the first clusters' viewpoints, flown in long straight legs.
+# of the first clusters' viewpoints, flown continuously (through the route's corners and on into
+# the next route; explorer/README.md "Continuous flight").
 # Keys: FuelConfig (explorer/planning/fuel_config.hpp); explorer/README.md.
 name: fuel
 planner: fuel
