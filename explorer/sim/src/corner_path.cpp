@@ -8,11 +8,6 @@
 namespace fpx::explorer {
 namespace {
 
-double wrap(double a) {
-  a = std::remainder(a, 2.0 * std::numbers::pi);
-  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-}
-
 // One corner of the polyline: the legs' directions meet at angle theta and
 // the heading turns by dyaw there.
 struct Corner {
@@ -87,14 +82,15 @@ CornerPath::CornerPath(const KinematicsConfig& limits, const CornerPathConfig& c
     length[j] = d.norm();
     u[j] = d / length[j];
     const Eigen::Vector2d h = d.head<2>();
-    heading[j] = h.norm() > 1e-9 ? previous + wrap(std::atan2(h.y(), h.x()) - previous) : previous;
+    heading[j] =
+        h.norm() > 1e-9 ? previous + wrap_angle(std::atan2(h.y(), h.x()) - previous) : previous;
     previous = heading[j];
   }
   // The camera on each leg: from its heading towards its end's yaw within the cone.
   std::vector<double> yaw(legs);
   for (std::size_t j = 0; j < legs; ++j)
-    yaw[j] =
-        heading[j] + std::clamp(wrap(end_yaw[j] - heading[j]), -flight_cone_rad, flight_cone_rad);
+    yaw[j] = heading[j] +
+             std::clamp(wrap_angle(end_yaw[j] - heading[j]), -flight_cone_rad, flight_cone_rad);
   end_.yaw = yaw.back();
 
   // Corner speeds: capped by the cut, then lowered until every leg fits.

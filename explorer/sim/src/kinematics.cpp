@@ -13,12 +13,6 @@ geometry::SE3 pose_of(const Eigen::Vector3d& p, double yaw) {
   return geometry::SE3(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())), p);
 }
 
-// Wraps an angle difference to (-pi, pi].
-double wrap(double a) {
-  a = std::remainder(a, 2.0 * std::numbers::pi);
-  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-}
-
 }  // namespace
 
 TrapezoidProfile TrapezoidProfile::make(double length, double v_max, double a_max) {
@@ -153,7 +147,7 @@ bool WaypointFollower::start_next_segment(double start_time) {
   s.from = rest_;
   s.to = queue_.front();
   queue_.pop_front();
-  s.to.yaw = s.from.yaw + wrap(s.to.yaw - s.from.yaw);
+  s.to.yaw = s.from.yaw + wrap_angle(s.to.yaw - s.from.yaw);
   const Eigen::Vector3d d = s.to.position - s.from.position;
   const double length = d.norm();
   if (length > 0.0) s.direction = d / length;

@@ -3,11 +3,19 @@
 // state: the vocabulary of the followers (kinematics.hpp, corner_path.hpp).
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 
 #include "fpx/geometry/se3.hpp"
 
 namespace fpx::explorer {
+
+/// An angle difference wrapped to (-pi, pi] [rad].
+inline double wrap_angle(double a) {
+  a = std::remainder(a, 2.0 * std::numbers::pi);
+  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
+}
 
 struct KinematicsConfig {
   double v_max = 1.0;          ///< maximum speed along a segment [m/s], > 0
