@@ -230,16 +230,20 @@ Waypoint FlightSimulator::to_true_frame(const Waypoint& target) const {
   return {D * target.position, target.yaw + yaw_of(D.rotation_matrix())};
 }
 
+std::vector<Waypoint> FlightSimulator::to_true_frame(const std::vector<Waypoint>& targets) const {
+  std::vector<Waypoint> out;
+  out.reserve(targets.size());
+  for (const Waypoint& w : targets) out.push_back(to_true_frame(w));
+  return out;
+}
+
 void FlightSimulator::command(const Waypoint& target) {
   impl_->follower.push(to_true_frame(target));
 }
 
 void FlightSimulator::command_path(const std::vector<Waypoint>& waypoints,
                                    const CornerPathConfig& corners, double flight_cone_rad) {
-  std::vector<Waypoint> path;
-  path.reserve(waypoints.size());
-  for (const Waypoint& w : waypoints) path.push_back(to_true_frame(w));
-  impl_->follower.fly_through(path, corners, flight_cone_rad);
+  impl_->follower.fly_through(to_true_frame(waypoints), corners, flight_cone_rad);
 }
 
 std::optional<std::size_t> FlightSimulator::path_leg() const { return impl_->follower.path_leg(); }
@@ -252,10 +256,7 @@ std::optional<double> FlightSimulator::last_leg_remaining_m() const {
 }
 bool FlightSimulator::extend_path(const std::vector<Waypoint>& waypoints,
                                   const CornerPathConfig& corners, double flight_cone_rad) {
-  std::vector<Waypoint> path;
-  path.reserve(waypoints.size());
-  for (const Waypoint& w : waypoints) path.push_back(to_true_frame(w));
-  return impl_->follower.extend(path, corners, flight_cone_rad);
+  return impl_->follower.extend(to_true_frame(waypoints), corners, flight_cone_rad);
 }
 void FlightSimulator::tick() { impl_->tick(); }
 const ObstacleMemory& FlightSimulator::obstacles() const { return impl_->obstacles; }

@@ -189,6 +189,7 @@ class FlightSimulator {
  private:
   // A waypoint of the agent's frame where the follower must fly to.
   Waypoint to_true_frame(const Waypoint& target) const;
+  std::vector<Waypoint> to_true_frame(const std::vector<Waypoint>& targets) const;
 
   struct Impl;
   std::unique_ptr<Impl> impl_;
