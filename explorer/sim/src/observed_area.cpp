@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fpx/geometry/grid_ray.hpp"
 #include "fpx/geometry/polygon.hpp"
 
 namespace fpx::explorer {
@@ -72,19 +73,15 @@ void ObservedArea::add_scan(const geometry::SE3& T_W_C, const render::DepthImage
       const Eigen::Vector3d end =
           T_W_C.translation + (z > 0.0f ? double(z) : max_range / d_C.norm()) * d_W;
       const Eigen::Vector2d e = end.head<2>();
-      const double length = (e - o).norm();
-      const int steps = static_cast<int>(length / (0.5 * cell_)) + 1;
-      for (int k = 0; k <= steps; ++k) {
-        const Eigen::Vector2d p = o + (double(k) / steps) * (e - o);
-        const int c = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_));
-        const int r = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
-        if (c < 0 || r < 0 || c >= cols_ || r >= rows_) break;
+      geometry::walk_grid_segment(o, e, origin_, cell_, [&](int c, int r) {
+        if (c < 0 || r < 0 || c >= cols_ || r >= rows_) return false;
         std::uint8_t& s = state_[static_cast<std::size_t>(r) * cols_ + c];
         if (s == kFreeUnseen) {
           s = kFreeSeen;
           ++seen_cells_;
         }
-      }
+        return true;
+      });
       // A return above the floor marks the wall cell it lies in, or the one
       // just behind it along the ray (the hit sits on the cell boundary).
       if (z > 0.0f && end.z() > kFloorBand) {

@@ -1,11 +1,12 @@
 #pragma once
 // Evaluation side: how much of the plan's free area the camera has observed.
 // The plan is rasterized (cell centres inside the free region); each depth
-// ray marks the cells its horizontal projection crosses from the camera up
-// to its hit (or the camera range when it has no return); a return above the
-// floor marks the wall cell it lands on (wall cells: blocked cells next to a
-// free one), which gives the observed fraction of the wall length. Ground
-// truth in, a coverage curve out; no agent reads it.
+// ray marks every cell its horizontal projection crosses (a grid traversal,
+// geometry/grid_ray.hpp) from the camera up to its hit (or the camera range
+// when it has no return); a return above the floor marks the wall cell it
+// lands on (wall cells: blocked cells next to a free one), which gives the
+// observed fraction of the wall length. Ground truth in, a coverage curve
+// out; no agent reads it.
 
 #include <cstdint>
 #include <vector>
