@@ -47,12 +47,21 @@ void ObstacleMemory::add_scan(double time_s, const geometry::SE3& T_O_C,
   const Eigen::Vector3f t = T_O_C.translation.cast<float>();
   const float spacing2 = static_cast<float>(config_.spacing_m * config_.spacing_m);
   const auto stamp = static_cast<float>(time_s);
+  // Neighbouring pixels mostly land in the same cell: look it up once
+  // (references into the map stay valid when it grows).
+  std::int64_t last_key = 0;
+  std::vector<Point>* last_cell = nullptr;
   for (int v = 0; v < image.height; v += config_.stride)
     for (int u = 0; u < image.width; u += config_.stride) {
       const float z = image.at(u, v);
       if (!(z > 0.0f)) continue;
       const Eigen::Vector3f p = R * (z * camera.pixel_direction(u, v)) + t;
-      std::vector<Point>& cell = cells_[key(p)];
+      const std::int64_t k = key(p);
+      if (last_cell == nullptr || k != last_key) {
+        last_key = k;
+        last_cell = &cells_[k];
+      }
+      std::vector<Point>& cell = *last_cell;
       auto near = std::find_if(cell.begin(), cell.end(), [&](const Point& q) {
         return (q.p_O - p).squaredNorm() <= spacing2;
       });

@@ -33,9 +33,15 @@ struct VoxelMap::Impl {
     return i == kOutside ? nullptr : &dense[i];
   }
   // The state of a key: the mirror when it covers the key, else the octree.
+  // Whether any voxel outside the mirror was ever updated. A pruned node
+  // stands for a cube whose every voxel was updated, so while none outside
+  // was, the octree has no node there and a key outside is unknown.
+  bool updated_outside = false;
+
   VoxelState state(const octomap::OcTreeKey& k) const {
     const std::uint8_t* c = const_cast<Impl*>(this)->cell(k);
     if (c != nullptr) return static_cast<VoxelState>(*c & kStateBits);
+    if (!updated_outside && !dense.empty()) return VoxelState::kUnknown;
     const octomap::OcTreeNode* n = tree.search(k);
     if (n == nullptr) return VoxelState::kUnknown;
     return tree.isNodeOccupied(n) ? VoxelState::kOccupied : VoxelState::kFree;
@@ -58,7 +64,10 @@ struct VoxelMap::Impl {
     const float u = occupied ? tree.getProbHitLog() : tree.getProbMissLog();
     if (c != nullptr && ((u >= 0 && (*c & kAtMax)) || (u <= 0 && (*c & kAtMin)))) return;
     const octomap::OcTreeNode* n = tree.updateNode(k, occupied, false);
-    if (c != nullptr) *c = mirror_byte(n);
+    if (c != nullptr)
+      *c = mirror_byte(n);
+    else
+      updated_outside = true;
   }
 
   // One scan's insertion scratch, reused so that no scan allocates. What
@@ -269,7 +278,10 @@ void VoxelMap::mark_free(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
         if (!tree.coordToKeyChecked(x, y, z, key)) continue;
         const octomap::OcTreeNode* n =
             tree.updateNode(key, static_cast<float>(tree.getClampingThresMinLog() - 1.0), false);
-        if (std::uint8_t* c = impl_->cell(key)) *c = impl_->mirror_byte(n);
+        if (std::uint8_t* c = impl_->cell(key))
+          *c = impl_->mirror_byte(n);
+        else
+          impl_->updated_outside = true;
       }
 }
 
