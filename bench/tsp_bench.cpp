@@ -4,7 +4,8 @@
 //   tsp_bench [OUTPUT.md] [--time-limit S] [--max-iterations N] [--seed N]
 //             [--extra DIR]... [--baseline FILE.csv]
 //             [--kick-max-segment N] [--global-kick-one-in N] [--min-n N]
-//             [--neighbours N]
+//             [--neighbours N] [--nearest-candidates] [--lk-max-depth N]
+//             [--lk-breadth N]
 //
 // Instances come from $FPX_DATA_DIR/tsplib (else the FPX_DATA_DIR baked in at
 // build time) and from every --extra DIR (also $FPX_TSPLIB_EXTRA, directories
@@ -205,6 +206,12 @@ int main(int argc, char** argv) {
       config.kick_max_segment = std::stoull(argv[++i]);
     } else if (a == "--global-kick-one-in" && i + 1 < argc) {
       config.global_kick_one_in = std::stoull(argv[++i]);
+    } else if (a == "--lk-max-depth" && i + 1 < argc) {
+      config.lk_max_depth = std::stoull(argv[++i]);
+    } else if (a == "--lk-breadth" && i + 1 < argc) {
+      config.lk_breadth = std::stoull(argv[++i]);
+    } else if (a == "--nearest-candidates") {
+      config.candidates = fpx::coverage::TspCandidates::kNearest;
     } else if (a == "--neighbours" && i + 1 < argc) {
       config.neighbours = std::stoull(argv[++i]);
     } else if (a == "--min-n" && i + 1 < argc) {
@@ -255,7 +262,10 @@ int main(int argc, char** argv) {
              : std::to_string(config.max_iterations))
      << ", seed = " << config.seed << ", kick_max_segment = " << config.kick_max_segment
      << ", global_kick_one_in = " << config.global_kick_one_in
-     << ", neighbours = " << config.neighbours << ", other TspConfig fields at their defaults.\n\n"
+     << ", neighbours = " << config.neighbours << ", candidates = "
+     << (config.candidates == fpx::coverage::TspCandidates::kNearest ? "nearest" : "alpha-nearest")
+     << ", lk_max_depth = " << config.lk_max_depth << ", lk_breadth = " << config.lk_breadth
+     << ", other TspConfig fields at their defaults.\n\n"
      << table(rows, old) << "\n"
      << summary(rows, old, 0) << summary(rows, old, 100);
   std::cout << md.str();

@@ -71,11 +71,33 @@ struct TspNeighbours {
   }
 };
 
-/// Candidate lists: the k nearest nodes plus up to kMstExtra neighbours in a
-/// minimum spanning tree (the edges a 1-tree bound deems best, which join
-/// clusters that nearest-neighbour lists miss), each row nearest first.
+/// A minimum spanning tree of the real nodes (the dummy left out: its edges
+/// cost nothing or are fixed), by Prim's algorithm on the complete graph
+/// [O(n^2)]: each node's parent (kNone at the root and the dummy) and the
+/// nodes in the order they joined (every parent before its children).
+struct SpanningTree {
+  std::vector<std::int32_t> parent;
+  std::vector<std::int32_t> order;
+};
+SpanningTree spanning_tree(const TspCost& cost);
+
+/// Alpha-nearness of every real node j to the real node i (Helsgaun 2000,
+/// without the subgradient's node penalties) into alpha[j]: alpha(i, j) =
+/// d(i, j) - beta(i, j), beta the longest edge on the tree path between i and
+/// j, i.e. how much longer the minimum spanning tree gets when it must contain
+/// the edge (i, j); 0 for tree edges [O(n)]. `beta` and `mark` are scratch of
+/// size() entries, `mark` initially kNone.
+void alpha_row(const TspCost& cost, const SpanningTree& tree, std::int32_t i,
+               std::vector<double>& beta, std::vector<std::int32_t>& mark,
+               std::vector<double>& alpha);
+
+/// Candidate lists: the k nearest (or least alpha-near, ties nearest first)
+/// nodes plus up to kMstExtra neighbours in a minimum spanning tree (the
+/// edges a 1-tree bound deems best, which join clusters that
+/// nearest-neighbour lists miss), each row nearest first (the moves stop at
+/// the first candidate too far to gain).
 inline constexpr std::int32_t kMstExtra = 3;
-TspNeighbours candidate_neighbours(const TspCost& cost, std::size_t k);
+TspNeighbours candidate_neighbours(const TspCost& cost, std::size_t k, TspCandidates kind);
 
 /// Greedy-edge tour (shortest candidate edges first, fragments then joined
 /// nearest-endpoint-first). Contains the cost's fixed edges.

@@ -42,7 +42,7 @@ detail::TspSearchLimits search_limits(const TspConfig& config) {
 
 Solved iterated_local_search(const detail::TspCost& cost, const TspConfig& config,
                              Clock::time_point t0) {
-  const auto neighbours = detail::candidate_neighbours(cost, config.neighbours);
+  const auto neighbours = detail::candidate_neighbours(cost, config.neighbours, config.candidates);
   detail::TspLocalSearch search(cost, neighbours, detail::greedy_edge_tour(cost, neighbours),
                                 search_limits(config));
   search.activate_all();

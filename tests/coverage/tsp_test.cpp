@@ -75,6 +75,17 @@ TEST(TspSolver, ClosedTourMatchesBruteForceOnPoints) {
     }
 }
 
+TEST(TspSolver, NearestCandidatesMatchBruteForceToo) {
+  for (std::size_t n = 4; n <= 9; ++n)
+    for (std::uint64_t s = 0; s < 4; ++s) {
+      const auto d = TspDistances::euclidean(random_points(n, 500 * n + s));
+      TspConfig c = small_config(s);
+      c.candidates = fpx::coverage::TspCandidates::kNearest;
+      const auto r = solve_tsp_tour(d, c);
+      EXPECT_NEAR(r.length, brute_force(d, true, 0, -1), 1e-9) << "n=" << n << " seed=" << s;
+    }
+}
+
 TEST(TspSolver, ClosedTourMatchesBruteForceOnMatrix) {
   for (std::size_t n = 4; n <= 9; ++n)
     for (std::uint64_t s = 0; s < 6; ++s) {

@@ -320,13 +320,30 @@ std::size_t VoxelMap::trace_unknown(const Eigen::Vector3d& origin, const Eigen::
   const auto& tree = impl_->tree;
   std::size_t visited = 0;
   const Impl& m = *impl_;
+  const std::size_t row = static_cast<std::size_t>(m.nx);
+  const std::size_t slice = row * static_cast<std::size_t>(m.ny);
+  auto occupied_at = [&](std::size_t i) {
+    return static_cast<VoxelState>(m.dense[i] & Impl::kStateBits) == VoxelState::kOccupied;
+  };
   auto visit = [&](const octomap::OcTreeKey& k) {
     ++visited;
-    const VoxelState s = m.state(k);
+    const std::size_t i = m.index(k);
+    const VoxelState s =
+        i != Impl::kOutside ? static_cast<VoxelState>(m.dense[i] & Impl::kStateBits) : m.state(k);
     if (s == VoxelState::kOccupied) return false;  // the view is blocked here
     if (s == VoxelState::kFree) return true;
     if (!frontier_only) {
       out.push_back(pack(k));
+      return true;
+    }
+    // Inside the mirror, away from its faces: the six neighbours by offset.
+    const int x = int(k[0]) - int(m.lo[0]), y = int(k[1]) - int(m.lo[1]),
+              z = int(k[2]) - int(m.lo[2]);
+    if (i != Impl::kOutside && x > 0 && y > 0 && z > 0 && x + 1 < m.nx && y + 1 < m.ny &&
+        z + 1 < m.nz) {
+      if (occupied_at(i - 1) || occupied_at(i + 1) || occupied_at(i - row) ||
+          occupied_at(i + row) || occupied_at(i - slice) || occupied_at(i + slice))
+        out.push_back(pack(k));
       return true;
     }
     for (int axis = 0; axis < 3; ++axis)

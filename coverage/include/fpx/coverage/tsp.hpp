@@ -6,8 +6,9 @@
 // & Felten 1991; Johnson & McGeoch 1997). The local search is a
 // Lin-Kernighan-style variable-depth search (Lin & Kernighan 1973) made of
 // 2-opt flips, plus Or-opt (Or 1976: segments of 1..3 nodes, both
-// orientations), over candidate lists (K nearest neighbours plus the node's
-// minimum-spanning-tree neighbours) with don't-look bits (a queue of active
+// orientations), over candidate lists (the K alpha-nearest nodes of
+// Helsgaun 2000, from the minimum spanning tree without node penalties, plus
+// the node's tree neighbours) with don't-look bits (a queue of active
 // nodes). It is perturbed by double-bridge kicks, most of them local (three
 // short consecutive segments B C D become D C B), some global: only the
 // kick's endpoints are re-activated, so a kick and its repair cost far less
@@ -50,6 +51,12 @@ class TspDistances {
   Function d_;
 };
 
+/// How the candidate neighbours of the moves are chosen.
+enum class TspCandidates {
+  kNearest,       ///< the nearest nodes
+  kAlphaNearest,  ///< least alpha-nearness (Helsgaun 2000, no node penalties), then nearest
+};
+
 struct TspConfig {
   /// Number of double-bridge kicks of the iterated local search [count]. This is
   /// the deterministic stopping rule; 0 runs the local search only. The default
@@ -60,12 +67,14 @@ struct TspConfig {
   double time_limit_s = 0.0;
   /// Seed of the std::mt19937_64 that draws the kicks [-].
   std::uint64_t seed = 1;
-  /// Nearest candidate neighbours per node for the moves [count], >= 1; each
-  /// node's minimum-spanning-tree neighbours are added to them. The lists are
-  /// found exactly with n^2 distance evaluations (fine up to ~20000 nodes).
+  /// Candidate neighbours per node for the moves [count], >= 1; each node's
+  /// minimum-spanning-tree neighbours are added to them. The lists are found
+  /// exactly with n^2 distance evaluations (fine up to ~20000 nodes).
   std::size_t neighbours = 10;
+  /// Which nodes are the candidates.
+  TspCandidates candidates = TspCandidates::kAlphaNearest;
   /// Deepest Lin-Kernighan move: flips in one improving sequence [count], >= 1.
-  std::size_t lk_max_depth = 10;
+  std::size_t lk_max_depth = 20;
   /// Alternatives for the first flip of a Lin-Kernighan move before it gives
   /// up on a node [count], 1..8 (deeper flips take the best candidate only).
   std::size_t lk_breadth = 5;
