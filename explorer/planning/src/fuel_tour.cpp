@@ -32,8 +32,13 @@ std::vector<std::size_t> solve_global_tour(
     for (std::size_t j = i + 1; j < n; ++j)
       matrix[(i + 1) * (n + 1) + j + 1] = matrix[(j + 1) * (n + 1) + i + 1] = between(i, j);
   }
+  // A tour over tens of clusters, solved at every decision: nearest-neighbour
+  // candidates and 10-flip moves cost less than the solver's defaults (tuned
+  // for 1000+ nodes) and lose nothing at this size.
   coverage::TspConfig config;
   config.max_iterations = static_cast<std::uint64_t>(tsp_iterations);
+  config.candidates = coverage::TspCandidates::kNearest;
+  config.lk_max_depth = 10;
   const coverage::TspResult result = coverage::solve_tsp_path(
       coverage::TspDistances::matrix(n + 1, std::move(matrix)), 0, std::nullopt, config);
   std::vector<std::size_t> order;
