@@ -26,8 +26,8 @@ Cells walk(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vect
 
 // Length of the segment a -> b inside the square [lo, lo + side]^2
 // (Liang-Barsky clipping); negative when it misses the square.
-double clipped_length(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                      const Eigen::Vector2d& lo, double side) {
+double clipped_length(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& lo,
+                      double side) {
   double t0 = 0.0, t1 = 1.0;
   const Eigen::Vector2d d = b - a;
   for (int axis = 0; axis < 2; ++axis) {
@@ -58,11 +58,11 @@ TEST(WalkGridSegment, BackwardsAndDiagonal) {
 
 TEST(WalkGridSegment, StopsWhenTheVisitorSaysSo) {
   int visited = 0;
-  const bool finished = walk_grid_segment({0.5, 0.5}, {9.5, 0.5}, Eigen::Vector2d::Zero(), 1.0,
-                                          [&](int c, int) {
-                                            ++visited;
-                                            return c < 3;
-                                          });
+  const bool finished =
+      walk_grid_segment({0.5, 0.5}, {9.5, 0.5}, Eigen::Vector2d::Zero(), 1.0, [&](int c, int) {
+        ++visited;
+        return c < 3;
+      });
   EXPECT_FALSE(finished);
   EXPECT_EQ(visited, 4);
 }
