@@ -81,13 +81,12 @@ TspNeighbours candidate_neighbours(const TspCost& cost, std::size_t k_wanted, Ts
   for (std::int32_t i = 0; i < n; ++i) {
     if (!may_be_candidate(cost, i)) continue;  // the dummy's edges are fixed
     // The dummy is outside the tree: its alpha stays 0 (its edges cost 0).
-    if (by_alpha && i != cost.dummy()) alpha_row(cost, tree, i, beta, mark, alpha);
+    const bool row_by_alpha = by_alpha && i != cost.dummy();
+    if (row_by_alpha) alpha_row(cost, tree, i, beta, mark, alpha);
     row.clear();
     for (std::int32_t j : pool)
-      if (j != i) {
-        const double a = by_alpha && i != cost.dummy() && j != cost.dummy() ? alpha[j] : 0.0;
-        row.emplace_back(a, cost(i, j), j);
-      }
+      if (j != i)
+        row.emplace_back(row_by_alpha && j != cost.dummy() ? alpha[j] : 0.0, cost(i, j), j);
     std::partial_sort(row.begin(), row.begin() + k_near, row.end());
     for (std::int32_t r = 0; r < k_near; ++r) rows[i].push_back(std::get<2>(row[r]));
   }

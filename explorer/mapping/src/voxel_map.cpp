@@ -21,13 +21,25 @@ struct VoxelMap::Impl {
   int nx = 0, ny = 0, nz = 0;
   std::vector<std::uint8_t> dense;
 
-  // The mirror's index of a key, or kOutside.
-  static constexpr std::size_t kOutside = ~std::size_t{0};
-  std::size_t index(const octomap::OcTreeKey& k) const {
-    const int x = int(k[0]) - int(lo[0]), y = int(k[1]) - int(lo[1]), z = int(k[2]) - int(lo[2]);
-    if (dense.empty() || x < 0 || y < 0 || z < 0 || x >= nx || y >= ny || z >= nz) return kOutside;
-    return (static_cast<std::size_t>(z) * ny + y) * nx + x;
+  // A key's offset from the mirror's corner lo.
+  struct Offset {
+    int x, y, z;
+  };
+  Offset offset(const octomap::OcTreeKey& k) const {
+    return {int(k[0]) - int(lo[0]), int(k[1]) - int(lo[1]), int(k[2]) - int(lo[2])};
   }
+  // Inside the mirror and off its faces: the six neighbours are inside too.
+  bool interior(const Offset& o) const {
+    return o.x > 0 && o.y > 0 && o.z > 0 && o.x + 1 < nx && o.y + 1 < ny && o.z + 1 < nz;
+  }
+  // The mirror's index of an offset or a key, or kOutside.
+  static constexpr std::size_t kOutside = ~std::size_t{0};
+  std::size_t index(const Offset& o) const {
+    if (dense.empty() || o.x < 0 || o.y < 0 || o.z < 0 || o.x >= nx || o.y >= ny || o.z >= nz)
+      return kOutside;
+    return (static_cast<std::size_t>(o.z) * ny + o.y) * nx + o.x;
+  }
+  std::size_t index(const octomap::OcTreeKey& k) const { return index(offset(k)); }
   std::uint8_t* cell(const octomap::OcTreeKey& k) {
     const std::size_t i = index(k);
     return i == kOutside ? nullptr : &dense[i];
@@ -327,7 +339,8 @@ std::size_t VoxelMap::trace_unknown(const Eigen::Vector3d& origin, const Eigen::
   };
   auto visit = [&](const octomap::OcTreeKey& k) {
     ++visited;
-    const std::size_t i = m.index(k);
+    const Impl::Offset o = m.offset(k);
+    const std::size_t i = m.index(o);
     const VoxelState s =
         i != Impl::kOutside ? static_cast<VoxelState>(m.dense[i] & Impl::kStateBits) : m.state(k);
     if (s == VoxelState::kOccupied) return false;  // the view is blocked here
@@ -337,10 +350,7 @@ std::size_t VoxelMap::trace_unknown(const Eigen::Vector3d& origin, const Eigen::
       return true;
     }
     // Inside the mirror, away from its faces: the six neighbours by offset.
-    const int x = int(k[0]) - int(m.lo[0]), y = int(k[1]) - int(m.lo[1]),
-              z = int(k[2]) - int(m.lo[2]);
-    if (i != Impl::kOutside && x > 0 && y > 0 && z > 0 && x + 1 < m.nx && y + 1 < m.ny &&
-        z + 1 < m.nz) {
+    if (i != Impl::kOutside && m.interior(o)) {
       if (occupied_at(i - 1) || occupied_at(i + 1) || occupied_at(i - row) ||
           occupied_at(i + row) || occupied_at(i - slice) || occupied_at(i + slice))
         out.push_back(pack(k));
