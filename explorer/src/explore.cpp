@@ -219,17 +219,21 @@ ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progres
   geometry::SE3 T_W_O = sim_.odometry().correction();
   const auto per_second = static_cast<std::int64_t>(std::llround(1.0 / sim_.config().dt));
   const auto end = static_cast<std::int64_t>(std::llround(config_.duration_s / sim_.config().dt));
+  bool holding = false;  // the agent detected its divergence and braked
   sample_coverage();
   while (sim_.ticks() < end) {
     if (sim_.ticks() % per_second == 0) planner.think(view);  // one simulated second's budget
     // A diverged estimator (the agent knows: its tracking is lost) makes the
-    // agent hold its position for the rest of the run, as a real MAV would
-    // rather than fly on a pose it cannot trust.
+    // agent brake and hold its position for the rest of the run, as a real
+    // MAV would rather than fly on a pose it cannot trust.
     if (!sim_.odometry().divergence_detected()) {
       if (sim_.idle())
         executor.step(sim_, view, planner);
       else
         executor.monitor(sim_, view, planner);  // a fly-through path in flight
+    } else if (!holding) {
+      sim_.brake();  // a fly-through path in flight; a rest-to-rest move ends as planned
+      holding = true;
     }
     sim_.tick();
     if (pending_fix_) {
@@ -266,8 +270,8 @@ ExploreResult explore_fuel(const World& world, const ExploreConfig& config, std:
   ExploreConfig flight = config;
   if (fuel.fly_through_corners)
     flight.executor = with_continuous_flight(
-        config.executor,
-        {fuel.corner_deviation_max_m, fuel.plan_ahead_m, fuel.blind_corner_speed_mps});
+        config.executor, {fuel.corner_deviation_max_m, fuel.plan_ahead_m,
+                          fuel.blind_corner_speed_mps, fuel.tracking_dip_fly_on_m});
   Run run(world, flight, seed);
   return run.fly(planner, progress);
 }

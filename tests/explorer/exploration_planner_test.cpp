@@ -5,12 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "fpx/explorer/explore.hpp"
 #include "fpx/explorer/mapping/frontier_cells.hpp"
 #include "fpx/explorer/planning/frontier_cell_planner.hpp"
+#include "fpx/explorer/planning/move_executor.hpp"
 #include "fpx/geometry/input_error.hpp"
 
 namespace fpx::explorer {
@@ -43,9 +47,15 @@ World ring_room() {
 }
 
 // Flies a fixed list of waypoints, then hovers; records what it was asked.
+// The legs `ahead` are handed over once, after the first move, to an
+// executor that flies through corners.
 class Scripted final : public ExplorationPlanner {
  public:
-  explicit Scripted(std::vector<Waypoint> route) : route_(std::move(route)) {}
+  explicit Scripted(std::vector<Waypoint> route, std::vector<Waypoint> ahead = {})
+      : route_(std::move(route)), ahead_(std::move(ahead)) {}
+  std::vector<Waypoint> legs_ahead(AgentView&, const Waypoint&, std::size_t) override {
+    return std::exchange(ahead_, {});
+  }
   void think(AgentView&) override { ++thoughts; }
   Waypoint next(AgentView& view, std::optional<double>) override {
     ++decisions;
@@ -61,7 +71,7 @@ class Scripted final : public ExplorationPlanner {
   double last_time_s = 0.0;
 
  private:
-  std::vector<Waypoint> route_;
+  std::vector<Waypoint> route_, ahead_;
   std::size_t k_ = 0;
 };
 
@@ -83,6 +93,45 @@ TEST(ExploreWithAPlanner, TheExecutorFliesTheCallersWaypoints) {
   const Eigen::Vector3d end = r.simulation.estimate.poses.back().translation;
   EXPECT_LT((end - route.back().position).norm(), 0.15) << end.transpose();
   EXPECT_EQ(r.observed_fraction.size(), 61u);
+}
+
+// How far the estimate gets from the start along a fly-through path (4 m
+// east, then 4 m north) when every tracking count is a dip
+// (fly_through_min_landmarks above any count): after the brake the planner
+// has nothing more and the MAV hovers [m].
+double distance_to_brake(double fly_on_m) {
+  const World world = ring_room();
+  ExploreConfig c;
+  c.simulation.follow = FollowMode::kEstimate;
+  c.duration_s = 20.0;
+  c.executor.well_tracked_min_landmarks = 0;  // every move is flown through its corners
+  c.executor.fly_through_min_landmarks = std::numeric_limits<std::size_t>::max();
+  ContinuousFlightConfig flight;
+  flight.plan_ahead_m = 0.0;
+  flight.tracking_dip_fly_on_m = fly_on_m;
+  c.executor = with_continuous_flight(c.executor, flight);
+  const Eigen::Vector3d start = world.start().position;
+  Scripted planner({{start + Eigen::Vector3d(4.0, 0.0, 0.0), 0.0}},
+                   {{start + Eigen::Vector3d(4.0, 4.0, 0.0), 1.57}});
+  const ExploreResult r = explore(world, c, 3, planner);
+  double farthest = 0.0;
+  for (const geometry::SE3& T_W_B : r.simulation.estimate.poses)
+    farthest = std::max(farthest, (T_W_B.translation - start).norm());
+  return farthest;
+}
+
+// A dip brakes at once (0), after the distance given plus the braking
+// distance v_max^2 / (2 a_max) = 0.5 m at most, or where the first leg ends.
+TEST(MoveExecutor, ATrackingDipBrakesAtOnceAfterTheDistanceOrAtTheLegsEnd) {
+  const KinematicsConfig k;
+  const double braking_m = k.v_max * k.v_max / (2.0 * k.a_max);
+  EXPECT_LT(distance_to_brake(0.0), 0.1);
+  const double after_1_5 = distance_to_brake(1.5);
+  EXPECT_GT(after_1_5, 1.5);
+  EXPECT_LT(after_1_5, 1.6 + braking_m);
+  const double whole_leg = distance_to_brake(100.0);
+  EXPECT_GT(whole_leg, 3.8);  // the corner is cut by 0.1 m at most
+  EXPECT_LT(whole_leg, 4.1 + braking_m);
 }
 
 TEST(FrontierCellPlanner, ExploresTheRingRoom) {

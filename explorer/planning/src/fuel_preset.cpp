@@ -25,14 +25,11 @@ PresetFields fuel_fields(const std::string& path, PlannerConfig& c) {
   fields.number("path_margin_m", f.path_margin_m);
   fields.number("vertical_clearance_m", f.vertical_clearance_m);
   fields.number("max_leg_m", f.max_leg_m);
-  fields.custom("fly_through_corners", [&f, path](const YAML::Node& n) {
-    if (!n.IsScalar() || (n.Scalar() != "true" && n.Scalar() != "false"))
-      throw InputError(path, "'fly_through_corners' must be true or false");
-    f.fly_through_corners = n.Scalar() == "true";
-  });
+  fields.boolean("fly_through_corners", f.fly_through_corners);
   fields.number("corner_deviation_max_m", f.corner_deviation_max_m);
   fields.number("plan_ahead_m", f.plan_ahead_m);
   fields.number("blind_corner_speed_mps", f.blind_corner_speed_mps);
+  fields.number("tracking_dip_fly_on_m", f.tracking_dip_fly_on_m);
   fields.integer("min_cluster_cells", f.min_cluster_cells);
   fields.number("cluster_max_extent_m", f.cluster_max_extent_m);
   fields.number("sensor_range_m", f.sensor_range_m);

@@ -15,6 +15,7 @@ MoveExecutorConfig with_continuous_flight(MoveExecutorConfig config,
   config.corners.corner_deviation_max_m = flight.corner_deviation_max_m;
   config.corners.blind_corner_speed_mps = flight.blind_corner_speed_mps;
   config.plan_ahead_m = flight.plan_ahead_m;
+  config.tracking_dip_fly_on_m = flight.tracking_dip_fly_on_m;
   return config;
 }
 
@@ -52,14 +53,24 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
 void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
   if (path_.empty() || braking_) return;
   if (view.tracked_landmarks() < config_.fly_through_min_landmarks) {
-    // Nearly blind on the way: stop, and go on with the careful moves.
-    sim.brake();
-    braking_ = true;
-    pending_.clear();
-    phase_ = Phase::kPlan;
-    return;
+    const std::optional<std::size_t> leg = sim.path_leg();
+    // Nearly blind on the way: stop (now, or a little further on within the
+    // leg: the drift it adds grows with the distance), and go on with the
+    // careful moves.
+    const Eigen::Vector3d at = view.estimate().position;
+    if (config_.tracking_dip_fly_on_m > 0.0 && leg && !dip_) dip_ = TrackingDip{*leg, at};
+    if (!dip_ || leg != dip_->leg ||
+        (at - dip_->p_W_start).norm() > config_.tracking_dip_fly_on_m) {
+      sim.brake();
+      braking_ = true;
+      pending_.clear();
+      phase_ = Phase::kPlan;
+      return;
+    }
+  } else {
+    dip_.reset();
   }
-  plan_ahead(sim, view, planner);
+  plan_ahead(sim, view, planner);  // may extend the path: its legs are counted anew
   const std::optional<std::size_t> leg = sim.path_leg();
   if (!leg) return;
   if (sim.next_scan_tick() == sim.ticks()) {
@@ -122,6 +133,7 @@ void MoveExecutor::plan_ahead(FlightSimulator& sim, AgentView& view, Exploration
 void MoveExecutor::plan(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
   path_.clear();
   braking_ = false;
+  dip_.reset();
   planned_ahead_ = false;
   const Waypoint agent = view.estimate();
   // A well-tracked move may be long, short and unfaced, and may yaw on the way.

@@ -19,6 +19,14 @@ void PresetFields::number(const std::string& key, double& out, double scale) {
   };
 }
 
+void PresetFields::boolean(const std::string& key, bool& out) {
+  fields_[key] = [path = path_, &out, key](const YAML::Node& n) {
+    if (!n.IsScalar() || (n.Scalar() != "true" && n.Scalar() != "false"))
+      throw InputError(path, "'" + key + "' must be true or false");
+    out = n.Scalar() == "true";
+  };
+}
+
 void PresetFields::integer(const std::string& key, int& out) {
   fields_[key] = [path = path_, &out, key](const YAML::Node& n) {
     try {

@@ -20,6 +20,7 @@ class PresetFields {
   /// A finite number, stored times `scale` (degrees to radians).
   void number(const std::string& key, double& out, double scale = 1.0);
   void integer(const std::string& key, int& out);
+  void boolean(const std::string& key, bool& out);  ///< true or false
   void custom(const std::string& key, Parser parse) { fields_[key] = std::move(parse); }
 
   /// Parses every key of `doc`; `reject(key)` may throw for a key this kind

@@ -27,6 +27,9 @@ struct FuelConfig {
   /// Corners into a leg no depth image has looked along yet are flown this
   /// slowly at most, to stop within 10 cm when the first image shows it blocked [m/s].
   double blind_corner_speed_mps = 0.45;
+  /// When the VIO tracks few landmarks on the way: fly on along the leg in
+  /// flight at most this far, then brake (MoveExecutorConfig's) [m], >= 0.
+  double tracking_dip_fly_on_m = 0.0;
 
   // The frontier information structure.
   int min_cluster_cells = 10;         ///< smaller frontier clusters are ignored [-]

@@ -6,6 +6,7 @@
 // turns to the node's view yaw.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "fpx/explorer/planning/exploration_planner.hpp"
@@ -65,6 +66,11 @@ struct MoveExecutorConfig {
   /// (nearly blind: the walls it remembers drift by decimetres within
   /// seconds); from rest the moves are those of a poorly tracked agent [-].
   std::size_t fly_through_min_landmarks = 12;
+  /// Below fly_through_min_landmarks, fly on along the leg in flight (checked
+  /// with every depth image as always) until the estimate is this far from
+  /// where tracking dipped or the path enters the next leg, then brake;
+  /// tracking that recovers first flies on as before. 0: brake at once [m].
+  double tracking_dip_fly_on_m = 0.0;
   /// With fly_through_corners: once a well-tracked MAV is within this plus
   /// its braking distance at v_max of the path's end, the planner is asked
   /// for the next move from that end (AgentView's planned pose) and the path
@@ -86,6 +92,7 @@ struct ContinuousFlightConfig {
   double corner_deviation_max_m = 0.1;   ///< [m], > 0
   double plan_ahead_m = 2.0;             ///< [m], >= 0
   double blind_corner_speed_mps = 0.45;  ///< braking distance 10 cm at 1 m/s^2 [m/s], >= 0
+  double tracking_dip_fly_on_m = 0.0;    ///< MoveExecutorConfig's [m], >= 0
 };
 
 /// `config` flying continuously.
@@ -101,7 +108,8 @@ class MoveExecutor {
   /// While a fly-through path is in flight, with every new depth image: the
   /// leg flown and the one after it are checked again (planner.segment_clear)
   /// and the MAV brakes when one is blocked, then plans again at rest. It
-  /// also brakes when the VIO tracks fewer than fly_through_min_landmarks.
+  /// also brakes when the VIO tracks fewer than fly_through_min_landmarks (at
+  /// once, or up to tracking_dip_fly_on_m later within the leg in flight).
   void monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
   /// A loop closure moved the estimate (T_W_B_est' = C T_W_B_est): the
   /// fly-through path in flight and the moves planned ahead move with it.
@@ -126,6 +134,11 @@ class MoveExecutor {
   bool well_tracked_ = false;
   std::vector<Waypoint> path_;  // the fly-through path in flight (agent frame), else empty
   bool braking_ = false;
+  struct TrackingDip {
+    std::size_t leg;            // the leg in flight when tracking dipped
+    Eigen::Vector3d p_W_start;  // the estimate there (agent world frame) [m]
+  };
+  std::optional<TrackingDip> dip_;
   bool planned_ahead_ = false;     // this path's end was planned past already
   std::vector<Waypoint> pending_;  // planned ahead but not flown on: the next move, legs after it
   std::size_t extensions_ = 0;
