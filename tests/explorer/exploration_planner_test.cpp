@@ -95,21 +95,14 @@ TEST(ExploreWithAPlanner, TheExecutorFliesTheCallersWaypoints) {
   EXPECT_EQ(r.observed_fraction.size(), 61u);
 }
 
-// How far the estimate gets from the start along a fly-through path (4 m
-// east, then 4 m north) when every tracking count is a dip
-// (fly_through_min_landmarks above any count): after the brake the planner
-// has nothing more and the MAV hovers [m].
-double distance_to_brake(double fly_on_m) {
+// The farthest the estimate gets from the start along a fly-through path
+// (4 m east, then 4 m north; its end is 5.66 m away) flown under `c`: after
+// a brake the planner has nothing more and the MAV hovers [m].
+double farthest_along_path(ExploreConfig c) {
   const World world = ring_room();
-  ExploreConfig c;
   c.simulation.follow = FollowMode::kEstimate;
   c.duration_s = 20.0;
   c.executor.well_tracked_min_landmarks = 0;  // every move is flown through its corners
-  c.executor.fly_through_min_landmarks = std::numeric_limits<std::size_t>::max();
-  ContinuousFlightConfig flight;
-  flight.plan_ahead_m = 0.0;
-  flight.tracking_dip_fly_on_m = fly_on_m;
-  c.executor = with_continuous_flight(c.executor, flight);
   const Eigen::Vector3d start = world.start().position;
   Scripted planner({{start + Eigen::Vector3d(4.0, 0.0, 0.0), 0.0}},
                    {{start + Eigen::Vector3d(4.0, 4.0, 0.0), 1.57}});
@@ -118,6 +111,17 @@ double distance_to_brake(double fly_on_m) {
   for (const geometry::SE3& T_W_B : r.simulation.estimate.poses)
     farthest = std::max(farthest, (T_W_B.translation - start).norm());
   return farthest;
+}
+
+// Every tracking count a dip (fly_through_min_landmarks above any count).
+double distance_to_brake(double fly_on_m) {
+  ExploreConfig c;
+  c.executor.fly_through_min_landmarks = std::numeric_limits<std::size_t>::max();
+  ContinuousFlightConfig flight;
+  flight.plan_ahead_m = 0.0;
+  flight.tracking_dip_fly_on_m = fly_on_m;
+  c.executor = with_continuous_flight(c.executor, flight);
+  return farthest_along_path(c);
 }
 
 // A dip brakes at once (0), after the distance given plus the braking
@@ -132,6 +136,21 @@ TEST(MoveExecutor, ATrackingDipBrakesAtOnceAfterTheDistanceOrAtTheLegsEnd) {
   const double whole_leg = distance_to_brake(100.0);
   EXPECT_GT(whole_leg, 3.8);  // the corner is cut by 0.1 m at most
   EXPECT_LT(whole_leg, 4.1 + braking_m);
+}
+
+// A divergence the agent detects 5 s into the run (the simulator's rule with
+// a landmark floor above any count) brakes the path in flight: the MAV stops
+// short of its end and holds there.
+TEST(MoveExecutor, ADetectedDivergenceBrakesThePathInFlight) {
+  ExploreConfig c;
+  c.executor.fly_through_min_landmarks = 0;  // no tracking dip
+  c.executor = with_continuous_flight(c.executor, {});
+  EXPECT_GT(farthest_along_path(c), 5.5);  // without a divergence: the path's end
+  c.simulation.odometry.divergence.min_tracked = std::numeric_limits<std::size_t>::max();
+  c.simulation.odometry.divergence.min_duration = 5.0;
+  const double held = farthest_along_path(c);
+  EXPECT_GT(held, 0.5);  // it was flying
+  EXPECT_LT(held, 5.0);
 }
 
 TEST(FrontierCellPlanner, ExploresTheRingRoom) {
