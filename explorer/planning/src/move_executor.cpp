@@ -52,23 +52,9 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
 
 void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
   if (path_.empty() || braking_) return;
-  if (view.tracked_landmarks() < config_.fly_through_min_landmarks) {
-    const std::optional<std::size_t> leg = sim.path_leg();
-    // Nearly blind on the way: stop (now, or a little further on within the
-    // leg: the drift it adds grows with the distance), and go on with the
-    // careful moves.
-    const Eigen::Vector3d at = view.estimate().position;
-    if (config_.tracking_dip_fly_on_m > 0.0 && leg && !dip_) dip_ = TrackingDip{*leg, at};
-    if (!dip_ || leg != dip_->leg ||
-        (at - dip_->p_W_start).norm() > config_.tracking_dip_fly_on_m) {
-      sim.brake();
-      braking_ = true;
-      pending_.clear();
-      phase_ = Phase::kPlan;
-      return;
-    }
-  } else {
-    dip_.reset();
+  if (!tracking_allows_flying_on(sim, view)) {
+    brake_and_replan(sim);  // go on with the careful moves of a poorly tracked agent
+    return;
   }
   plan_ahead(sim, view, planner);  // may extend the path: its legs are counted anew
   const std::optional<std::size_t> leg = sim.path_leg();
@@ -77,15 +63,32 @@ void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPla
     Eigen::Vector3d from = view.estimate().position;
     for (std::size_t j = *leg; j < std::min(path_.size(), *leg + 2); ++j) {
       if (!planner.segment_clear(view, from, path_[j].position)) {
-        sim.brake();
-        braking_ = true;
-        pending_.clear();
-        phase_ = Phase::kPlan;  // at rest: plan again from there
+        brake_and_replan(sim);  // at rest: plan again from there
         return;
       }
       from = path_[j].position;
     }
   }
+}
+
+bool MoveExecutor::tracking_allows_flying_on(const FlightSimulator& sim, const AgentView& view) {
+  if (view.tracked_landmarks() >= config_.fly_through_min_landmarks) {
+    dip_.reset();
+    return true;
+  }
+  // Nearly blind on the way: stop now, or a little further on within the
+  // leg (the drift it adds grows with the distance).
+  const std::optional<std::size_t> leg = sim.path_leg();
+  const Eigen::Vector3d at = view.estimate().position;
+  if (config_.tracking_dip_fly_on_m > 0.0 && leg && !dip_) dip_ = TrackingDip{*leg, at};
+  return dip_ && leg == dip_->leg && (at - dip_->p_W_start).norm() <= config_.tracking_dip_fly_on_m;
+}
+
+void MoveExecutor::brake_and_replan(FlightSimulator& sim) {
+  sim.brake();
+  braking_ = true;
+  pending_.clear();
+  phase_ = Phase::kPlan;
 }
 
 void MoveExecutor::apply_correction(const geometry::SE3& C) {

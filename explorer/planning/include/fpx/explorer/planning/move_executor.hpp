@@ -124,6 +124,10 @@ class MoveExecutor {
   bool fly(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner, double yaw);
   // Near the path's end: the next move from there, flown on without a stop.
   void plan_ahead(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
+  // Whether a path in flight flies on at the VIO's present landmark count.
+  bool tracking_allows_flying_on(const FlightSimulator& sim, const AgentView& view);
+  // Brakes the path in flight; the next step plans again at rest.
+  void brake_and_replan(FlightSimulator& sim);
 
   enum class Phase { kPlan, kTurned, kLooking, kFlying };
   MoveExecutorConfig config_;
