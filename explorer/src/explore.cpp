@@ -260,13 +260,18 @@ ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progres
   return std::move(result_);
 }
 
-// FUEL, its time model the simulator's limits.
+// FUEL, its time model the simulator's limits as the executor flies.
 ExploreResult explore_fuel(const World& world, const ExploreConfig& config, std::uint64_t seed,
                            const ExploreProgress& progress) {
-  FuelConfig fuel = config.planner.fuel;
-  fuel.v_max_mps = config.simulation.kinematics.v_max;
-  fuel.yaw_rate_max_radps = config.simulation.kinematics.yaw_rate_max;
-  FuelPlanner planner(fuel);
+  const FuelConfig& fuel = config.planner.fuel;
+  const MoveExecutorConfig& executor = config.executor;
+  MoveTimeLimits limits;
+  limits.v_max_mps = config.simulation.kinematics.v_max;
+  limits.yaw_rate_max_radps = config.simulation.kinematics.yaw_rate_max;
+  // An executor that does not face its moves yaws freely in flight.
+  limits.flight_cone_rad = executor.face_the_move ? executor.flight_cone_rad() : std::numbers::pi;
+  limits.unfaced_max_m = executor.turn_min_distance_m;
+  FuelPlanner planner(fuel, limits);
   ExploreConfig flight = config;
   if (fuel.fly_through_corners)
     flight.executor = with_continuous_flight(

@@ -18,8 +18,6 @@ bool non_negative(double v) { return v >= 0.0 && std::isfinite(v); }
 }  // namespace
 
 void FuelConfig::validate() const {
-  require(positive(v_max_mps), "v_max_mps", "a finite number > 0");
-  require(positive(yaw_rate_max_radps), "yaw_rate_max_radps", "a finite number > 0");
   require(non_negative(clearance_m), "clearance_m", "a finite number >= 0");
   require(non_negative(path_margin_m), "path_margin_m", "a finite number >= 0");
   require(non_negative(vertical_clearance_m), "vertical_clearance_m", "a finite number >= 0");

@@ -32,8 +32,10 @@ std::optional<std::size_t> reachable_viewpoint(const PathGrid& grid, const Dista
 
 }  // namespace
 
-FuelPlanner::FuelPlanner(const FuelConfig& config) : config_(config), clusters_(config) {
+FuelPlanner::FuelPlanner(const FuelConfig& config, const MoveTimeLimits& limits)
+    : config_(config), limits_(limits), clusters_(config) {
   config_.validate();
+  validate(limits_);
   turns_left_ = config_.fallback_turns;
 }
 
@@ -178,15 +180,15 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
   std::vector<const FrontierCluster*> nodes;
   std::vector<Waypoint> node_view;
   std::vector<double> from_agent;
-  const auto time = [&](double length, double yaw_a, double yaw_b) {
-    return time_lower_bound(length, yaw_a, yaw_b, config_.v_max_mps, config_.yaw_rate_max_radps);
+  const auto time = [&](double length, const Waypoint& a, const Waypoint& b) {
+    return move_time(a, b, length, limits_);
   };
   for (const FrontierCluster& c : all)
     if (const auto k = reachable_viewpoint(grid, field, c)) {
       const Waypoint& v = c.viewpoints[*k].pose;
       nodes.push_back(&c);
       node_view.push_back(v);
-      from_agent.push_back(time(grid.distance(field, v.position.head<2>()), agent.yaw, v.yaw));
+      from_agent.push_back(time(grid.distance(field, v.position.head<2>()), agent, v));
     }
   if (nodes.empty()) return false;
   fill_pair_lengths(grid, nodes, node_view);
@@ -198,7 +200,9 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
         double length = pair_length(*nodes[i], *nodes[j]);
         if (!std::isfinite(length))
           length = (node_view[i].position - node_view[j].position).head<2>().norm();
-        return time(length, node_view[i].yaw, node_view[j].yaw);
+        // The tour is symmetric, the turns of a move are not: both ways' mean.
+        return 0.5 * (time(length, node_view[i], node_view[j]) +
+                      time(length, node_view[j], node_view[i]));
       },
       config_.tsp_iterations);
   // Local refinement over the first clusters' reachable viewpoints.
@@ -217,7 +221,7 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
         const double length = from_agent_pose
                                   ? grid.distance(field, b.position.head<2>())
                                   : grid.path_length(a.position.head<2>(), b.position.head<2>());
-        return time(length, a.yaw, b.yaw);
+        return time(length, a, b);
       });
   const Waypoint goal = layers[0][chosen[0]];
   std::vector<Eigen::Vector2d> cells = grid.path(field, goal.position.head<2>());

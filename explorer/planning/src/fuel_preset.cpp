@@ -19,8 +19,6 @@ PresetFields fuel_fields(const std::string& path, PlannerConfig& c) {
   FuelConfig& f = c.fuel;
   fields.custom("name", [&c](const YAML::Node& n) { c.name = n.as<std::string>(); });
   fields.custom("planner", [](const YAML::Node&) {});  // read by read_planner_kind
-  fields.number("v_max_mps", f.v_max_mps);
-  fields.number("yaw_rate_max_degps", f.yaw_rate_max_radps, kDeg);
   fields.number("clearance_m", f.clearance_m);
   fields.number("path_margin_m", f.path_margin_m);
   fields.number("vertical_clearance_m", f.vertical_clearance_m);

@@ -6,9 +6,7 @@
 namespace fpx::explorer {
 
 struct FuelConfig {
-  // The flight and its time model (FUEL's lower bound of a move's time).
-  double v_max_mps = 1.0;            ///< the MAV's top speed (explore() sets the simulator's) [m/s]
-  double yaw_rate_max_radps = 1.57;  ///< the MAV's top yaw rate (explore() sets it too) [rad/s]
+  // The flight (its time model, MoveTimeLimits, is the MAV's and the executor's).
   double clearance_m = 0.4;          ///< every leg and viewpoint keeps this from obstacles [m]
   /// Paths and viewpoints keep this much more on the grid than the leg check
   /// asks, so a shortest path does not hug the limit and its legs can be
