@@ -1,9 +1,7 @@
 # FUEL (Zhou et al. 2021): an incremental frontier information structure
 # (clusters with ring-sampled viewpoints, recomputed only where the map
 # changed), a global TSP tour through one viewpoint per cluster with the time
-# of each move as the executor flies it as cost (FUEL's bound
-# max(L / v_max, |dyaw| / yaw_rate) plus the turns in place that keep the camera
-# within the look-ahead cone of a long move), the local refinement
+# lower bound max(L / v_max, |dyaw| / yaw_rate) as cost, the local refinement
 # of the first clusters' viewpoints, flown continuously (through the route's corners and on into
 # the next route; explorer/README.md "Continuous flight").
 # Keys: FuelConfig (explorer/planning/fuel_config.hpp); explorer/README.md.

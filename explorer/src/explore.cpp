@@ -260,18 +260,11 @@ ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progres
   return std::move(result_);
 }
 
-// FUEL, its time model the simulator's limits as the executor flies.
+// FUEL, its time model the simulator's limits.
 ExploreResult explore_fuel(const World& world, const ExploreConfig& config, std::uint64_t seed,
                            const ExploreProgress& progress) {
   const FuelConfig& fuel = config.planner.fuel;
-  const MoveExecutorConfig& executor = config.executor;
-  MoveTimeLimits limits;
-  limits.v_max_mps = config.simulation.kinematics.v_max;
-  limits.yaw_rate_max_radps = config.simulation.kinematics.yaw_rate_max;
-  // An executor that does not face its moves yaws freely in flight.
-  limits.flight_cone_rad = executor.face_the_move ? executor.flight_cone_rad() : std::numbers::pi;
-  limits.unfaced_max_m = executor.turn_min_distance_m;
-  FuelPlanner planner(fuel, limits);
+  FuelPlanner planner(fuel, config.simulation.kinematics);
   ExploreConfig flight = config;
   if (fuel.fly_through_corners)
     flight.executor = with_continuous_flight(

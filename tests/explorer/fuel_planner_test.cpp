@@ -9,9 +9,11 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <set>
+#include <stdexcept>
 
 #include "fpx/explorer/explore.hpp"
 #include "fpx/explorer/mapping/frontier_cells.hpp"
@@ -145,53 +147,22 @@ TEST(FuelTour, TheGlobalTourVisitsEveryClusterOnceAndIsShortest) {
   EXPECT_NEAR(cost(tour), best, 1e-9);
 }
 
-// v_max 1 m/s, yaw rate 1 rad/s; cone pi: the MAV yaws freely (FUEL's bound).
-MoveTimeLimits limits(double cone_rad) { return {1.0, 1.0, cone_rad, 0.5}; }
-
-TEST(FuelTour, WithAFreeYawAMoveTakesFuelsLowerBound) {
-  const double pi = std::numbers::pi;
-  EXPECT_DOUBLE_EQ(move_time({{0, 0, 1}, 0.0}, {{3, 0, 1}, 0.5}, 3.0, limits(pi)), 3.0);
-  EXPECT_DOUBLE_EQ(move_time({{0, 0, 1}, 0.0}, {{0, 1, 1}, 3.0}, 1.0, limits(pi)), 3.0);
+TEST(FuelTour, TheTimeLowerBoundIsTheSlowerOfFlightAndTurn) {
+  EXPECT_DOUBLE_EQ(time_lower_bound(3.0, 0.0, 0.5, 1.0, 1.0), 3.0);
+  EXPECT_DOUBLE_EQ(time_lower_bound(0.5, 0.0, 3.0, 1.0, 1.5), 2.0);
   // The short way round: 350 deg apart is 10 deg.
-  EXPECT_NEAR(move_time({{0, 0, 1}, 0.0}, {{0, 0, 1}, 350.0 * pi / 180.0}, 0.0, limits(0.5)),
-              10.0 * pi / 180.0, 1e-12);
-  EXPECT_NEAR(move_time({{0, 0, 1}, 3.0}, {{2, 0, 1}, -3.0}, 2.0, limits(pi)), 2.0, 1e-12);
+  EXPECT_NEAR(time_lower_bound(0.0, 0.0, 350.0 * std::numbers::pi / 180.0, 1.0, 1.0),
+              10.0 * std::numbers::pi / 180.0, 1e-12);
 }
 
-TEST(FuelTour, AShortMoveIsFlownUnfacedYawingOnTheWay) {
-  // 0.4 m <= unfaced_max_m: no turn in place whatever the cone.
-  EXPECT_DOUBLE_EQ(move_time({{0, 0, 1}, 0.0}, {{0, 0.4, 1}, 2.0}, 0.4, limits(0.0)), 2.0);
-}
-
-TEST(FuelTour, ALongMoveTurnsInPlaceToBringItWithinTheCone) {
-  // Heading 0, start facing back (3 rad), view at pi/2, cone 0.5: turn
-  // 3 - 0.5 in place, fly 3 m with the camera at +0.5 throughout, then turn
-  // pi/2 - 0.5 in place.
-  const double t = move_time({{0, 0, 1}, 3.0}, {{3, 0, 1}, std::numbers::pi / 2.0}, 3.0, limits(0.5));
-  EXPECT_NEAR(t, 2.5 + 3.0 + (std::numbers::pi / 2.0 - 0.5), 1e-12);
-  // A longer path than the straight line only lengthens the flight.
-  EXPECT_NEAR(move_time({{0, 0, 1}, 3.0}, {{3, 0, 1}, std::numbers::pi / 2.0}, 4.0, limits(0.5)),
-              t + 1.0, 1e-12);
-}
-
-TEST(FuelTour, TheYawWithinTheConeMayOutlastAShortFlight) {
-  // 0.6 m ahead, from -0.5 to +0.5 rad within the cone: 1 rad of yaw outlasts 0.6 s.
-  EXPECT_DOUBLE_EQ(move_time({{0, 0, 1}, -0.5}, {{0.6, 0, 1}, 0.5}, 0.6, limits(0.5)), 1.0);
-}
-
-TEST(FuelTour, LimitsOutOfRangeAreNamed) {
-  MoveTimeLimits bad = limits(0.5);
-  bad.flight_cone_rad = 4.0;
-  EXPECT_THROW(
-      {
-        try {
-          FuelPlanner planner({}, bad);
-        } catch (const std::invalid_argument& e) {
-          EXPECT_NE(std::string(e.what()).find("flight_cone_rad"), std::string::npos);
-          throw;
-        }
-      },
-      std::invalid_argument);
+TEST(FuelPlanner, AMavWithoutSpeedOrYawRateIsRefused) {
+  KinematicsConfig mav;
+  mav.v_max = 0.0;
+  EXPECT_THROW(FuelPlanner({}, mav), std::invalid_argument);
+  mav.v_max = 1.0;
+  mav.yaw_rate_max = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(FuelPlanner({}, mav), std::invalid_argument);
+  EXPECT_NO_THROW(FuelPlanner({}, KinematicsConfig{}));
 }
 
 TEST(FuelTour, TheRefinementPicksTheCheapestChainOfViewpoints) {

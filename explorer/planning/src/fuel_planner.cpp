@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "fpx/explorer/planning/fuel_tour.hpp"
 
@@ -32,10 +33,12 @@ std::optional<std::size_t> reachable_viewpoint(const PathGrid& grid, const Dista
 
 }  // namespace
 
-FuelPlanner::FuelPlanner(const FuelConfig& config, const MoveTimeLimits& limits)
-    : config_(config), limits_(limits), clusters_(config) {
+FuelPlanner::FuelPlanner(const FuelConfig& config, const KinematicsConfig& mav)
+    : config_(config), mav_(mav), clusters_(config) {
   config_.validate();
-  validate(limits_);
+  if (!(mav_.v_max > 0.0 && std::isfinite(mav_.v_max)) ||
+      !(mav_.yaw_rate_max > 0.0 && std::isfinite(mav_.yaw_rate_max)))
+    throw std::invalid_argument("the MAV's v_max and yaw_rate_max must be finite numbers > 0");
   turns_left_ = config_.fallback_turns;
 }
 
@@ -180,15 +183,15 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
   std::vector<const FrontierCluster*> nodes;
   std::vector<Waypoint> node_view;
   std::vector<double> from_agent;
-  const auto time = [&](double length, const Waypoint& a, const Waypoint& b) {
-    return move_time(a, b, length, limits_);
+  const auto time = [&](double length, double yaw_a, double yaw_b) {
+    return time_lower_bound(length, yaw_a, yaw_b, mav_.v_max, mav_.yaw_rate_max);
   };
   for (const FrontierCluster& c : all)
     if (const auto k = reachable_viewpoint(grid, field, c)) {
       const Waypoint& v = c.viewpoints[*k].pose;
       nodes.push_back(&c);
       node_view.push_back(v);
-      from_agent.push_back(time(grid.distance(field, v.position.head<2>()), agent, v));
+      from_agent.push_back(time(grid.distance(field, v.position.head<2>()), agent.yaw, v.yaw));
     }
   if (nodes.empty()) return false;
   fill_pair_lengths(grid, nodes, node_view);
@@ -200,9 +203,7 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
         double length = pair_length(*nodes[i], *nodes[j]);
         if (!std::isfinite(length))
           length = (node_view[i].position - node_view[j].position).head<2>().norm();
-        // The tour is symmetric, the turns of a move are not: both ways' mean.
-        return 0.5 * (time(length, node_view[i], node_view[j]) +
-                      time(length, node_view[j], node_view[i]));
+        return time(length, node_view[i].yaw, node_view[j].yaw);
       },
       config_.tsp_iterations);
   // Local refinement over the first clusters' reachable viewpoints.
@@ -221,7 +222,7 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
         const double length = from_agent_pose
                                   ? grid.distance(field, b.position.head<2>())
                                   : grid.path_length(a.position.head<2>(), b.position.head<2>());
-        return time(length, a, b);
+        return time(length, a.yaw, b.yaw);
       });
   const Waypoint goal = layers[0][chosen[0]];
   std::vector<Eigen::Vector2d> cells = grid.path(field, goal.position.head<2>());

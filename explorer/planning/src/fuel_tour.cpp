@@ -5,45 +5,15 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
-#include <stdexcept>
 
 #include "fpx/coverage/tsp.hpp"
 
 namespace fpx::explorer {
 
-namespace {
-
-double wrap(double angle) { return std::remainder(angle, 2.0 * std::numbers::pi); }
-
-}  // namespace
-
-void validate(const MoveTimeLimits& limits) {
-  const auto require = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(what);
-  };
-  require(limits.v_max_mps > 0.0 && std::isfinite(limits.v_max_mps),
-          "v_max_mps must be a finite number > 0");
-  require(limits.yaw_rate_max_radps > 0.0 && std::isfinite(limits.yaw_rate_max_radps),
-          "yaw_rate_max_radps must be a finite number > 0");
-  require(limits.flight_cone_rad >= 0.0 && limits.flight_cone_rad <= std::numbers::pi,
-          "flight_cone_rad must be in [0, pi]");
-  require(limits.unfaced_max_m >= 0.0 && std::isfinite(limits.unfaced_max_m),
-          "unfaced_max_m must be a finite number >= 0");
-}
-
-double move_time(const Waypoint& a, const Waypoint& b, double length_m,
-                 const MoveTimeLimits& limits) {
-  const double w = limits.yaw_rate_max_radps;
-  const double flight = length_m / limits.v_max_mps;
-  const Eigen::Vector2d move = (b.position - a.position).head<2>();
-  if (length_m <= limits.unfaced_max_m || move.norm() < 1e-9)
-    return std::max(flight, std::abs(wrap(b.yaw - a.yaw)) / w);
-  const double h = std::atan2(move.y(), move.x());
-  const double c = limits.flight_cone_rad;
-  const double off_a = wrap(a.yaw - h), off_b = wrap(b.yaw - h);
-  const double in_flight = std::abs(wrap(std::clamp(off_b, -c, c) - std::clamp(off_a, -c, c)));
-  return std::max(0.0, std::abs(off_a) - c) / w + std::max(flight, in_flight / w) +
-         std::max(0.0, std::abs(off_b) - c) / w;
+double time_lower_bound(double length_m, double yaw_a, double yaw_b, double v_max_mps,
+                        double yaw_rate_max_radps) {
+  const double turn = std::abs(std::remainder(yaw_b - yaw_a, 2.0 * std::numbers::pi));
+  return std::max(length_m / v_max_mps, turn / yaw_rate_max_radps);
 }
 
 std::vector<std::size_t> solve_global_tour(

@@ -6,8 +6,8 @@
 namespace fpx::explorer {
 
 struct FuelConfig {
-  // The flight (its time model, MoveTimeLimits, is the MAV's and the executor's).
-  double clearance_m = 0.4;          ///< every leg and viewpoint keeps this from obstacles [m]
+  // The flight (its time model takes the MAV's limits: FuelPlanner's KinematicsConfig).
+  double clearance_m = 0.4;  ///< every leg and viewpoint keeps this from obstacles [m]
   /// Paths and viewpoints keep this much more on the grid than the leg check
   /// asks, so a shortest path does not hug the limit and its legs can be
   /// merged into long straight ones that pass the check [m].

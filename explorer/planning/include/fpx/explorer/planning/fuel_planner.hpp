@@ -7,9 +7,9 @@
 // is updated in the region the map changed in since the last decision (the
 // agent's path since then, widened by the depth range); the global tour
 // through the best reachable viewpoint of every cluster is solved as an open
-// TSP from the agent (fuel_tour.hpp) with the time of each move as the
-// executor flies it (move_time: FUEL's lower bound plus the turns in place
-// the executor's look-ahead cone asks for; L the path length on the slice: straight when in line of sight, else the
+// TSP from the agent (fuel_tour.hpp) with FUEL's time lower bound
+//   t(a, b) = max(L(a, b) / v_max, |wrap(yaw_b - yaw_a)| / yaw_rate_max)
+// (L the path length on the slice: straight when in line of sight, else the
 // grid's shortest path; cluster-to-cluster lengths are cached per pair, as
 // FUEL keeps its cost matrix); the viewpoints of the first refined_clusters
 // clusters are refined together (layered graph); the path to the first one
@@ -27,17 +27,16 @@
 #include "fpx/explorer/planning/exploration_planner.hpp"
 #include "fpx/explorer/planning/frontier_clusters.hpp"
 #include "fpx/explorer/planning/fuel_config.hpp"
-#include "fpx/explorer/planning/fuel_tour.hpp"
 #include "fpx/explorer/planning/path_grid.hpp"
 
 namespace fpx::explorer {
 
 class FuelPlanner final : public ExplorationPlanner {
  public:
-  /// Throws std::invalid_argument (FuelConfig::validate, or limits out of
-  /// range) for a bad config. `limits`: the MAV's and the executor's, the
-  /// tour's time model.
-  explicit FuelPlanner(const FuelConfig& config = {}, const MoveTimeLimits& limits = {});
+  /// Throws std::invalid_argument (FuelConfig::validate, or a non-positive
+  /// limit) for a bad config. `mav`: the MAV's limits, the tour's time model
+  /// (explore() passes the simulator's).
+  explicit FuelPlanner(const FuelConfig& config = {}, const KinematicsConfig& mav = {});
 
   void think(AgentView& view) override;
   Waypoint next(AgentView& view, std::optional<double> max_segment_m) override;
@@ -83,7 +82,7 @@ class FuelPlanner final : public ExplorationPlanner {
   double pair_length(const FrontierCluster& a, const FrontierCluster& b) const;
 
   FuelConfig config_;
-  MoveTimeLimits limits_;
+  KinematicsConfig mav_;
   FrontierClusters clusters_;
   std::optional<double> flight_z_;  // the slice height [m], agent frame
   Eigen::AlignedBox2d changed_;     // the agent's path since the last update [m]
