@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
 
 #include "fpx/explorer/planning/fuel_tour.hpp"
 
@@ -36,9 +35,7 @@ std::optional<std::size_t> reachable_viewpoint(const PathGrid& grid, const Dista
 FuelPlanner::FuelPlanner(const FuelConfig& config, const KinematicsConfig& mav)
     : config_(config), mav_(mav), clusters_(config) {
   config_.validate();
-  if (!(mav_.v_max > 0.0 && std::isfinite(mav_.v_max)) ||
-      !(mav_.yaw_rate_max > 0.0 && std::isfinite(mav_.yaw_rate_max)))
-    throw std::invalid_argument("the MAV's v_max and yaw_rate_max must be finite numbers > 0");
+  mav_.validate();
   turns_left_ = config_.fallback_turns;
 }
 

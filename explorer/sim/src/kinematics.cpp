@@ -51,11 +51,16 @@ double TrapezoidProfile::speed(double t) const {
   return a * (t_total - t);
 }
 
+void KinematicsConfig::validate() const {
+  for (const double v : {v_max, a_max, yaw_rate_max, dt})
+    if (!(v > 0.0 && std::isfinite(v)))
+      throw std::invalid_argument(
+          "KinematicsConfig: v_max, a_max, yaw_rate_max and dt must be finite numbers > 0");
+}
+
 WaypointFollower::WaypointFollower(const KinematicsConfig& config, const Waypoint& start)
     : config_(config), rest_(start) {
-  if (!(config.v_max > 0.0) || !(config.a_max > 0.0) || !(config.yaw_rate_max > 0.0) ||
-      !(config.dt > 0.0))
-    throw std::invalid_argument("KinematicsConfig: v_max, a_max, yaw_rate_max and dt must be > 0");
+  config.validate();
   state_.T_W_B = pose_of(start.position, start.yaw);
   state_.yaw = start.yaw;
 }

@@ -33,8 +33,8 @@ namespace fpx::explorer {
 
 class FuelPlanner final : public ExplorationPlanner {
  public:
-  /// Throws std::invalid_argument (FuelConfig::validate, or a non-positive
-  /// limit) for a bad config. `mav`: the MAV's limits, the tour's time model
+  /// Throws std::invalid_argument (FuelConfig::validate,
+  /// KinematicsConfig::validate) for a bad config. `mav`: the MAV's limits, the tour's time model
   /// (explore() passes the simulator's).
   explicit FuelPlanner(const FuelConfig& config = {}, const KinematicsConfig& mav = {});
 

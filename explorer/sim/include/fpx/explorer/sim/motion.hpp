@@ -22,6 +22,8 @@ struct KinematicsConfig {
   double a_max = 1.0;          ///< maximum acceleration / deceleration [m/s^2], > 0
   double yaw_rate_max = 1.57;  ///< maximum yaw rate [rad/s], > 0
   double dt = 0.05;            ///< fixed simulation step [s], > 0
+  /// Throws std::invalid_argument unless every field is finite and > 0.
+  void validate() const;
 };
 
 struct Waypoint {
