@@ -1,6 +1,7 @@
 // The FUEL planner: its frontier structure against the frontier-cell
 // definition of frontier_cells.hpp, its global tour against brute force, its
-// incremental update, the presets, and a short run in a hand-built room.
+// incremental update, its path grid's passability rules, the presets, and a short run in a
+// hand-built room.
 
 #include "fpx/explorer/planning/fuel_planner.hpp"
 
@@ -17,8 +18,10 @@
 
 #include "fpx/explorer/explore.hpp"
 #include "fpx/explorer/mapping/frontier_cells.hpp"
+#include "fpx/explorer/mapping/obstacle_memory.hpp"
 #include "fpx/explorer/planning/frontier_clusters.hpp"
 #include "fpx/explorer/planning/fuel_tour.hpp"
+#include "fpx/explorer/planning/path_grid.hpp"
 #include "fpx/geometry/input_error.hpp"
 #include "temp_path.hpp"
 
@@ -120,6 +123,53 @@ TEST(FuelFrontier, AnUpdateLeavesTheClustersOutsideTheChangedRegionUntouched) {
   for (const FrontierCluster& c : structure.clusters())
     if (c.mean.x() > 10.0) max_b_x = std::max(max_b_x, c.box.max().x());
   EXPECT_GT(max_b_x, 26.5);
+}
+
+// Two rooms joined by a 1.6 m passage the map knows free only at the slice
+// height (not 0.3 m above and below).
+VoxelMap rooms_with_a_thin_passage() {
+  VoxelMap map;
+  free_box(map, 0.0, 0.0, 4.0, 4.0);
+  free_box(map, 5.0, 0.0, 9.0, 4.0);
+  map.mark_free({4.0, 1.2, kZ - 0.1}, {5.0, 2.8, kZ + 0.1});
+  return map;
+}
+
+const Eigen::AlignedBox2d kRoomsBounds(Eigen::Vector2d(-1.0, -1.0), Eigen::Vector2d(10.0, 5.0));
+const Eigen::Vector2d kRoomA(2.0, 2.0), kRoomB(7.0, 2.0);
+
+TEST(FuelPathGrid, APassageFreeOnlyAtTheSliceIsPassableWithoutTheVerticalClearance) {
+  const VoxelMap map = rooms_with_a_thin_passage();
+  const PathGrid strict(map, nullptr, kRoomsBounds, kZ, {0.4, 0.3});
+  EXPECT_FALSE(std::isfinite(strict.distance(strict.distances_from(kRoomA), kRoomB)));
+  const PathGrid relaxed(map, nullptr, kRoomsBounds, kZ, {0.4, 0.0});
+  const double length = relaxed.distance(relaxed.distances_from(kRoomA), kRoomB);
+  EXPECT_GE(length, 5.0 - 0.15);  // the straight line, less one cell of quantisation
+  EXPECT_LT(length, 5.5);
+}
+
+TEST(FuelPathGrid, AnObstacleMemoryPointInThePassageClosesIt) {
+  const VoxelMap map = rooms_with_a_thin_passage();
+  // One surface point in the middle of the passage: a camera at (4.5, 0.5)
+  // looking along +y sees it 1.5 m ahead.
+  render::DepthCameraConfig one_pixel;
+  one_pixel.width = 1;
+  one_pixel.height = 1;
+  const render::DepthCamera camera(one_pixel);
+  geometry::SE3 T_O_C;
+  T_O_C.translation = {4.5, 0.5, kZ};
+  T_O_C.rotation = Eigen::AngleAxisd(-std::numbers::pi / 2.0, Eigen::Vector3d::UnitX());
+  ObstacleMemory memory;
+  memory.add_scan(0.0, T_O_C, {1, 1, {1.5f}}, camera);
+  const std::vector<Eigen::Vector3d> points = memory.points_in_band(kZ - 0.5, kZ + 0.5);
+  ASSERT_EQ(points.size(), 1u);
+  ASSERT_LT((points[0] - Eigen::Vector3d(4.5, 2.0, kZ)).norm(), 1e-5) << points[0].transpose();
+  const auto reaches = [&](const ObstacleMemory* obstacles) {
+    const PathGrid grid(map, obstacles, kRoomsBounds, kZ, {0.55, 0.0});  // fuel's 0.4 + 0.15 m
+    return std::isfinite(grid.distance(grid.distances_from(kRoomA), kRoomB));
+  };
+  EXPECT_TRUE(reaches(nullptr));
+  EXPECT_FALSE(reaches(&memory));
 }
 
 TEST(FuelTour, TheGlobalTourVisitsEveryClusterOnceAndIsShortest) {
@@ -255,6 +305,38 @@ TEST(FuelPlanner, ExploresTwoRoomsWithoutCollision) {
   EXPECT_EQ(r.simulation.collisions.size(), 0u);
   EXPECT_GT(r.planner.global_routes, 2u);  // tours planned and flown
   EXPECT_GT(r.planner.nodes_added, 5u);    // clusters grown
+}
+
+// The executor took the route's next leg for a fly-through path and braked
+// it before the MAV moved (a tracking dip): the legs handed out were not
+// flown, so the planner must plan from where the agent is rather than go on
+// with the route after them (or count the route as flown).
+TEST(FuelPlanner, ARouteWhoseHandedOutLegsWereNotFlownIsPlannedAgain) {
+  const World world = two_rooms();
+  SimulationConfig config;
+  config.follow = FollowMode::kEstimate;
+  FlightSimulator sim(world, config, 5, {{3.0, 4.0, kZ}, 0.0});
+  sim.clear_start({0.6, 0.6, 0.6});
+  for (int k = 0; k < 20; ++k) sim.tick();  // a few depth images at rest
+  AgentView view(sim);
+  FuelPlanner planner;
+  planner.think(view);
+  const Waypoint first = planner.next(view, std::nullopt);
+  const std::vector<Waypoint> ahead = planner.legs_ahead(view, first, 1);
+  ASSERT_EQ(ahead.size(), 1u) << "the test needs a route of three legs or more";
+  // The path first -> ahead[0] is braked at once: the agent is still at its
+  // start, and the same map gives the same route again, from its first leg.
+  const Waypoint again = planner.next(view, std::nullopt);
+  EXPECT_LT((again.position - first.position).norm(), 1e-9)
+      << again.position.transpose() << " vs " << first.position.transpose();
+  const std::vector<Waypoint> ahead_again = planner.legs_ahead(view, again, 100);
+  ASSERT_GE(ahead_again.size(), 2u);
+  EXPECT_LT((ahead_again[0].position - ahead[0].position).norm(), 1e-9);
+  // Handed out in full but braked again, the route is not counted as flown:
+  // its target's viewpoint stays, and the same route is planned again.
+  const Waypoint third = planner.next(view, std::nullopt);
+  EXPECT_LT((third.position - first.position).norm(), 1e-9) << third.position.transpose();
+  EXPECT_EQ(planner.stats().global_routes, 3u);
 }
 
 }  // namespace

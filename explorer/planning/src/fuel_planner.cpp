@@ -15,6 +15,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // The share of the clearance an escape step out of a wall's clearance keeps
 // (the tree planners' share, there from the obstacle memory only).
 constexpr double kEscapeClearanceShare = 0.75;
+// Farther than this from the end of the last leg handed out, the agent did not fly it [m].
+constexpr double kOffRouteM = 0.5;
 
 Eigen::Vector3d at_height(const Eigen::Vector2d& p, double z) { return {p.x(), p.y(), z}; }
 
@@ -87,10 +89,15 @@ Waypoint FuelPlanner::next_move(AgentView& view, const Waypoint& agent,
                                 std::optional<double> max_segment_m) {
   note_position(agent);
   update_frontier(view);
+  // A path braked on the way (or an escape step refused) lost the legs it
+  // took: the route goes on only from where its last handed-out leg ends,
+  // and a route handed out in full was not flown.
+  const bool off_route = handed_out_ && (agent.position - *handed_out_).norm() > kOffRouteM;
+  if (off_route) route_.clear();
   if (target_ && !clusters_.find(target_->cluster)) {
     route_.clear();  // the target cluster is gone (seen, or changed): plan again
     target_.reset();
-  } else if (route_.empty() && target_ && !target_->route_refused) {
+  } else if (route_.empty() && target_ && !target_->route_refused && !off_route) {
     finish_target();  // the route was flown
   }
   if (route_.empty()) {
@@ -107,17 +114,23 @@ Waypoint FuelPlanner::next_move(AgentView& view, const Waypoint& agent,
 }
 
 Waypoint FuelPlanner::pop_leg(const Waypoint& agent, std::optional<double> max_segment_m) {
-  ++stats_.segments;
-  const Waypoint leg = route_.front();
+  const Waypoint& leg = route_.front();
   const double length = (leg.position - agent.position).head<2>().norm();
   if (max_segment_m && length > *max_segment_m) {
     // A shorter step along the leg; the leg itself stays queued.
     const Eigen::Vector3d p =
         agent.position + (*max_segment_m / length) * (leg.position - agent.position);
-    return {p, heading(agent.position, leg.position)};
+    return hand_out({p, heading(agent.position, leg.position)});
   }
+  const Waypoint whole = leg;
   route_.pop_front();
-  return leg;
+  return hand_out(whole);
+}
+
+Waypoint FuelPlanner::hand_out(const Waypoint& move) {
+  ++stats_.segments;
+  handed_out_ = move.position;
+  return move;
 }
 
 void FuelPlanner::fill_pair_lengths(const PathGrid& grid,
@@ -280,10 +293,7 @@ Waypoint FuelPlanner::fallback(AgentView& view, const Waypoint& agent) {
       turns_left_ = config_.fallback_turns;
       route_.assign(route.waypoints.begin(), route.waypoints.end());
       if (route.starts_with_escape) escape_target_ = route_.front().position;
-      ++stats_.segments;
-      const Waypoint w = route_.front();
-      route_.pop_front();
-      return w;
+      return pop_leg(agent, std::nullopt);
     }
   }
   --turns_left_;
@@ -332,8 +342,7 @@ std::vector<Waypoint> FuelPlanner::legs_ahead(AgentView& view, const Waypoint& f
     // A refused leg clears the route: it is planned again where the path ends.
     if (!segment_clear(view, previous, leg.position)) break;
     route_.pop_front();
-    ++stats_.segments;
-    out.push_back(leg);
+    out.push_back(hand_out(leg));
     previous = leg.position;
   }
   return out;
@@ -345,6 +354,7 @@ void FuelPlanner::apply_correction(const geometry::SE3& C) {
   // slices of the map, which a loop closure does not move.
   explorer::apply_correction(C, route_);
   if (escape_target_) escape_target_ = C * *escape_target_;
+  if (handed_out_) handed_out_ = C * *handed_out_;
   if (!changed_.isEmpty()) {
     Eigen::AlignedBox2d moved;
     for (int corner = 0; corner < 4; ++corner) {

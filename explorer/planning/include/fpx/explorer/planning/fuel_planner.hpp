@@ -15,8 +15,9 @@
 // clusters are refined together (layered graph); the path to the first one
 // is cut into long straight legs, each passing the segment check from where
 // the agent will be, and flown one after the other. It replans when the
-// route is flown, when the target cluster disappears from the structure, or
-// when a leg is refused. With no reachable viewpoint: quarter turns in
+// route is flown, when the target cluster disappears from the structure,
+// when a leg is refused, or when the agent did not fly the legs handed out
+// (a path braked on the way). With no reachable viewpoint: quarter turns in
 // place, then the global frontier route (AgentView::route_to_frontier).
 
 #include <deque>
@@ -76,6 +77,8 @@ class FuelPlanner final : public ExplorationPlanner {
                              const std::vector<Eigen::Vector2d>& cells, double goal_yaw) const;
   Waypoint fallback(AgentView& view, const Waypoint& agent);
   Waypoint pop_leg(const Waypoint& agent, std::optional<double> max_segment_m);
+  // Every move handed to the executor: counted, and its end remembered (handed_out_).
+  Waypoint hand_out(const Waypoint& move);
   // Caches the path lengths between the tour's viewpoints that are new or moved.
   void fill_pair_lengths(const PathGrid& grid, const std::vector<const FrontierCluster*>& nodes,
                          const std::vector<Waypoint>& views);
@@ -89,6 +92,7 @@ class FuelPlanner final : public ExplorationPlanner {
   std::deque<Waypoint> route_;      // legs still to fly, next first
   std::optional<Target> target_;
   std::optional<Eigen::Vector3d> escape_target_;  // a first leg out of a wall's clearance
+  std::optional<Eigen::Vector3d> handed_out_;     // where the last leg handed out ends
   std::map<std::pair<std::uint64_t, std::uint64_t>, PairLength> pair_lengths_;
   int turns_left_ = 0;
   PlannerStats stats_;
