@@ -68,6 +68,15 @@ add_test(NAME install_consumer
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CXX_COMPILER} ${CMAKE_C_COMPILER}
                  "${FPX_CONSUMER_FLAGS}" "$<$<TARGET_EXISTS:fpx_python>:${Python_EXECUTABLE}>")
 set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 900)
+# The scripts that make the docs' tables, against hand-computed figures (the standard
+# library only: no fpx build needed).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME scripts.time_to_coverage
+           COMMAND ${Python3_EXECUTABLE} -m unittest -v test_time_to_coverage
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+  set_tests_properties(scripts.time_to_coverage PROPERTIES LABELS scripts TIMEOUT 60)
+endif()
 # The Python module's tests (unittest), one ctest per test class, with the module from
 # the build tree.
 if(TARGET fpx_python)
