@@ -12,7 +12,11 @@ seconds (120) over which coverage rises by less than --stall-rise (0.005), once
 coverage is above 0.3. With --against: the paired difference of the times (this
 group minus the other, matched by summary.json's seed, both reaching the fraction)
 with a 95 % percentile bootstrap interval of its mean (10,000 resamples,
-Python's random seeded 1). The fuel tables of bench/results/explore.md come from it.
+Python's random seeded 1), and the ratio of the mean times over the seeds both ran
+with its paired bootstrap interval (seeds resampled, the same generator); there a
+run that never reaches the fraction counts at the end of its run, and the cell says
+how many did (the ratio is then a bound, not an estimate). The fuel tables of
+bench/results/explore.md come from it.
 """
 import argparse
 import csv
@@ -54,6 +58,7 @@ def run_figures(run_dir, args):
     return {
         "seed": summary["seed"],
         "time": t,
+        "end": end,
         "collided": summary["collisions"] > 0,
         "stall": stall_seconds(rows, end, args.stall_window, args.stall_rise),
     }
@@ -75,6 +80,27 @@ def paired(runs, base):
     return f"{statistics.mean(diffs):+.0f} s ({lo:.0f} ... {hi:.0f} s), n = {len(diffs)}"
 
 
+def ratio(runs, base, resamples=10000, seed=1):
+    """mean(this group's times) / mean(base's), paired by seed, with a bootstrap interval."""
+    by_seed = {r["seed"]: r for r in base}
+    pairs = [(r, by_seed[r["seed"]]) for r in runs if r["seed"] in by_seed]
+    if len(pairs) < 2:
+        return "n < 2"
+    times = [(a["time"] if a["time"] is not None else a["end"],
+              b["time"] if b["time"] is not None else b["end"]) for a, b in pairs]
+    censored = sum((a["time"] is None) + (b["time"] is None) for a, b in pairs)
+    rng = random.Random(seed)
+    ratios = []
+    for _ in range(resamples):
+        sample = rng.choices(times, k=len(times))
+        ratios.append(sum(a for a, _ in sample) / sum(b for _, b in sample))
+    ratios.sort()
+    value = sum(a for a, _ in times) / sum(b for _, b in times)
+    cell = (f"{value:.3f}x ({ratios[int(0.025 * resamples)]:.3f} ... "
+            f"{ratios[int(0.975 * resamples)]:.3f}), n = {len(times)}")
+    return cell + (f", {censored} counted at their end" if censored else "")
+
+
 def row(label, runs, paired_cell=None):
     times = [r["time"] for r in runs if r["time"] is not None]
     mean = f"{statistics.mean(times):.0f} s" if times else "-"
@@ -83,7 +109,7 @@ def row(label, runs, paired_cell=None):
              f"{statistics.mean(r['stall'] for r in runs):.0f} s",
              str(sum(r["collided"] for r in runs))]
     if paired_cell is not None:
-        cells.append(paired_cell)
+        cells.extend(paired_cell)
     return "| " + " | ".join(cells) + " |"
 
 
@@ -105,12 +131,14 @@ def main(argv):
     header = ["runs", f"reach {pct}", f"time to {pct}: mean (sd)", "stall before it",
               "runs with a collision"]
     if base is not None:
-        header.append("paired against --against, 95 % interval")
+        header += ["paired against --against, 95 % interval",
+                   "ratio of means to --against, 95 % interval"]
     print("| " + " | ".join(header) + " |")
     print("|" + " --- |" * len(header))
-    print(row(f"{len(runs)} runs", runs, paired(runs, base) if base is not None else None))
+    compared = [paired(runs, base), ratio(runs, base)] if base is not None else None
+    print(row(f"{len(runs)} runs", runs, compared))
     if base is not None:
-        print(row(f"--against: {len(base)} runs", base, "-"))
+        print(row(f"--against: {len(base)} runs", base, ["-", "-"]))
     return 0
 
 

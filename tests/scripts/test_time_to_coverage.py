@@ -59,6 +59,26 @@ class TimeToCoverage(unittest.TestCase):
             self.assertEqual(sorted(r["time"] for r in runs), [693.0, 702.0, 711.0])
             self.assertEqual(ttc.paired(runs, base),
                              "-218 s (-227 ... -209 s), n = 3")
+            # Ratio of means 702 / 920; every resample lies within 693 / 920 ... 711 / 920.
+            cell = ttc.ratio(runs, base)
+            self.assertTrue(cell.startswith("0.763x ("), cell)
+            lo, hi = (float(x) for x in cell.split("(")[1].split(")")[0].split(" ... "))
+            self.assertTrue(0.753 <= lo <= 0.763 <= hi <= 0.773, cell)
+            self.assertTrue(cell.endswith("n = 3"), cell)
+
+    def test_a_run_that_never_reaches_counts_at_its_end_and_is_named(self):
+        with tempfile.TemporaryDirectory() as root:
+            base = [write_run(root, f"b{s}", s, lambda t: t / 1000) for s in (1, 2)]
+            short = write_run(root, "short", 1, lambda t: t / 1000, seconds=600)
+            full = write_run(root, "full", 2, lambda t: t / 1000)
+            args = argparse.Namespace(fraction=0.9, stall_window=120, stall_rise=0.005)
+            runs = [ttc.run_figures(d, args) for d in (short, full)]
+            self.assertIsNone(runs[0]["time"])
+            self.assertEqual(runs[0]["end"], 600.0)
+            # (600 + 900) / (900 + 900)
+            cell = ttc.ratio(runs, [ttc.run_figures(d, args) for d in base])
+            self.assertTrue(cell.startswith("0.833x ("), cell)
+            self.assertTrue(cell.endswith("n = 2, 1 counted at their end"), cell)
 
 
 if __name__ == "__main__":
