@@ -76,6 +76,10 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} -m unittest -v test_time_to_coverage
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
   set_tests_properties(scripts.time_to_coverage PROPERTIES LABELS scripts TIMEOUT 60)
+  add_test(NAME scripts.flight_budget
+           COMMAND ${Python3_EXECUTABLE} -m unittest -v test_flight_budget
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+  set_tests_properties(scripts.flight_budget PROPERTIES LABELS scripts TIMEOUT 60)
 endif()
 # The Python module's tests (unittest), one ctest per test class, with the module from
 # the build tree.
