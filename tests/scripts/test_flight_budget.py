@@ -40,6 +40,10 @@ def write_run(root, landmarks, coverage_at_90=25):
             f.write(f"{k / 10:.1f},{n},0\n")
 
 
+# The command line's defaults.
+DEFAULTS = argparse.Namespace(fraction=0.9, min_landmarks=12, moving_speed=0.05, turning_rate=0.05)
+
+
 class FlightBudget(unittest.TestCase):
     def test_moving_turning_hovering_and_stops_until_the_fraction(self):
         with tempfile.TemporaryDirectory() as root:
@@ -49,9 +53,7 @@ class FlightBudget(unittest.TestCase):
             landmarks[100:103] = [11, 0, 11]
             landmarks[250] = 3
             write_run(root, landmarks)
-            args = argparse.Namespace(fraction=0.9, min_landmarks=12, moving_speed=0.05,
-                                         turning_rate=0.05)
-            r = fb.run_row(root, args)
+            r = fb.run_row(root, DEFAULTS)
             # Until 25 s: 10 s + 5 s moving (12.5 m), 4 s turning, 6 s hovering, one stop.
             self.assertTrue(r["reached"])
             self.assertEqual(r["end_s"], 25.0)
@@ -67,9 +69,7 @@ class FlightBudget(unittest.TestCase):
     def test_a_run_that_never_reaches_is_counted_to_its_end(self):
         with tempfile.TemporaryDirectory() as root:
             write_run(root, [20] * 301, coverage_at_90=99)
-            args = argparse.Namespace(fraction=0.9, min_landmarks=12, moving_speed=0.05,
-                                         turning_rate=0.05)
-            r = fb.run_row(root, args)
+            r = fb.run_row(root, DEFAULTS)
             self.assertFalse(r["reached"])
             self.assertEqual(r["end_s"], 30.0)
             self.assertAlmostEqual(r["moving_s"], 20.0, places=6)
