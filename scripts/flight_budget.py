@@ -20,16 +20,7 @@ import os
 import statistics
 import sys
 
-
-def time_to(run_dir, fraction):
-    """The first coverage.csv time at `fraction`, or its last time when never."""
-    last = 0.0
-    with open(os.path.join(run_dir, "coverage.csv"), newline="") as f:
-        for r in csv.DictReader(f):
-            last = float(r["t_s"])
-            if float(r["free_area_fraction"]) >= fraction:
-                return last, True
-    return last, False
+from time_to_coverage import coverage_rows, time_to
 
 
 def yaw(qx, qy, qz, qw):
@@ -94,7 +85,9 @@ def dips(run_dir, end_s, min_landmarks):
 
 
 def run_row(run_dir, args):
-    end, reached = time_to(run_dir, args.fraction)
+    rows = coverage_rows(run_dir)
+    t = time_to(rows, args.fraction)
+    end, reached = (t, True) if t is not None else (rows[-1][0], False)
     b = budget(read_tum(os.path.join(run_dir, "gt.tum")), end, args.moving_speed,
                args.turning_rate)
     lengths = dips(run_dir, end, args.min_landmarks)

@@ -64,10 +64,15 @@ def run_figures(run_dir, args):
     }
 
 
-def bootstrap_interval(values, resamples=10000, seed=1):
+def bootstrap_interval(values, statistic=statistics.mean, resamples=10000, seed=1):
+    """95 % percentile interval of `statistic` over resamples of `values` with replacement."""
     rng = random.Random(seed)
-    means = sorted(statistics.mean(rng.choices(values, k=len(values))) for _ in range(resamples))
-    return means[int(0.025 * resamples)], means[int(0.975 * resamples)]
+    stats = sorted(statistic(rng.choices(values, k=len(values))) for _ in range(resamples))
+    return stats[int(0.025 * resamples)], stats[int(0.975 * resamples)]
+
+
+def ratio_of_sums(pairs):
+    return sum(a for a, _ in pairs) / sum(b for _, b in pairs)
 
 
 def paired(runs, base):
@@ -80,7 +85,7 @@ def paired(runs, base):
     return f"{statistics.mean(diffs):+.0f} s ({lo:.0f} ... {hi:.0f} s), n = {len(diffs)}"
 
 
-def ratio(runs, base, resamples=10000, seed=1):
+def ratio(runs, base):
     """mean(this group's times) / mean(base's), paired by seed, with a bootstrap interval."""
     by_seed = {r["seed"]: r for r in base}
     pairs = [(r, by_seed[r["seed"]]) for r in runs if r["seed"] in by_seed]
@@ -89,15 +94,8 @@ def ratio(runs, base, resamples=10000, seed=1):
     times = [(a["time"] if a["time"] is not None else a["end"],
               b["time"] if b["time"] is not None else b["end"]) for a, b in pairs]
     censored = sum((a["time"] is None) + (b["time"] is None) for a, b in pairs)
-    rng = random.Random(seed)
-    ratios = []
-    for _ in range(resamples):
-        sample = rng.choices(times, k=len(times))
-        ratios.append(sum(a for a, _ in sample) / sum(b for _, b in sample))
-    ratios.sort()
-    value = sum(a for a, _ in times) / sum(b for _, b in times)
-    cell = (f"{value:.3f}x ({ratios[int(0.025 * resamples)]:.3f} ... "
-            f"{ratios[int(0.975 * resamples)]:.3f}), n = {len(times)}")
+    lo, hi = bootstrap_interval(times, ratio_of_sums)
+    cell = f"{ratio_of_sums(times):.3f}x ({lo:.3f} ... {hi:.3f}), n = {len(times)}"
     return cell + (f", {censored} counted at their end" if censored else "")
 
 

@@ -114,7 +114,7 @@ Waypoint FuelPlanner::next_move(AgentView& view, const Waypoint& agent,
 }
 
 Waypoint FuelPlanner::pop_leg(const Waypoint& agent, std::optional<double> max_segment_m) {
-  const Waypoint& leg = route_.front();
+  const Waypoint leg = route_.front();
   const double length = (leg.position - agent.position).head<2>().norm();
   if (max_segment_m && length > *max_segment_m) {
     // A shorter step along the leg; the leg itself stays queued.
@@ -122,9 +122,8 @@ Waypoint FuelPlanner::pop_leg(const Waypoint& agent, std::optional<double> max_s
         agent.position + (*max_segment_m / length) * (leg.position - agent.position);
     return hand_out({p, heading(agent.position, leg.position)});
   }
-  const Waypoint whole = leg;
   route_.pop_front();
-  return hand_out(whole);
+  return hand_out(leg);
 }
 
 Waypoint FuelPlanner::hand_out(const Waypoint& move) {
