@@ -188,6 +188,25 @@ TEST(VoxelMap, BinaryFileOpensWithOctomapsReader) {
   std::filesystem::remove(path);
 }
 
+TEST(VoxelMap, CopyIsDeep) {
+  VoxelMapConfig config;
+  config.max_range_m = 8.0;
+  const VoxelMap map = scanned_room(config);
+  VoxelMap copy = map.copy();
+  EXPECT_EQ(copy.binary(), map.binary());
+  EXPECT_EQ(copy.scans(), map.scans());
+  // A scan into the copy (a ray up at the ceiling the camera never saw)
+  // leaves the original as it was.
+  const Eigen::Vector3d ceiling = at(3, 2, 2.95);
+  ASSERT_EQ(map.state(ceiling), VoxelState::kUnknown);
+  const std::vector<Eigen::Vector3f> up{ceiling.cast<float>()};
+  copy.insert(at(3, 2, 1.5), up);
+  EXPECT_NE(copy.binary(), map.binary());
+  EXPECT_EQ(map.state(ceiling), VoxelState::kUnknown);
+  EXPECT_EQ(copy.state(ceiling), VoxelState::kOccupied);
+  EXPECT_EQ(copy.scans(), map.scans() + 1);
+}
+
 TEST(VoxelMap, RejectsBadConfig) {
   VoxelMapConfig c;
   c.resolution_m = 0.0;

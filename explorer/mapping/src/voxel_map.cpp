@@ -217,6 +217,13 @@ VoxelMap::~VoxelMap() = default;
 VoxelMap::VoxelMap(VoxelMap&&) noexcept = default;
 VoxelMap& VoxelMap::operator=(VoxelMap&&) noexcept = default;
 
+VoxelMap VoxelMap::copy() const {
+  VoxelMap out;
+  out.config_ = config_;
+  out.impl_ = std::make_unique<Impl>(*impl_);  // OcTree's copy keeps its parameters
+  return out;
+}
+
 // computeUpdate's sets, gathered without hashing: the free keys of every ray
 // (origin to the endpoint, or to max_range along it) and the endpoints' keys.
 // No BBX limit is set on the tree, so its BBX branch does not apply.

@@ -52,6 +52,8 @@ class VoxelMap {
   ~VoxelMap();
   VoxelMap(VoxelMap&&) noexcept;
   VoxelMap& operator=(VoxelMap&&) noexcept;
+  /// A deep copy: the octree, the dense mirror and the scan count.
+  VoxelMap copy() const;
 
   /// Integrates one scan: rays from `origin_W` to every point (world frame).
   void insert(const Eigen::Vector3d& origin_W, std::span<const Eigen::Vector3f> points_W);
