@@ -120,6 +120,7 @@ std::string format_simulation_summary(const SimulationRunInfo& info, const Simul
   j["map"] = {{"resolution_m", result.map->config().resolution_m},
               {"scans", s.scans},
               {"rays", s.rays},
+              {"rebuilds", s.map_rebuilds},
               {"occupied_voxels", voxels.occupied},
               {"free_voxels", voxels.free},
               {"memory_mb", static_cast<double>(result.map->memory_bytes()) / 1e6}};
@@ -148,6 +149,7 @@ std::string format_exploration_summary(const ExplorationRunInfo& info,
   j["keyframes"] = sim.keyframes.size();
   j["loop_closures"] = loop_closure_count(sim);
   j.update(loop_closure_json(sim.loop_closures));
+  j["map_rebuilds"] = sim.stats.map_rebuilds;
   j["diverged"] = sim.diverged;
   j["divergence_detected"] = sim.divergence_detected;
   j["collisions"] = sim.collisions.size();

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -118,6 +121,71 @@ TEST(Simulation, EstimateModeMovesTheTrueFlightByTheDrift) {
   const double gt_off = (r.ground_truth.poses.back().translation - end).norm();
   EXPECT_GT(gt_off, 1e-3);
   EXPECT_LT(est_off, gt_off + 0.05);
+}
+
+// Distance from (x, y) to the boundary of the box [x0, x1] x [y0, y1] [m].
+double to_box_boundary(double x, double y, double x0, double y0, double x1, double y1) {
+  const double dx = std::max({x0 - x, 0.0, x - x1}), dy = std::max({y0 - y, 0.0, y - y1});
+  if (dx > 0.0 || dy > 0.0) return std::hypot(dx, dy);
+  return std::min({x - x0, x1 - x, y - y0, y1 - y});
+}
+
+// The share of the map's occupied voxels 0.6-2.4 m up (away from floor and
+// ceiling) whose centre lies within one voxel of a true wall of the hall.
+double occupied_share_on_walls(const VoxelMap& map) {
+  const double h = map.config().resolution_m;
+  std::size_t occupied = 0, on_wall = 0;
+  for (double x = -2.0 + 0.5 * h; x < 14.0; x += h)
+    for (double y = -2.0 + 0.5 * h; y < 11.0; y += h)
+      for (double z = 0.6 + 0.5 * h; z < 2.4; z += h) {
+        if (map.state({x, y, z}) != VoxelState::kOccupied) continue;
+        ++occupied;
+        const double d =
+            std::min(to_box_boundary(x, y, 0, 0, 12, 9), to_box_boundary(x, y, 3, 3, 9, 6));
+        on_wall += d <= h;
+      }
+  return occupied == 0 ? 0.0 : double(on_wall) / double(occupied);
+}
+
+// Three laps of the hall with a poor VIO: its loop closures move the
+// keyframes by decimetres, and the map built again from the kept scans at
+// their corrected poses lies on the true walls more than the map that keeps
+// every scan where it was first placed.
+TEST(Simulation, MapReintegrationPutsScansWhereTheLoopClosuresMovedThem) {
+  const World world = hall();
+  const auto path = loop_path(3);
+  SimulationConfig config;
+  config.odometry.drift.sigma_position_per_sqrt_m = 0.04;
+  config.odometry.drift.sigma_yaw_per_sqrt_m = 0.01;
+  const SimulationResult kept = simulate_flight(world, path, config, 3);
+  config.mapping.reintegration.enabled = true;
+  config.mapping.reintegration.min_shift_m = 0.1;
+  config.mapping.reintegration.min_interval_s = 0.0;
+  const SimulationResult rebuilt = simulate_flight(world, path, config, 3);
+  EXPECT_EQ(kept.stats.map_rebuilds, 0u);
+  EXPECT_GE(rebuilt.stats.map_rebuilds, 1u);
+  // The flight and the SLAM are the same; only the map differs.
+  EXPECT_EQ(rebuilt.keyframes.size(), kept.keyframes.size());
+  EXPECT_EQ(rebuilt.estimate.poses.back().translation, kept.estimate.poses.back().translation);
+  const double share_kept = occupied_share_on_walls(*kept.map);
+  const double share_rebuilt = occupied_share_on_walls(*rebuilt.map);
+  std::printf("occupied voxels on the walls: kept %.3f, rebuilt %.3f (%zu rebuilds)\n", share_kept,
+              share_rebuilt, rebuilt.stats.map_rebuilds);
+  EXPECT_GT(share_rebuilt, share_kept + 0.05);
+}
+
+TEST(Simulation, MapReintegrationIsTheSameBytesOnOneThread) {
+  const World world = hall();
+  const auto path = loop_path(2);
+  SimulationConfig config;
+  config.odometry.drift.sigma_position_per_sqrt_m = 0.04;
+  config.mapping.reintegration.enabled = true;
+  config.mapping.reintegration.min_shift_m = 0.05;
+  const SimulationResult a = simulate_flight(world, path, config, 4);
+  config.mapping.background_insertion = false;
+  const SimulationResult b = simulate_flight(world, path, config, 4);
+  EXPECT_GE(a.stats.map_rebuilds, 1u);
+  EXPECT_EQ(a.map->binary(), b.map->binary());
 }
 
 TEST(FlightPlan, RouteVerticesTurnInPlaceThenFlyForward) {

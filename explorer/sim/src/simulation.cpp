@@ -101,6 +101,7 @@ struct FlightSimulator::Impl {
                           world.environment().world.wall_height_m + margin));
     }
     result.map = std::make_unique<VoxelMap>(voxels);
+    if (config.mapping.reintegration.enabled) settled_map = std::make_unique<VoxelMap>(voxels);
     inserter = std::make_unique<OrderedWorker>(config.mapping.background_insertion);
     last_position = T_W_B_start.translation;
     integrate(T_W_B_start, odometry.estimate());
@@ -111,6 +112,7 @@ struct FlightSimulator::Impl {
     if (!(c.dt > 0.0)) throw std::invalid_argument("simulation: dt must be > 0");
     c.kinematics.dt = c.dt;
     c.odometry.dt = c.dt;
+    c.mapping.reintegration.validate();
     return c;
   }
 
@@ -126,6 +128,8 @@ struct FlightSimulator::Impl {
                      camera);
     obstacles.add_scan(static_cast<double>(follower.state().tick) * config.dt,
                        odometry.odometry_pose() * T_B_C, image, camera);
+    if (config.mapping.reintegration.enabled)
+      archive.add(odometry.keyframes().back(), odometry.odometry_pose() * T_B_C, T_W_C_est, image);
     result.stats.rays += image_points(camera, image, T_W_C_est, config.mapping, points);
     // Scans go into the map in submission order (on the worker when enabled).
     inserter->submit([map = result.map.get(), origin = T_W_C_est.translation,
@@ -182,6 +186,74 @@ struct FlightSimulator::Impl {
     if (step.loop_closed) obstacles.set_correction(odometry.correction());
     if (state.tick % map_every == 0) integrate(state.T_W_B, step.T_W_B_est);
     if (state.tick % log_every == 0) log_poses(state.tick, state.T_W_B, step.T_W_B_est);
+    if (config.mapping.reintegration.enabled) {
+      if (step.loop_closed) note_correction();
+      reintegrate_if_due();
+    }
+  }
+
+  // MappingConfig::reintegration. The pose graph moved keyframes: is the map
+  // now off by more than allowed?
+  void note_correction() {
+    const MapReintegrationConfig& c = config.mapping.reintegration;
+    if (c.enabled && archive.max_shift(odometry.keyframes()) > c.min_shift_m)
+      rebuild_pending = true;
+  }
+
+  // Keyframes older than the pose graph's window are never moved again.
+  std::uint32_t first_movable() const {
+    const std::size_t n = odometry.keyframes().size(), w = config.odometry.pose_graph.max_window;
+    return static_cast<std::uint32_t>(n > w ? n - w : 0);
+  }
+
+  void reintegrate_if_due() {
+    static constexpr std::size_t kSettleBatch = 600;  // scans (5 min at 2 Hz) [-]
+    const double now = static_cast<double>(follower.state().tick) * config.dt;
+    const bool due =
+        rebuild_pending &&
+        (!last_rebuild_s || now - *last_rebuild_s >= config.mapping.reintegration.min_interval_s);
+    if (!due && archive.settled(first_movable()) < kSettleBatch) return;
+    if (due) {
+      rebuild_pending = false;
+      last_rebuild_s = now;
+      ++result.stats.map_rebuilds;
+    }
+    submit_reintegration(due);
+  }
+
+  // Settled scans go into the settled map; a rebuild copies it and adds the
+  // kept ones at their corrected poses. Queued behind the scans before it, so
+  // later scans go into the rebuilt map.
+  void submit_reintegration(bool rebuild) {
+    const std::vector<Keyframe>& keyframes = odometry.keyframes();
+    std::vector<PlacedScan> settled = archive.take_settled(keyframes, first_movable());
+    std::vector<PlacedScan> kept;
+    if (rebuild) kept = archive.place(keyframes);
+    inserter->submit([this, settled = std::move(settled), kept = std::move(kept), rebuild,
+                      box = start_box, next = archive.next_index()] {
+      integrate_placed(*settled_map, settled, box);
+      if (!rebuild) return;
+      VoxelMap rebuilt = settled_map->copy();
+      integrate_placed(rebuilt, kept, box);
+      if (box && box->after_scans >= next) rebuilt.mark_free(box->lo, box->hi);
+      *result.map = std::move(rebuilt);
+    });
+  }
+
+  struct StartBox {
+    Eigen::Vector3d lo, hi;
+    std::size_t after_scans = 0;  // marked free before the scan of this index
+  };
+
+  // Worker side: inserts `scans` in order, the start box before its scan.
+  void integrate_placed(VoxelMap& map, const std::vector<PlacedScan>& scans,
+                        const std::optional<StartBox>& box) const {
+    std::vector<Eigen::Vector3f> pts;
+    for (const PlacedScan& p : scans) {
+      if (box && p.scan->index == box->after_scans) map.mark_free(box->lo, box->hi);
+      image_points(camera, p.scan->image(), p.T_W_C, config.mapping, pts);
+      map.insert(p.T_W_C.translation, pts);
+    }
   }
 
   const World& world;
@@ -208,6 +280,11 @@ struct FlightSimulator::Impl {
   std::size_t tracked_now = 0;
   double tracked_sum = 0.0;
   std::optional<geometry::SE3> path_drift;  // D_O when the path in flight last moved
+  ScanArchive archive;                      // MappingConfig::reintegration
+  std::unique_ptr<VoxelMap> settled_map;    // ... of the settled scans (worker side)
+  std::optional<StartBox> start_box;        // clear_start()'s, again in every rebuild
+  bool rebuild_pending = false;
+  std::optional<double> last_rebuild_s;
   Eigen::Vector3d last_position = Eigen::Vector3d::Zero();
   FlightSimulator::ScanObserver observer;
   FlightSimulator::AgentScanObserver agent_observer;
@@ -279,8 +356,11 @@ double FlightSimulator::distance_m() const { return impl_->result.stats.distance
 std::size_t FlightSimulator::collisions() const { return impl_->result.collisions.size(); }
 const OdometrySimulator& FlightSimulator::odometry() const { return impl_->odometry; }
 bool FlightSimulator::add_floorplan_fix(const Waypoint& fix) {
-  return impl_->odometry.add_floorplan_fix({fix.position, fix.yaw});
+  if (!impl_->odometry.add_floorplan_fix({fix.position, fix.yaw})) return false;
+  impl_->note_correction();
+  return true;
 }
+std::size_t FlightSimulator::map_rebuilds() const { return impl_->result.stats.map_rebuilds; }
 const SimulationConfig& FlightSimulator::config() const { return impl_->config; }
 
 const VoxelMap& FlightSimulator::map() {
@@ -292,6 +372,7 @@ void FlightSimulator::clear_start(const Eigen::Vector3d& half_m) {
   impl_->inserter->drain();
   const Eigen::Vector3d c = impl_->T_W_B_start.translation;
   impl_->result.map->mark_free(c - half_m, c + half_m);
+  impl_->start_box = Impl::StartBox{c - half_m, c + half_m, impl_->archive.next_index()};
 }
 
 SimulationResult FlightSimulator::finish() {

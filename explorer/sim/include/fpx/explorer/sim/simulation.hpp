@@ -16,6 +16,7 @@
 #include "fpx/explorer/mapping/voxel_map.hpp"
 #include "fpx/explorer/sim/kinematics.hpp"
 #include "fpx/explorer/sim/odometry.hpp"
+#include "fpx/explorer/sim/scan_archive.hpp"
 #include "fpx/explorer/sim/world.hpp"
 #include "fpx/geometry/trajectory.hpp"
 #include "fpx/render/depth_camera.hpp"
@@ -59,6 +60,9 @@ struct MappingConfig {
   /// also keeps its evaluation's observed-area raster on a worker by it.
   bool background_insertion = true;
   ObstacleMemoryConfig obstacles;  ///< the short-term obstacle memory of the safety check
+  /// Build the map again from the kept scans at their corrected poses after
+  /// the pose graph moved them (scan_archive.hpp).
+  MapReintegrationConfig reintegration;
 };
 
 struct SimulationConfig {
@@ -92,6 +96,7 @@ struct SimulationStats {
   std::size_t scans = 0;            ///< depth images integrated [-]
   std::size_t rays = 0;             ///< rays inserted into the voxel map [-]
   std::size_t collision_ticks = 0;  ///< ticks in contact [-]
+  std::size_t map_rebuilds = 0;     ///< maps built again after corrections [-]
 };
 
 struct SimulationResult {
@@ -155,6 +160,9 @@ class FlightSimulator {
   double time() const;             ///< simulated [s]
   geometry::SE3 estimate() const;  ///< agent knowledge: the online SLAM estimate
   const VoxelMap& map();           ///< agent knowledge (waits for queued scans)
+  /// How often the map was built again (MapReintegrationConfig): a planner
+  /// keeping state derived from the map refreshes it when this changes [-].
+  std::size_t map_rebuilds() const;
   /// Agent knowledge: the surface points of the last seconds of depth images.
   const ObstacleMemory& obstacles() const;
   /// The agent marks the box of half-size `half_m` around its start free (its
