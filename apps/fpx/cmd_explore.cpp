@@ -34,6 +34,7 @@ struct ExploreOptions {
   std::uint64_t world_seed = 0;
   bool progress = false;
   bool floorplan_aided_slam = false;
+  bool map_reintegration = false;
   std::string fidelity = explorer::to_string(explorer::default_profile());
 };
 
@@ -50,6 +51,7 @@ void run_explore(const ExploreOptions& o) {
           o.planner, "--floorplan-aided-slam needs a floor-plan planner (dafp, dafp-tsp)");
     config.simulation.odometry.floorplan_fix.enabled = true;
   }
+  config.simulation.mapping.reintegration.enabled = o.map_reintegration;
   explorer::WorldConfig world_config;
   const explorer::FidelityConfig fidelity =
       apply_fidelity_option(o.fidelity, world_config, config.simulation);
@@ -126,6 +128,11 @@ void add_explore_command(CLI::App& app) {
               "dafp, dafp-tsp: accepted floor-plan localizations also enter the SLAM pose graph "
               "as absolute x, y, yaw constraints (one per 5 keyframes), so the map is built on a "
               "plan-corrected estimate");
+  c->add_flag("--map-reintegration", o->map_reintegration,
+              "Build the OctoMap again from the kept depth images at their corrected poses "
+              "once a loop closure (or floor-plan fix) has moved them by more than 0.3 m, at "
+              "most every 30 s (voxblox/maplab-style re-integration; costs memory for the images "
+              "and time for the rebuilds)");
   c->callback([o] { run_explore(*o); });
 }
 

@@ -29,6 +29,8 @@ const geometry::SE3& AgentView::T_O_B() const { return sim_->odometry().odometry
 
 const VoxelMap& AgentView::map() const { return sim_->map(); }
 
+std::size_t AgentView::map_rebuilds() const { return sim_->map_rebuilds(); }
+
 const ObstacleMemory& AgentView::obstacles() const { return sim_->obstacles(); }
 
 std::size_t AgentView::tracked_landmarks() const { return sim_->odometry().tracked_landmarks(); }

@@ -32,6 +32,17 @@ std::optional<std::size_t> reachable_viewpoint(const PathGrid& grid, const Dista
   return std::nullopt;
 }
 
+// The box around a moved box (corners through C at height z) [m].
+Eigen::AlignedBox2d moved_box(const geometry::SE3& C, const Eigen::AlignedBox2d& box, double z) {
+  if (box.isEmpty()) return box;
+  Eigen::AlignedBox2d moved;
+  for (int corner = 0; corner < 4; ++corner) {
+    const Eigen::Vector2d p = box.corner(static_cast<Eigen::AlignedBox2d::CornerType>(corner));
+    moved.extend((C * Eigen::Vector3d(p.x(), p.y(), z)).head<2>());
+  }
+  return moved;
+}
+
 }  // namespace
 
 FuelPlanner::FuelPlanner(const FuelConfig& config, const KinematicsConfig& mav)
@@ -44,11 +55,15 @@ FuelPlanner::FuelPlanner(const FuelConfig& config, const KinematicsConfig& mav)
 void FuelPlanner::note_position(const Waypoint& agent) {
   if (!flight_z_) flight_z_ = agent.position.z();
   changed_.extend(agent.position.head<2>());
+  travelled_.extend(agent.position.head<2>());
 }
 
 void FuelPlanner::think(AgentView& view) { note_position(view.estimate()); }
 
 void FuelPlanner::update_frontier(AgentView& view) {
+  // A map built again after a correction may differ anywhere it was seen.
+  if (view.map_rebuilds() != map_rebuilds_) changed_.extend(travelled_);
+  map_rebuilds_ = view.map_rebuilds();
   if (changed_.isEmpty()) return;
   // Scans since the last update reached the map's range from the agent's path.
   const double reach = view.map().config().max_range_m + view.map().config().resolution_m;
@@ -350,19 +365,13 @@ std::vector<Waypoint> FuelPlanner::legs_ahead(AgentView& view, const Waypoint& f
 void FuelPlanner::apply_correction(const geometry::SE3& C) {
   // The route and the agent's path are in the estimated frame; the clusters,
   // their viewpoints (the target's too) and the flight height are cells and
-  // slices of the map, which a loop closure does not move.
+  // slices of the map, which a loop closure moves only when the map is built
+  // again (update_frontier then looks at all of it).
   explorer::apply_correction(C, route_);
   if (escape_target_) escape_target_ = C * *escape_target_;
   if (handed_out_) handed_out_ = C * *handed_out_;
-  if (!changed_.isEmpty()) {
-    Eigen::AlignedBox2d moved;
-    for (int corner = 0; corner < 4; ++corner) {
-      const Eigen::Vector2d p =
-          changed_.corner(static_cast<Eigen::AlignedBox2d::CornerType>(corner));
-      moved.extend((C * Eigen::Vector3d(p.x(), p.y(), *flight_z_)).head<2>());
-    }
-    changed_ = moved;
-  }
+  changed_ = moved_box(C, changed_, flight_z_.value_or(0.0));
+  travelled_ = moved_box(C, travelled_, flight_z_.value_or(0.0));
 }
 
 }  // namespace fpx::explorer

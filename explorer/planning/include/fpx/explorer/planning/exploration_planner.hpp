@@ -40,6 +40,10 @@ class AgentView {
   std::size_t tracked_landmarks() const;    ///< landmarks the VIO tracks now [-]
   std::vector<MappedLandmark> mapped_landmarks() const;  ///< sorted by id
   std::size_t keyframe_count() const;                    ///< keyframes of the SLAM map [-]
+  /// How often the map was built again from its scans after the pose graph
+  /// moved them (MapReintegrationConfig): state derived from the map is stale
+  /// when this changes [-].
+  std::size_t map_rebuilds() const;
   /// Keyframe positions, pose-graph edges (believed stds) and mapped landmarks.
   SlamSnapshot slam_snapshot() const;
   /// Frontier cells in the slice at the agent's height within `radius_m` [m].
