@@ -63,12 +63,13 @@ double seconds_since(Clock::time_point start) {
 py::dict explore(const std::string& env, const py::object& planner, double duration_s,
                  std::uint64_t seed, std::uint64_t world_seed, const std::string& fidelity_name,
                  bool floorplan_aided_slam, std::optional<std::string> out_dir, double clearance_m,
-                 bool continuous_flight) {
+                 bool continuous_flight, bool map_reintegration) {
   if (!(duration_s > 0.0) || !std::isfinite(duration_s))
     throw py::value_error("explore(): duration_s must be a finite number > 0");
   explorer::ExploreConfig config;
   config.duration_s = duration_s;
   config.simulation.follow = explorer::FollowMode::kEstimate;  // the agent flies on its estimate
+  config.simulation.mapping.reintegration.enabled = map_reintegration;
   const explorer::FidelityConfig fidelity = explorer::read_fidelity(fidelity_name);
   std::string env_name;
   const explorer::World world = make_world(env, world_seed, fidelity, config.simulation, env_name);
@@ -231,13 +232,16 @@ void bind_explore(py::module_& m) {
         py::arg("fidelity") = explorer::to_string(explorer::default_profile()),
         py::arg("floorplan_aided_slam") = false, py::arg("out_dir") = py::none(),
         py::arg("clearance_m") = 0.4, py::arg("continuous_flight") = false,
+        py::arg("map_reintegration") = false,
         "One exploration run, as `fpx explore`. env: maze|warehouse, an environment YAML or a "
         "plan file. planner: a preset name or YAML (rcp, aep, rh-nbvp, frontier, dap, dap-tsp, "
         "dafp, dafp-tsp), an fpx.FrontierCellPlanner, or a Python planner (a callable view -> "
         "waypoint, or an object with next(view) and optionally think, segment_clear, "
         "apply_correction, next_ahead; clearance_m is its default segment check's; "
         "continuous_flight: fly a returned list of waypoints through its corners and ask "
-        "next_ahead(view) shortly before a path ends, as fuel flies). Returns a dict: "
+        "next_ahead(view) shortly before a path ends, as fuel flies; map_reintegration: build the "
+        "map again at the corrected poses after loop closures, as `--map-reintegration`). "
+        "Returns a dict: "
         "summary (summary.json's content), coverage curve, truth and estimate trajectories, "
         "planner stats, timing. out_dir: also write the CLI's files there.");
   m.def("simulate", &simulate, py::arg("env"), py::arg("trajectory"), py::arg("seed") = 1,

@@ -191,6 +191,10 @@ void bind_agent_view(py::module_& m) {
           "tracked_landmarks", [](const ViewHandle& h) { return h.get().tracked_landmarks(); },
           "Landmarks the VIO tracks now")
       .def_property_readonly(
+          "map_rebuilds", [](const ViewHandle& h) { return h.get().map_rebuilds(); },
+          "How often the map was built again after loop closures (map_reintegration): "
+          "what a planner derived from the map is stale when this changes")
+      .def_property_readonly(
           "map_resolution", [](const ViewHandle& h) { return h.get().map().config().resolution_m; },
           "The OctoMap's voxel size [m]")
       .def(

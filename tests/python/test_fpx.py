@@ -124,6 +124,24 @@ class Explore(unittest.TestCase):
                     self.assertEqual(Path(d, "py", name).read_bytes(),
                                      Path(d, "cli", name).read_bytes(), name)
 
+    def test_map_reintegration_matches_the_cli_flag(self):
+        fpx_binary = os.environ.get("FPX_BINARY")
+        with tempfile.TemporaryDirectory() as d:
+            run = fpx.explore("maze", planner="fuel", duration_s=120.0, seed=2,
+                              map_reintegration=True, out_dir=os.path.join(d, "py"))
+            self.assertGreaterEqual(run["summary"]["map_rebuilds"], 0)
+            if fpx_binary:
+                subprocess.run([fpx_binary, "explore", "--env", "maze", "--planner", "fuel",
+                                "--duration", "120", "--seed", "2", "--map-reintegration",
+                                "-o", os.path.join(d, "cli")], check=True, capture_output=True)
+                for name in ("est.tum", "map.bt", "planner.json", "summary.json"):
+                    if name == "summary.json":
+                        cli = json.loads(Path(d, "cli", name).read_text())
+                        self.assertEqual(cli["map_rebuilds"], run["summary"]["map_rebuilds"])
+                        continue
+                    self.assertEqual(Path(d, "py", name).read_bytes(),
+                                     Path(d, "cli", name).read_bytes(), name)
+
     def test_example_python_planner_explores_the_maze_in_ten_minutes(self):
         # Flying continuously, seeds 1-10 cover 54.5 % on average (48.0-62.5 %;
         # rcp 43.0 %), seed 1 59.9 %; stopping at every move's end 47.9 %.
