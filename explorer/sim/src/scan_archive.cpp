@@ -18,7 +18,7 @@ std::uint16_t to_mm(float z) {
   if (!(z >= 0.0f)) return ArchivedScan::kDropoutMm;  // kDropout (negative) or NaN
   const float mm = std::round(z * 1000.0f);
   return mm >= float(ArchivedScan::kDropoutMm) ? std::uint16_t(ArchivedScan::kDropoutMm - 1)
-                                                : static_cast<std::uint16_t>(mm);
+                                               : static_cast<std::uint16_t>(mm);
 }
 
 // T_W_C = T_W_K T_K_C.

@@ -77,9 +77,9 @@ class ScanArchive {
   /// Every kept scan at its corrected pose, in order; from now on these are
   /// the poses they are integrated at.
   std::vector<PlacedScan> place(std::span<const Keyframe> keyframes);
-  std::size_t size() const { return kept_.size(); }      ///< kept scans [-]
+  std::size_t size() const { return kept_.size(); }       ///< kept scans [-]
   std::size_t next_index() const { return next_index_; }  ///< scans added so far [-]
-  std::size_t memory_bytes() const;                     ///< of the kept images [bytes]
+  std::size_t memory_bytes() const;                       ///< of the kept images [bytes]
 
  private:
   struct Kept {
