@@ -207,6 +207,20 @@ TEST(VoxelMap, CopyIsDeep) {
   EXPECT_EQ(copy.scans(), map.scans() + 1);
 }
 
+TEST(VoxelMap, KnownBoundsHoldTheScannedRoom) {
+  EXPECT_TRUE(VoxelMap{}.known_bounds().isEmpty());
+  VoxelMapConfig config;
+  config.max_range_m = 8.0;
+  const Eigen::AlignedBox3d box = scanned_room(config).known_bounds();
+  // The closed room stops every ray: what is known lies within a voxel of it
+  // (pruned nodes may round it out to their cubes' edges).
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(2.0 * config.resolution_m);
+  const Eigen::AlignedBox3d room(kRoom.lo - margin, kRoom.hi + margin);
+  EXPECT_TRUE(room.contains(box)) << box.min().transpose() << " / " << box.max().transpose();
+  EXPECT_TRUE(box.contains(at(0.3, 0.3, 1.5)));
+  EXPECT_TRUE(box.contains(at(5.7, 3.7, 1.5)));
+}
+
 TEST(VoxelMap, RejectsBadConfig) {
   VoxelMapConfig c;
   c.resolution_m = 0.0;

@@ -304,6 +304,19 @@ void VoxelMap::mark_free(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
       }
 }
 
+Eigen::AlignedBox3d VoxelMap::known_bounds() const {
+  Eigen::AlignedBox3d box;
+  const auto& tree = impl_->tree;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const octomap::point3d c = it.getCoordinate();
+    const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * it.getSize());
+    const Eigen::Vector3d centre(c.x(), c.y(), c.z());
+    box.extend(centre - half);
+    box.extend(centre + half);
+  }
+  return box;
+}
+
 VoxelState VoxelMap::state(const Eigen::Vector3d& p_W) const {
   octomap::OcTreeKey key;
   if (!impl_->tree.coordToKeyChecked(p_W.x(), p_W.y(), p_W.z(), key)) return VoxelState::kUnknown;

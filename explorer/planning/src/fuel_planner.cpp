@@ -55,14 +55,19 @@ FuelPlanner::FuelPlanner(const FuelConfig& config, const KinematicsConfig& mav)
 void FuelPlanner::note_position(const Waypoint& agent) {
   if (!flight_z_) flight_z_ = agent.position.z();
   changed_.extend(agent.position.head<2>());
-  travelled_.extend(agent.position.head<2>());
 }
 
 void FuelPlanner::think(AgentView& view) { note_position(view.estimate()); }
 
 void FuelPlanner::update_frontier(AgentView& view) {
-  // A map built again after a correction may differ anywhere it was seen.
-  if (view.map_rebuilds() != map_rebuilds_) changed_.extend(travelled_);
+  // A map built again after a correction may differ anywhere it knows.
+  if (view.map_rebuilds() != map_rebuilds_) {
+    const Eigen::AlignedBox3d known = view.map().known_bounds();
+    if (!known.isEmpty()) {
+      changed_.extend(known.min().head<2>());
+      changed_.extend(known.max().head<2>());
+    }
+  }
   map_rebuilds_ = view.map_rebuilds();
   if (changed_.isEmpty()) return;
   // Scans since the last update reached the map's range from the agent's path.
@@ -371,7 +376,6 @@ void FuelPlanner::apply_correction(const geometry::SE3& C) {
   if (escape_target_) escape_target_ = C * *escape_target_;
   if (handed_out_) handed_out_ = C * *handed_out_;
   changed_ = moved_box(C, changed_, flight_z_.value_or(0.0));
-  travelled_ = moved_box(C, travelled_, flight_z_.value_or(0.0));
 }
 
 }  // namespace fpx::explorer

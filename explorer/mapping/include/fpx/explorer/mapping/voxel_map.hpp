@@ -67,6 +67,9 @@ class VoxelMap {
   /// Occupancy probability at p_W, or -1 when the voxel is unknown.
   double probability(const Eigen::Vector3d& p_W) const;
   VoxelCounts counts() const;
+  /// The box around every known (free or occupied) voxel; empty for an empty
+  /// map. Walks the octree's leaves [m].
+  Eigen::AlignedBox3d known_bounds() const;
 
   /// Walks the voxels on the segment origin -> end (the origin's voxel
   /// excluded) and appends the packed keys (see pack) of the unknown voxels to
