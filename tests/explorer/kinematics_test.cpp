@@ -109,5 +109,24 @@ TEST(WaypointFollower, NoTimeLostAtJoins) {
   EXPECT_NEAR((f.state().T_W_B.translation - Eigen::Vector3d(2, 2, 0)).norm(), 0.0, 1e-12);
 }
 
+// A motion is cut to what the MAV can follow: the point moves max_m along the
+// motion's own displacement, and the rotation turns by the same share.
+TEST(LimitMotionAt, CutsTheDisplacementOfThePointToTheLimit) {
+  const Eigen::Vector3d p(10.0, 0.0, 1.0);
+  const geometry::SE3 small(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.03, 0.0, 0.0));
+  EXPECT_FALSE(limit_motion_at(small, p, 0.05).has_value());
+  // A quarter turn about the origin moves p by 10 sqrt(2) m.
+  const geometry::SE3 turn(
+      Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ())),
+      Eigen::Vector3d::Zero());
+  const std::optional<geometry::SE3> part = limit_motion_at(turn, p, 0.5);
+  ASSERT_TRUE(part.has_value());
+  const Eigen::Vector3d moved = *part * p - p;
+  EXPECT_NEAR(moved.norm(), 0.5, 1e-12);
+  EXPECT_LT((moved.normalized() - Eigen::Vector3d(-1, 1, 0).normalized()).norm(), 1e-12);
+  const double s = 0.5 / (10.0 * std::sqrt(2.0));
+  EXPECT_NEAR(geometry::rotation_angle(part->rotation), s * std::numbers::pi / 2, 1e-12);
+}
+
 }  // namespace
 }  // namespace fpx::explorer

@@ -208,4 +208,14 @@ const MavState& WaypointFollower::step() {
   return state_;
 }
 
+std::optional<geometry::SE3> limit_motion_at(const geometry::SE3& T, const Eigen::Vector3d& p,
+                                             double max_m) {
+  const Eigen::Vector3d displacement = T * p - p;
+  const double d = displacement.norm();
+  if (d <= max_m) return std::nullopt;
+  const double s = max_m / d;
+  const Eigen::Quaterniond R_s = Eigen::Quaterniond::Identity().slerp(s, T.rotation);
+  return geometry::SE3(R_s, p - R_s * p + s * displacement);
+}
+
 }  // namespace fpx::explorer

@@ -158,9 +158,21 @@ struct FlightSimulator::Impl {
     if (!follower.flying_path()) {
       path_drift.reset();
     } else if (config.follow == FollowMode::kEstimate) {
+      // The path moves with the drift, but no faster than the MAV flies: a
+      // diverged VIO jumps by metres per tick, and a controller chasing it
+      // moves at v_max at most; the rest follows on the next ticks.
       const geometry::SE3 D = odometry_drift();
-      if (path_drift) follower.move_path(D * path_drift->inverse());
-      path_drift = D;
+      if (!path_drift) {
+        path_drift = D;
+      } else if (const std::optional<geometry::SE3> part =
+                     limit_motion_at(D * path_drift->inverse(), follower.state().T_W_B.translation,
+                                     config.kinematics.v_max * config.dt)) {
+        follower.move_path(*part);
+        path_drift = *part * *path_drift;
+      } else {
+        follower.move_path(D * path_drift->inverse());
+        path_drift = D;
+      }
     }
     const MavState& state = follower.step();
     const OdometryStep step = odometry.step(state.tick, state.T_W_B);

@@ -97,4 +97,11 @@ class WaypointFollower {
   double path_start_ = 0.0;         // [s] since the follower was created
 };
 
+/// The part of the motion T that moves `p` by at most `max_m`: with
+/// s = max_m / |T p - p|, the rotation slerped by s about p and the
+/// displacement of p scaled by s, T_s x = R_s (x - p) + p + s (T p - p).
+/// None when T moves p by max_m or less (T applies whole) [m].
+std::optional<geometry::SE3> limit_motion_at(const geometry::SE3& T, const Eigen::Vector3d& p,
+                                             double max_m);
+
 }  // namespace fpx::explorer
