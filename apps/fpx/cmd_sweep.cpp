@@ -42,6 +42,7 @@ struct SweepOptions {
   std::uint64_t queries_seed = 1;
   double d_thresh_m = 5.0;
   bool no_reloc = false;
+  bool map_reintegration = false;
   bool slurm = false;
   bool jobs_given = false;
   std::string output;
@@ -90,6 +91,7 @@ evaluation::SweepGrid make_grid(const SweepOptions& o) {
   g.queries_seed = o.queries_seed;
   g.d_thresh_m = o.d_thresh_m;
   g.reloc = !o.no_reloc;
+  g.map_reintegration = o.map_reintegration;
   explorer::read_fidelity(o.fidelity);  // a bad name or file fails now
   // A file is named by its absolute path: the runs start in other directories.
   g.fidelity = fs::is_regular_file(o.fidelity) ? fs::absolute(o.fidelity).string() : o.fidelity;
@@ -229,6 +231,9 @@ void add_sweep_command(CLI::App& app) {
   add_fidelity_option(*c, o->fidelity);
   c->add_flag("--no-reloc", o->no_reloc,
               "No query sets and no re-localization step: a run is explore + ATE");
+  c->add_flag("--map-reintegration", o->map_reintegration,
+              "Every run builds its map again after loop closures (fpx explore "
+              "--map-reintegration); recorded in the manifest");
   c->add_flag("--slurm", o->slurm,
               "Do not run: write DIR/manifest.json and the Slurm job array DIR/sweep.sbatch (one "
               "task per incomplete run, each `fpx sweep-task DIR --index I`; the first task of an "

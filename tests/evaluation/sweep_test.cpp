@@ -339,6 +339,29 @@ TEST(SweepRunProtocol, StepsPerTheSpec) {
                                       "--fidelity", "realistic", "-o", "/s/queries/maze.partial"}));
   g.reloc = false;
   EXPECT_EQ(run_steps(sweep, make_manifest(g), m.runs[4]).size(), 2u);
+  g.map_reintegration = true;
+  const auto with = run_steps(sweep, make_manifest(g), m.runs[4]);
+  EXPECT_EQ(with[0].args,
+            (std::vector<std::string>{"explore", "--env", "warehouse", "--planner", "rcp", "--seed",
+                                      "1", "--duration", "30", "--fidelity", "realistic",
+                                      "--map-reintegration", "-o", partial}));
+}
+
+TEST(SweepManifestJson, MapReintegrationIsRecordedOnlyWhenSet) {
+  SweepGrid g = small_grid();
+  const std::string without = manifest_json(make_manifest(g));
+  EXPECT_EQ(without.find("map_reintegration"), std::string::npos);
+  EXPECT_FALSE(parse_manifest(without, "m.json").grid.map_reintegration);
+  g.map_reintegration = true;
+  const SweepManifest m = make_manifest(g);
+  const SweepManifest back = parse_manifest(manifest_json(m), "m.json");
+  EXPECT_TRUE(back.grid.map_reintegration);
+  EXPECT_EQ(manifest_difference(m, back), "");
+  EXPECT_NE(manifest_difference(make_manifest(small_grid()), back).find("--map-reintegration"),
+            std::string::npos);
+  auto j = nlohmann::json::parse(manifest_json(m));
+  j["map_reintegration"] = "yes";
+  expect_input_error([&] { parse_manifest(j.dump(), "m.json"); }, "m.json", "true or false");
 }
 
 TEST(SweepQueries, CompleteOnlyAfterTheRename) {

@@ -70,6 +70,8 @@ std::string manifest_json(const SweepManifest& m) {
   j["d_thresh_m"] = m.grid.d_thresh_m;
   j["reloc"] = m.grid.reloc;
   j["fidelity"] = m.grid.fidelity;
+  // Written only when set: manifests of sweeps without it stay as they were.
+  if (m.grid.map_reintegration) j["map_reintegration"] = true;
   j["runs"] = ordered_json::array();
   for (const SweepRun& r : m.runs)
     j["runs"].push_back({{"env", r.env}, {"planner", r.planner}, {"seed", r.seed}, {"dir", r.dir}});
@@ -95,6 +97,9 @@ SweepManifest parse_manifest(const std::string& text, const std::string& file) {
     g.reloc = j.at("reloc").get<bool>();
     // Manifests from before fidelity profiles were simulated as `ideal` is now.
     g.fidelity = j.value("fidelity", std::string("ideal"));
+    if (j.contains("map_reintegration") && !j.at("map_reintegration").is_boolean())
+      throw InputError(file, "'map_reintegration' must be true or false");
+    g.map_reintegration = j.value("map_reintegration", false);
     for (const auto& r : j.at("runs"))
       m.runs.push_back({r.at("env").get<std::string>(), r.at("planner").get<std::string>(),
                         whole_number(r.at("seed"), file, "runs.seed"),
@@ -129,6 +134,7 @@ std::string manifest_difference(const SweepManifest& wanted, const SweepManifest
        {differ("environments", a.envs, b.envs), differ("planners", a.planners, b.planners),
         differ("seeds", a.seeds, b.seeds), differ("durations", a.durations_s, b.durations_s),
         differ_value("reloc", a.reloc, b.reloc), differ_value("--fidelity", a.fidelity, b.fidelity),
+        differ_value("--map-reintegration", a.map_reintegration, b.map_reintegration),
         differ_value("--queries-n", a.queries_n, b.queries_n),
         differ_value("--queries-seed", a.queries_seed, b.queries_seed),
         differ_value("--d-thresh", a.d_thresh_m, b.d_thresh_m)})

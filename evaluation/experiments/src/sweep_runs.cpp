@@ -127,6 +127,10 @@ std::vector<StepCommand> run_steps(const fs::path& sweep_dir, const SweepManifes
         manifest.grid.fidelity, "-o", dir},
        {},
        p.log});
+  if (manifest.grid.map_reintegration) {
+    std::vector<std::string>& args = steps.back().args;
+    args.insert(args.end() - 2, "--map-reintegration");  // before -o DIR
+  }
   if (manifest.grid.reloc)
     steps.push_back({"reloc",
                      {"eval", "reloc", dir, "--queries",

@@ -24,6 +24,8 @@ struct SweepGrid {
   /// The fidelity every run and query set is simulated with: a profile name
   /// or the absolute path of a fidelity YAML (fpx explore --fidelity).
   std::string fidelity = "realistic";
+  /// Every run builds its map again after loop closures (fpx explore --map-reintegration).
+  bool map_reintegration = false;
 };
 
 /// One run of the grid; `dir` is relative to the sweep directory.
