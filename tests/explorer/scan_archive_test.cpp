@@ -59,6 +59,8 @@ TEST(ScanArchive, ScansOfSettledKeyframesLeaveInOrder) {
   for (std::uint32_t k = 0; k < 4; ++k)
     for (int n = 0; n < 2; ++n) archive.add(kfs[k], pose(k, 0, 0), pose(k, 0, 0), image({1.0f}));
   EXPECT_EQ(archive.settled(2), 4u);
+  EXPECT_TRUE(archive.has_settled(4, 2));
+  EXPECT_FALSE(archive.has_settled(5, 2));
   const std::vector<PlacedScan> settled = archive.take_settled(kfs, 2);
   ASSERT_EQ(settled.size(), 4u);
   for (std::size_t n = 0; n < settled.size(); ++n) {

@@ -32,17 +32,6 @@ std::optional<std::size_t> reachable_viewpoint(const PathGrid& grid, const Dista
   return std::nullopt;
 }
 
-// The box around a moved box (corners through C at height z) [m].
-Eigen::AlignedBox2d moved_box(const geometry::SE3& C, const Eigen::AlignedBox2d& box, double z) {
-  if (box.isEmpty()) return box;
-  Eigen::AlignedBox2d moved;
-  for (int corner = 0; corner < 4; ++corner) {
-    const Eigen::Vector2d p = box.corner(static_cast<Eigen::AlignedBox2d::CornerType>(corner));
-    moved.extend((C * Eigen::Vector3d(p.x(), p.y(), z)).head<2>());
-  }
-  return moved;
-}
-
 }  // namespace
 
 FuelPlanner::FuelPlanner(const FuelConfig& config, const KinematicsConfig& mav)
@@ -375,7 +364,15 @@ void FuelPlanner::apply_correction(const geometry::SE3& C) {
   explorer::apply_correction(C, route_);
   if (escape_target_) escape_target_ = C * *escape_target_;
   if (handed_out_) handed_out_ = C * *handed_out_;
-  changed_ = moved_box(C, changed_, flight_z_.value_or(0.0));
+  if (!changed_.isEmpty()) {
+    Eigen::AlignedBox2d moved;
+    for (int corner = 0; corner < 4; ++corner) {
+      const Eigen::Vector2d p =
+          changed_.corner(static_cast<Eigen::AlignedBox2d::CornerType>(corner));
+      moved.extend((C * Eigen::Vector3d(p.x(), p.y(), *flight_z_)).head<2>());
+    }
+    changed_ = moved;
+  }
 }
 
 }  // namespace fpx::explorer

@@ -287,6 +287,11 @@ bool OdometrySimulator::is_false_match(const geometry::RigidFit& fit,
   return double(right) < config_.loop_closure.false_inlier_share * double(fit.inliers);
 }
 
+std::uint32_t OdometrySimulator::first_movable_keyframe() const {
+  const auto n_kf = static_cast<std::uint32_t>(keyframes_.size());
+  return n_kf > config_.pose_graph.max_window ? n_kf - config_.pose_graph.max_window : 0;
+}
+
 bool OdometrySimulator::optimize_and_apply(std::uint32_t first_free) {
   std::vector<Pose4> poses;
   poses.reserve(keyframes_.size());
@@ -294,11 +299,8 @@ bool OdometrySimulator::optimize_and_apply(std::uint32_t first_free) {
   std::vector<PoseGraphEdge> edges = odometry_edges_;
   edges.insert(edges.end(), loop_edges_.begin(), loop_edges_.end());
   edges.insert(edges.end(), fix_edges_.begin(), fix_edges_.end());
-  const std::uint32_t n_kf = static_cast<std::uint32_t>(keyframes_.size());
-  const std::uint32_t window_start =
-      n_kf > config_.pose_graph.max_window ? n_kf - config_.pose_graph.max_window : 0;
-  const PoseGraphResult res =
-      optimize_pose_graph(poses, edges, config_.pose_graph, std::max(first_free, window_start));
+  const PoseGraphResult res = optimize_pose_graph(poses, edges, config_.pose_graph,
+                                                  std::max(first_free, first_movable_keyframe()));
   if (!res.usable) return false;
   for (std::size_t k = 0; k < keyframes_.size(); ++k)
     keyframes_[k].T_W_B = apply_pose4(keyframes_[k].T_W_B, poses[k]);

@@ -64,6 +64,10 @@ std::size_t ScanArchive::settled(std::uint32_t first_movable) const {
   return n;
 }
 
+bool ScanArchive::has_settled(std::size_t n, std::uint32_t first_movable) const {
+  return n == 0 || (n <= kept_.size() && kept_[n - 1].scan->keyframe < first_movable);
+}
+
 std::vector<PlacedScan> ScanArchive::take_settled(std::span<const Keyframe> keyframes,
                                                   std::uint32_t first_movable) {
   std::vector<PlacedScan> out;

@@ -161,18 +161,15 @@ struct FlightSimulator::Impl {
       // The path moves with the drift, but no faster than the MAV flies: a
       // diverged VIO jumps by metres per tick, and a controller chasing it
       // moves at v_max at most; the rest follows on the next ticks.
-      const geometry::SE3 D = odometry_drift();
-      if (!path_drift) {
-        path_drift = D;
-      } else if (const std::optional<geometry::SE3> part =
-                     limit_motion_at(D * path_drift->inverse(), follower.state().T_W_B.translation,
-                                     config.kinematics.v_max * config.dt)) {
-        follower.move_path(*part);
-        path_drift = *part * *path_drift;
-      } else {
-        follower.move_path(D * path_drift->inverse());
-        path_drift = D;
+      geometry::SE3 carried = odometry_drift();  // the drift the path carries from now on
+      if (path_drift) {
+        const geometry::SE3 change = carried * path_drift->inverse();
+        const std::optional<geometry::SE3> part = limit_motion_at(
+            change, follower.state().T_W_B.translation, config.kinematics.v_max * config.dt);
+        follower.move_path(part ? *part : change);
+        if (part) carried = *part * *path_drift;
       }
+      path_drift = carried;
     }
     const MavState& state = follower.step();
     const OdometryStep step = odometry.step(state.tick, state.T_W_B);
@@ -212,19 +209,13 @@ struct FlightSimulator::Impl {
       rebuild_pending = true;
   }
 
-  // Keyframes older than the pose graph's window are never moved again.
-  std::uint32_t first_movable() const {
-    const std::size_t n = odometry.keyframes().size(), w = config.odometry.pose_graph.max_window;
-    return static_cast<std::uint32_t>(n > w ? n - w : 0);
-  }
-
   void reintegrate_if_due() {
     static constexpr std::size_t kSettleBatch = 600;  // scans (5 min at 2 Hz) [-]
     const double now = static_cast<double>(follower.state().tick) * config.dt;
     const bool due =
         rebuild_pending &&
         (!last_rebuild_s || now - *last_rebuild_s >= config.mapping.reintegration.min_interval_s);
-    if (!due && archive.settled(first_movable()) < kSettleBatch) return;
+    if (!due && !archive.has_settled(kSettleBatch, odometry.first_movable_keyframe())) return;
     if (due) {
       rebuild_pending = false;
       last_rebuild_s = now;
@@ -238,7 +229,8 @@ struct FlightSimulator::Impl {
   // later scans go into the rebuilt map.
   void submit_reintegration(bool rebuild) {
     const std::vector<Keyframe>& keyframes = odometry.keyframes();
-    std::vector<PlacedScan> settled = archive.take_settled(keyframes, first_movable());
+    std::vector<PlacedScan> settled =
+        archive.take_settled(keyframes, odometry.first_movable_keyframe());
     std::vector<PlacedScan> kept;
     if (rebuild) kept = archive.place(keyframes);
     inserter->submit([this, settled = std::move(settled), kept = std::move(kept), rebuild,

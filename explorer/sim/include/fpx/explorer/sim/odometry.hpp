@@ -167,6 +167,10 @@ class OdometrySimulator {
   /// The pose graph's correction T_W_O (estimate = correction * odometry pose).
   const geometry::SE3& correction() const { return T_corr_; }
   const std::vector<Keyframe>& keyframes() const { return keyframes_; }
+  /// The oldest keyframe an optimization may still move: the pose graph
+  /// optimizes only the newest PoseGraphConfig::max_window keyframes, so
+  /// older ones keep their estimates for good [-].
+  std::uint32_t first_movable_keyframe() const;
   const std::vector<OdometryEvent>& events() const { return events_; }
   const std::vector<PoseGraphEdge>& loop_edges() const { return loop_edges_; }
   /// Odometry edges k-1 -> k with the stds the estimator believes.

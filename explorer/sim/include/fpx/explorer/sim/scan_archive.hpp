@@ -71,6 +71,8 @@ class ScanArchive {
   double max_shift(std::span<const Keyframe> keyframes) const;
   /// How many kept scans belong to keyframes before `first_movable` [-].
   std::size_t settled(std::uint32_t first_movable) const;
+  /// settled(first_movable) >= n, without counting (per tick) [-].
+  bool has_settled(std::size_t n, std::uint32_t first_movable) const;
   /// Removes those scans and returns them at their final poses, in order.
   std::vector<PlacedScan> take_settled(std::span<const Keyframe> keyframes,
                                        std::uint32_t first_movable);
