@@ -8,7 +8,10 @@ Prints markdown: per environment and planner the coverage, collisions,
 divergences and distance over the seeds; then the floor-plan localization
 figures of the runs that have them (dafp, dafp-tsp); then the revisiting
 figures: new free area per minute and the true position error at the loop
-closures (tracking.csv at each loop_closure event of events.jsonl)."""
+closures (tracking.csv at each loop_closure event of events.jsonl); then per
+planner the runs diverged and with a collision, the median ATE (ate.json of an
+fpx sweep run, diverged runs left out) and the median wall time and real-time
+factor (docs/results.md)."""
 import json
 import os
 import re
@@ -57,7 +60,8 @@ def main(grid):
         with open(os.path.join(run_dir, "summary.json")) as f:
             runs.setdefault((env, planner), []).append((seed, json.load(f)))
         folders[(env, planner, seed)] = run_dir
-    order = ["rcp", "aep", "rh-nbvp", "frontier", "fuel", "dap", "dap-tsp", "dafp", "dafp-tsp"]
+    order = ["rcp", "aep", "rh-nbvp", "frontier", "fuel", "dap", "dap-tsp", "dafp", "dafp-tsp",
+             "uap", "uap-tsp"]
     print("| env | planner | seeds | free area observed (mean, min-max) | collisions (per seed) | diverged | metres flown (mean) |")
     print("| --- | --- | ---: | --- | --- | ---: | ---: |")
     for env in ("maze", "warehouse"):
@@ -120,6 +124,34 @@ def main(grid):
                 ate.append(r["ate_online"]["rmse_m"])
             err = f"{statistics.mean(errors):.2f} / {statistics.median(errors):.2f}" if errors else "-"
             print(f"| {env} | {planner} | {statistics.mean(rate):.1f} | {err} | {statistics.mean(closures):.0f} | {statistics.mean(ate):.2f} |")
+
+    print()
+    health_table(runs, folders, order)
+
+
+def health_table(runs, folders, order):
+    """Runs diverged and with a collision, median ATE and run time per planner."""
+    for env in ("maze", "warehouse"):
+        print(f"{env}:")
+        print()
+        print("| planner | runs diverged | runs with a collision | median ATE [m] | wall s per run, median | real-time factor, median |")
+        print("| --- | ---: | ---: | ---: | ---: | ---: |")
+        for planner in order:
+            rs = runs.get((env, planner), [])
+            if not rs:
+                continue
+            ate = []
+            for seed, r in rs:
+                path = os.path.join(folders[(env, planner, seed)], "ate.json")
+                if not r["diverged"] and os.path.isfile(path):
+                    with open(path) as f:
+                        ate.append(json.load(f)["translation"]["rmse"])
+            median_ate = f"{statistics.median(ate):.2f}" if ate else "-"
+            wall = statistics.median(r["wall_time_s"] for _, r in rs)
+            factor = statistics.median(r["real_time_factor"] for _, r in rs)
+            print(f"| {planner} | {sum(1 for _, r in rs if r['diverged'])} | "
+                  f"{sum(1 for _, r in rs if r['collisions'] > 0)} | {median_ate} | {wall:.1f} | {factor:.0f}x |")
+        print()
 
 
 if __name__ == "__main__":
