@@ -119,18 +119,21 @@ std::vector<StepCommand> run_steps(const fs::path& sweep_dir, const SweepManifes
                                    const SweepRun& run) {
   const RunPaths p = run_paths(sweep_dir, run);
   const std::string dir = p.partial_dir.string();
+  std::vector<std::string> explore{"explore",
+                                   "--env",
+                                   run.env,
+                                   "--planner",
+                                   run.planner,
+                                   "--seed",
+                                   std::to_string(run.seed),
+                                   "--duration",
+                                   shortest(manifest.grid.durations_s.at(run.env)),
+                                   "--fidelity",
+                                   manifest.grid.fidelity};
+  if (manifest.grid.map_reintegration) explore.push_back("--map-reintegration");
+  explore.insert(explore.end(), {"-o", dir});
   std::vector<StepCommand> steps;
-  steps.push_back(
-      {"explore",
-       {"explore", "--env", run.env, "--planner", run.planner, "--seed", std::to_string(run.seed),
-        "--duration", shortest(manifest.grid.durations_s.at(run.env)), "--fidelity",
-        manifest.grid.fidelity, "-o", dir},
-       {},
-       p.log});
-  if (manifest.grid.map_reintegration) {
-    std::vector<std::string>& args = steps.back().args;
-    args.insert(args.end() - 2, "--map-reintegration");  // before -o DIR
-  }
+  steps.push_back({"explore", std::move(explore), {}, p.log});
   if (manifest.grid.reloc)
     steps.push_back({"reloc",
                      {"eval", "reloc", dir, "--queries",
