@@ -12,7 +12,8 @@ seconds (120) over which coverage rises by less than --stall-rise (0.005), once
 coverage is above 0.3. With --against: the paired difference of the times (this
 group minus the other, matched by summary.json's seed, both reaching the fraction)
 with a 95 % percentile bootstrap interval of its mean (10,000 resamples,
-Python's random seeded 1), and the ratio of the mean times over the seeds both ran
+Python's random seeded 1; the cell says how many seeds it left out because a run
+never reached the fraction), and the ratio of the mean times over the seeds both ran
 with its paired bootstrap interval (seeds resampled, the same generator); there a
 run that never reaches the fraction counts at the end of its run, and the cell says
 how many did (the ratio is then a bound, not an estimate). The fuel tables of
@@ -76,13 +77,18 @@ def ratio_of_sums(pairs):
 
 
 def paired(runs, base):
-    by_seed = {r["seed"]: r["time"] for r in base if r["time"] is not None}
-    diffs = [r["time"] - by_seed[r["seed"]] for r in runs
-             if r["time"] is not None and r["seed"] in by_seed]
+    """Mean paired difference over the seeds where both runs reach the fraction; the
+    cell names the seeds left out because one of the two never does (the ratio counts
+    them), since leaving a run that never gets there out favours it."""
+    by_seed = {r["seed"]: r["time"] for r in base}
+    matched = [(r["time"], by_seed[r["seed"]]) for r in runs if r["seed"] in by_seed]
+    diffs = [a - b for a, b in matched if a is not None and b is not None]
+    left_out = len(matched) - len(diffs)
     if len(diffs) < 2:
         return "n < 2"
     lo, hi = bootstrap_interval(diffs)
-    return f"{statistics.mean(diffs):+.0f} s ({lo:.0f} ... {hi:.0f} s), n = {len(diffs)}"
+    cell = f"{statistics.mean(diffs):+.0f} s ({lo:.0f} ... {hi:.0f} s), n = {len(diffs)}"
+    return cell + (f", {left_out} left out (a run short of the fraction)" if left_out else "")
 
 
 def ratio(runs, base):

@@ -80,6 +80,18 @@ class TimeToCoverage(unittest.TestCase):
             self.assertTrue(cell.startswith("0.833x ("), cell)
             self.assertTrue(cell.endswith("n = 2, 1 counted at their end"), cell)
 
+    def test_the_paired_difference_names_the_seeds_it_leaves_out(self):
+        with tempfile.TemporaryDirectory() as root:
+            base = [write_run(root, f"b{s}", s, lambda t: t / 1000) for s in (1, 2, 3)]
+            short = write_run(root, "short", 1, lambda t: t / 1000, seconds=600)
+            fast = [write_run(root, f"f{s}", s, lambda t: t / 500) for s in (2, 3)]
+            args = argparse.Namespace(fraction=0.9, stall_window=120, stall_rise=0.005)
+            runs = [ttc.run_figures(d, args) for d in [short] + fast]
+            # Seeds 2 and 3: 450 - 900 s each; seed 1 never reaches 90 %.
+            self.assertEqual(ttc.paired(runs, [ttc.run_figures(d, args) for d in base]),
+                             "-450 s (-450 ... -450 s), n = 2, "
+                             "1 left out (a run short of the fraction)")
+
 
 if __name__ == "__main__":
     unittest.main()
