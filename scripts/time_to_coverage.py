@@ -76,14 +76,20 @@ def ratio_of_sums(pairs):
     return sum(a for a, _ in pairs) / sum(b for _, b in pairs)
 
 
+def matched_by_seed(runs, base):
+    """(run, base run) for every seed both groups ran."""
+    by_seed = {r["seed"]: r for r in base}
+    return [(r, by_seed[r["seed"]]) for r in runs if r["seed"] in by_seed]
+
+
 def paired(runs, base):
     """Mean paired difference over the seeds where both runs reach the fraction; the
     cell names the seeds left out because one of the two never does (the ratio counts
     them), since leaving a run that never gets there out favours it."""
-    by_seed = {r["seed"]: r["time"] for r in base}
-    matched = [(r["time"], by_seed[r["seed"]]) for r in runs if r["seed"] in by_seed]
-    diffs = [a - b for a, b in matched if a is not None and b is not None]
-    left_out = len(matched) - len(diffs)
+    pairs = matched_by_seed(runs, base)
+    diffs = [a["time"] - b["time"] for a, b in pairs
+             if a["time"] is not None and b["time"] is not None]
+    left_out = len(pairs) - len(diffs)
     if len(diffs) < 2:
         return "n < 2"
     lo, hi = bootstrap_interval(diffs)
@@ -93,8 +99,7 @@ def paired(runs, base):
 
 def ratio(runs, base):
     """mean(this group's times) / mean(base's), paired by seed, with a bootstrap interval."""
-    by_seed = {r["seed"]: r for r in base}
-    pairs = [(r, by_seed[r["seed"]]) for r in runs if r["seed"] in by_seed]
+    pairs = matched_by_seed(runs, base)
     if len(pairs) < 2:
         return "n < 2"
     times = [(a["time"] if a["time"] is not None else a["end"],
