@@ -268,8 +268,9 @@ ExploreResult explore_fuel(const World& world, const ExploreConfig& config, std:
   ExploreConfig flight = config;
   if (fuel.fly_through_corners)
     flight.executor = with_continuous_flight(
-        config.executor, {fuel.corner_deviation_max_m, fuel.plan_ahead_m,
-                          fuel.blind_corner_speed_mps, fuel.tracking_dip_fly_on_m});
+        config.executor,
+        {fuel.corner_deviation_max_m, fuel.plan_ahead_m, fuel.blind_corner_speed_mps,
+         fuel.tracking_dip_fly_on_m, static_cast<std::size_t>(fuel.fly_through_min_landmarks)});
   Run run(world, flight, seed);
   return run.fly(planner, progress);
 }

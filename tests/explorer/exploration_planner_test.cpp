@@ -116,8 +116,8 @@ double farthest_along_path(ExploreConfig c) {
 // Every tracking count a dip (fly_through_min_landmarks above any count).
 double distance_to_brake(double fly_on_m) {
   ExploreConfig c;
-  c.executor.fly_through_min_landmarks = std::numeric_limits<std::size_t>::max();
   ContinuousFlightConfig flight;
+  flight.fly_through_min_landmarks = std::numeric_limits<std::size_t>::max();
   flight.plan_ahead_m = 0.0;
   flight.tracking_dip_fly_on_m = fly_on_m;
   c.executor = with_continuous_flight(c.executor, flight);
@@ -143,8 +143,9 @@ TEST(MoveExecutor, ATrackingDipBrakesAtOnceAfterTheDistanceOrAtTheLegsEnd) {
 // short of its end and holds there.
 TEST(MoveExecutor, ADetectedDivergenceBrakesThePathInFlight) {
   ExploreConfig c;
-  c.executor.fly_through_min_landmarks = 0;  // no tracking dip
-  c.executor = with_continuous_flight(c.executor, {});
+  ContinuousFlightConfig flight;
+  flight.fly_through_min_landmarks = 0;  // no tracking dip
+  c.executor = with_continuous_flight(c.executor, flight);
   EXPECT_GT(farthest_along_path(c), 5.5);  // without a divergence: the path's end
   c.simulation.odometry.divergence.min_tracked = std::numeric_limits<std::size_t>::max();
   c.simulation.odometry.divergence.min_duration = 5.0;

@@ -257,6 +257,13 @@ TEST(FuelPreset, TheBuiltInPresetIsFuelAndTreeKeysAreRejected) {
             std::string::npos);
   EXPECT_NE(error_of("name: f\nplanner: jet\n").find("'planner': unknown value 'jet'"),
             std::string::npos);
+  EXPECT_NE(error_of("name: f\nplanner: fuel\nfly_through_min_landmarks: -1\n")
+                .find("fly_through_min_landmarks must be"),
+            std::string::npos);
+  {
+    std::ofstream(bad) << "name: f\nplanner: fuel\nfly_through_min_landmarks: 6\n";
+    EXPECT_EQ(read_planner_preset(bad.string()).fuel.fly_through_min_landmarks, 6);
+  }
   {
     std::ofstream(bad) << "name: f\nplanner: fuel\ncamera_half_fov_deg: 30\n";
     EXPECT_NEAR(read_planner_preset(bad.string()).fuel.camera_half_fov_rad,

@@ -16,6 +16,7 @@ MoveExecutorConfig with_continuous_flight(MoveExecutorConfig config,
   config.corners.blind_corner_speed_mps = flight.blind_corner_speed_mps;
   config.plan_ahead_m = flight.plan_ahead_m;
   config.tracking_dip_fly_on_m = flight.tracking_dip_fly_on_m;
+  config.fly_through_min_landmarks = flight.fly_through_min_landmarks;
   return config;
 }
 

@@ -28,6 +28,9 @@ struct FuelConfig {
   /// When the VIO tracks few landmarks on the way: fly on along the leg in
   /// flight at most this far, then brake (MoveExecutorConfig's) [m], >= 0.
   double tracking_dip_fly_on_m = 0.0;
+  /// A path in flight brakes when the VIO tracks fewer landmarks than this
+  /// (MoveExecutorConfig's fly_through_min_landmarks) [-], >= 0.
+  int fly_through_min_landmarks = 12;
 
   // The frontier information structure.
   int min_cluster_cells = 10;         ///< smaller frontier clusters are ignored [-]

@@ -89,10 +89,11 @@ struct MoveExecutorConfig {
 /// the braking distance) before a path's end, blind corners at most
 /// blind_corner_speed_mps (tuned on maze seeds 101-120: bench/results/explore.md).
 struct ContinuousFlightConfig {
-  double corner_deviation_max_m = 0.1;   ///< [m], > 0
-  double plan_ahead_m = 2.0;             ///< [m], >= 0
-  double blind_corner_speed_mps = 0.45;  ///< braking distance 10 cm at 1 m/s^2 [m/s], >= 0
-  double tracking_dip_fly_on_m = 0.0;    ///< MoveExecutorConfig's [m], >= 0
+  double corner_deviation_max_m = 0.1;         ///< [m], > 0
+  double plan_ahead_m = 2.0;                   ///< [m], >= 0
+  double blind_corner_speed_mps = 0.45;        ///< braking distance 10 cm at 1 m/s^2 [m/s], >= 0
+  double tracking_dip_fly_on_m = 0.0;          ///< MoveExecutorConfig's [m], >= 0
+  std::size_t fly_through_min_landmarks = 12;  ///< MoveExecutorConfig's [-]
 };
 
 /// `config` flying continuously.
