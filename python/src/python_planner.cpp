@@ -184,6 +184,11 @@ void bind_agent_view(py::module_& m) {
           "pose", [](const ViewHandle& h) { return matrix(h.get().T_W_B()); },
           "The estimated body pose T_W_B (4 x 4)")
       .def_property_readonly(
+          "flight_direction",
+          [](const ViewHandle& h) { return Eigen::Vector3d(h.get().flight_direction()); },
+          "The unit direction the MAV moves in at `position`: the last leg's in "
+          "next_ahead (it flies on through the path's end), zero at rest")
+      .def_property_readonly(
           "max_segment_m", [](const ViewHandle& h) { return h.max_segment_m; },
           "The executor asks for moves no longer than this while the VIO "
           "tracks few landmarks, else None [m]")

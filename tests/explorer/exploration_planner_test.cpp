@@ -57,8 +57,13 @@ class Scripted final : public ExplorationPlanner {
     return std::exchange(ahead_, {});
   }
   void think(AgentView&) override { ++thoughts; }
+  std::optional<Waypoint> next_ahead(AgentView& view) override {
+    ahead_directions.push_back(view.flight_direction());
+    return std::nullopt;  // stop at the path's end
+  }
   Waypoint next(AgentView& view, std::optional<double>) override {
     ++decisions;
+    largest_direction_at_rest = std::max(largest_direction_at_rest, view.flight_direction().norm());
     last_time_s = view.time_s();
     if (k_ < route_.size()) return route_[k_++];
     return view.estimate();
@@ -69,6 +74,8 @@ class Scripted final : public ExplorationPlanner {
   }
   int thoughts = 0, decisions = 0, checks = 0;
   double last_time_s = 0.0;
+  std::vector<Eigen::Vector3d> ahead_directions;  // AgentView::flight_direction() in next_ahead
+  double largest_direction_at_rest = 0.0;         // ... in next() [-]
 
  private:
   std::vector<Waypoint> route_, ahead_;
@@ -152,6 +159,27 @@ TEST(MoveExecutor, ADetectedDivergenceBrakesThePathInFlight) {
   const double held = farthest_along_path(c);
   EXPECT_GT(held, 0.5);  // it was flying
   EXPECT_LT(held, 5.0);
+}
+
+// Planning ahead from the end of the path (4 m east, then 4 m north), the
+// planner sees the direction of its last leg; asked at rest, none.
+TEST(MoveExecutor, ThePlannedEndCarriesTheDirectionOfTheLastLeg) {
+  const World world = ring_room();
+  ExploreConfig c;
+  c.simulation.follow = FollowMode::kEstimate;
+  c.duration_s = 20.0;
+  ContinuousFlightConfig flight;
+  flight.fly_through_min_landmarks = 0;  // no tracking dip
+  c.executor = with_continuous_flight(c.executor, flight);
+  c.executor.well_tracked_min_landmarks = 0;
+  const Eigen::Vector3d start = world.start().position;
+  Scripted planner({{start + Eigen::Vector3d(4.0, 0.0, 0.0), 0.0}},
+                   {{start + Eigen::Vector3d(4.0, 4.0, 0.0), 1.57}});
+  explore(world, c, 3, planner);
+  ASSERT_FALSE(planner.ahead_directions.empty());
+  for (const Eigen::Vector3d& d : planner.ahead_directions)
+    EXPECT_LT((d - Eigen::Vector3d::UnitY()).norm(), 1e-9) << d.transpose();
+  EXPECT_EQ(planner.largest_direction_at_rest, 0.0);
 }
 
 TEST(FrontierCellPlanner, ExploresTheRingRoom) {

@@ -205,6 +205,27 @@ TEST(FuelTour, TheTimeLowerBoundIsTheSlowerOfFlightAndTurn) {
               10.0 * std::numbers::pi / 180.0, 1e-12);
 }
 
+TEST(FuelTour, TheFirstMoveCostsTheTurnOfTheFlightsDirection) {
+  const Waypoint agent{{0.0, 0.0, 1.0}, 0.0};
+  const Waypoint ahead{{2.0, 0.0, 1.0}, 0.0};
+  const Waypoint behind{{-2.0, 0.0, 1.0}, 0.0};
+  const Waypoint aside{{0.0, 2.0, 1.0}, 0.0};
+  const Eigen::Vector3d along_x = Eigen::Vector3d::UnitX();
+  // L / v_max + w_c acos(v0^ . d^): 2 s, plus 1.5 s/rad times 0, pi/2, pi.
+  EXPECT_DOUBLE_EQ(time_from_agent(2.0, agent, ahead, along_x, 1.5, 1.0, 1.0), 2.0);
+  EXPECT_NEAR(time_from_agent(2.0, agent, aside, along_x, 1.5, 1.0, 1.0),
+              2.0 + 1.5 * std::numbers::pi / 2.0, 1e-12);
+  EXPECT_NEAR(time_from_agent(2.0, agent, behind, along_x, 1.5, 1.0, 1.0),
+              2.0 + 1.5 * std::numbers::pi, 1e-12);
+  // At rest, or with no weight, it is the time lower bound.
+  EXPECT_DOUBLE_EQ(time_from_agent(2.0, agent, behind, Eigen::Vector3d::Zero(), 1.5, 1.0, 1.0),
+                   time_lower_bound(2.0, 0.0, 0.0, 1.0, 1.0));
+  EXPECT_DOUBLE_EQ(time_from_agent(2.0, agent, behind, along_x, 0.0, 1.0, 1.0), 2.0);
+  // The yaw term still bounds it from below: a 3 rad turn at 0.5 rad/s.
+  const Waypoint turned{{2.0, 0.0, 1.0}, 3.0};
+  EXPECT_DOUBLE_EQ(time_from_agent(2.0, agent, turned, along_x, 1.5, 1.0, 0.5), 6.0);
+}
+
 TEST(FuelPlanner, AMavWithoutSpeedOrYawRateIsRefused) {
   KinematicsConfig mav;
   mav.v_max = 0.0;
@@ -263,6 +284,13 @@ TEST(FuelPreset, TheBuiltInPresetIsFuelAndTreeKeysAreRejected) {
   {
     std::ofstream(bad) << "name: f\nplanner: fuel\nfly_through_min_landmarks: 6\n";
     EXPECT_EQ(read_planner_preset(bad.string()).fuel.fly_through_min_landmarks, 6);
+  }
+  EXPECT_NE(error_of("name: f\nplanner: fuel\ndirection_weight_s_per_rad: -1\n")
+                .find("direction_weight_s_per_rad must be"),
+            std::string::npos);
+  {
+    std::ofstream(bad) << "name: f\nplanner: fuel\ndirection_weight_s_per_rad: 1.5\n";
+    EXPECT_DOUBLE_EQ(read_planner_preset(bad.string()).fuel.direction_weight_s_per_rad, 1.5);
   }
   {
     std::ofstream(bad) << "name: f\nplanner: fuel\ncamera_half_fov_deg: 30\n";

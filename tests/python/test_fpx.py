@@ -158,10 +158,22 @@ class Explore(unittest.TestCase):
             def __init__(self):
                 super().__init__()
                 self.ahead = []
+                self.directions = []
+                self.at_rest = []
+                self.planning_ahead = False
 
             def next_ahead(self, view):
                 self.ahead.append((view.time_s, tuple(view.position)))
-                return super().next_ahead(view)
+                self.directions.append(np.array(view.flight_direction))
+                self.planning_ahead = True
+                move = super().next_ahead(view)
+                self.planning_ahead = False
+                return move
+
+            def next(self, view):
+                if not self.planning_ahead:
+                    self.at_rest.append(np.array(view.flight_direction))
+                return super().next(view)
 
         stop = fpx.explore("maze", planner=FrontierPlanner(), duration_s=120.0, seed=2)
         planner = Ahead()
@@ -173,6 +185,12 @@ class Explore(unittest.TestCase):
         ahead_m = [np.linalg.norm(np.array(p) - est["position"][np.argmin(np.abs(est["t"] - t))])
                    for t, p in planner.ahead]
         self.assertGreater(np.median(ahead_m), 0.5)
+        # It flies on along the last leg there (a unit vector); at rest it does not move.
+        for d in planner.directions:
+            self.assertAlmostEqual(np.linalg.norm(d), 1.0, places=9)
+        self.assertGreater(len(planner.at_rest), 0)
+        for d in planner.at_rest:
+            self.assertEqual(np.linalg.norm(d), 0.0)
         self.assertGreater(flown["summary"]["distance_m"], stop["summary"]["distance_m"])
         self.assertEqual(flown["summary"]["collisions"], 0)
 

@@ -27,6 +27,8 @@ void FuelConfig::validate() const {
   require(non_negative(blind_corner_speed_mps), "blind_corner_speed_mps", "a finite number >= 0");
   require(non_negative(tracking_dip_fly_on_m), "tracking_dip_fly_on_m", "a finite number >= 0");
   require(fly_through_min_landmarks >= 0, "fly_through_min_landmarks", ">= 0");
+  require(non_negative(direction_weight_s_per_rad), "direction_weight_s_per_rad",
+          "a finite number >= 0");
   require(min_cluster_cells >= 1, "min_cluster_cells", ">= 1");
   require(positive(cluster_max_extent_m), "cluster_max_extent_m", "a finite number > 0");
   require(positive(sensor_range_m), "sensor_range_m", "a finite number > 0");

@@ -204,12 +204,17 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
   const auto time = [&](double length, double yaw_a, double yaw_b) {
     return time_lower_bound(length, yaw_a, yaw_b, mav_.v_max, mav_.yaw_rate_max);
   };
+  const Eigen::Vector3d direction = view.flight_direction();
+  const auto time_from = [&](double length, const Waypoint& to) {
+    return time_from_agent(length, agent, to, direction, config_.direction_weight_s_per_rad,
+                           mav_.v_max, mav_.yaw_rate_max);
+  };
   for (const FrontierCluster& c : all)
     if (const auto k = reachable_viewpoint(grid, field, c)) {
       const Waypoint& v = c.viewpoints[*k].pose;
       nodes.push_back(&c);
       node_view.push_back(v);
-      from_agent.push_back(time(grid.distance(field, v.position.head<2>()), agent.yaw, v.yaw));
+      from_agent.push_back(time_from(grid.distance(field, v.position.head<2>()), v));
     }
   if (nodes.empty()) return false;
   fill_pair_lengths(grid, nodes, node_view);
@@ -236,11 +241,9 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
       tour.size() > refined ? std::optional(node_view[tour[refined]]) : std::nullopt;
   const std::vector<std::size_t> chosen =
       refine_viewpoints(agent, layers, then, [&](const Waypoint& a, const Waypoint& b) {
-        const bool from_agent_pose = (a.position - agent.position).norm() < 1e-9;
-        const double length = from_agent_pose
-                                  ? grid.distance(field, b.position.head<2>())
-                                  : grid.path_length(a.position.head<2>(), b.position.head<2>());
-        return time(length, a.yaw, b.yaw);
+        if ((a.position - agent.position).norm() < 1e-9)
+          return time_from(grid.distance(field, b.position.head<2>()), b);
+        return time(grid.path_length(a.position.head<2>(), b.position.head<2>()), a.yaw, b.yaw);
       });
   const Waypoint goal = layers[0][chosen[0]];
   std::vector<Eigen::Vector2d> cells = grid.path(field, goal.position.head<2>());

@@ -29,6 +29,7 @@ PresetFields fuel_fields(const std::string& path, PlannerConfig& c) {
   fields.number("blind_corner_speed_mps", f.blind_corner_speed_mps);
   fields.number("tracking_dip_fly_on_m", f.tracking_dip_fly_on_m);
   fields.integer("fly_through_min_landmarks", f.fly_through_min_landmarks);
+  fields.number("direction_weight_s_per_rad", f.direction_weight_s_per_rad);
   fields.integer("min_cluster_cells", f.min_cluster_cells);
   fields.number("cluster_max_extent_m", f.cluster_max_extent_m);
   fields.number("sensor_range_m", f.sensor_range_m);

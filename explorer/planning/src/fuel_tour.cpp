@@ -16,6 +16,18 @@ double time_lower_bound(double length_m, double yaw_a, double yaw_b, double v_ma
   return std::max(length_m / v_max_mps, turn / yaw_rate_max_radps);
 }
 
+double time_from_agent(double length_m, const Waypoint& agent, const Waypoint& to,
+                       const Eigen::Vector3d& direction, double weight_s_per_rad, double v_max_mps,
+                       double yaw_rate_max_radps) {
+  double translation = length_m / v_max_mps;
+  const Eigen::Vector3d move = to.position - agent.position;
+  if (direction.norm() > 1e-9 && move.norm() > 1e-9)
+    translation += weight_s_per_rad *
+                   std::acos(std::clamp(direction.normalized().dot(move.normalized()), -1.0, 1.0));
+  const double turn = std::abs(std::remainder(to.yaw - agent.yaw, 2.0 * std::numbers::pi));
+  return std::max(translation, turn / yaw_rate_max_radps);
+}
+
 std::vector<std::size_t> solve_global_tour(
     const std::vector<double>& from_agent,
     const std::function<double(std::size_t, std::size_t)>& between, int tsp_iterations) {

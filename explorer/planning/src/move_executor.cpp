@@ -108,7 +108,13 @@ void MoveExecutor::plan_ahead(FlightSimulator& sim, AgentView& view, Exploration
   if (!remaining || *remaining > config_.plan_ahead_m + k.v_max * k.v_max / (2.0 * k.a_max)) return;
   if (sim.next_scan_tick() != sim.ticks()) return;  // asked again with every depth image
   const Waypoint end = path_.back();
-  AgentView from_end(sim, end);
+  // A path in flight has two waypoints or more (fly(), extensions): it flies on along its last leg.
+  const Eigen::Vector3d last_leg =
+      path_.size() >= 2 ? Eigen::Vector3d(end.position - path_[path_.size() - 2].position)
+                        : Eigen::Vector3d::Zero();
+  AgentView from_end(
+      sim, end,
+      last_leg.norm() > 1e-9 ? Eigen::Vector3d(last_leg.normalized()) : Eigen::Vector3d::Zero());
   const std::optional<Waypoint> ahead_move = planner.next_ahead(from_end);
   if (!ahead_move) return;  // not yet: the planner would stop there
   planned_ahead_ = true;

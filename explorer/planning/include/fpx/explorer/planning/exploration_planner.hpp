@@ -28,12 +28,18 @@ class AgentView {
   explicit AgentView(FlightSimulator& sim) : sim_(&sim) {}
   /// The view of an agent planning its next move while it flies to `planned`
   /// (the end of its path, agent frame): estimate() and T_W_B() are that
-  /// pose; the map, the SLAM state and the time are the present ones.
-  AgentView(FlightSimulator& sim, const Waypoint& planned) : sim_(&sim), planned_(planned) {}
+  /// pose, flight_direction() is `direction` (the path's last leg, a unit
+  /// vector); the map, the SLAM state and the time are the present ones.
+  AgentView(FlightSimulator& sim, const Waypoint& planned, const Eigen::Vector3d& direction)
+      : sim_(&sim), planned_(planned), direction_(direction) {}
 
   double time_s() const;        ///< simulated time [s]
   geometry::SE3 T_W_B() const;  ///< the online SLAM estimate of the body pose (or the planned one)
   Waypoint estimate() const;    ///< its position and yaw
+  /// The unit direction the MAV moves in at estimate(): that of the path's
+  /// last leg for a planned pose (the MAV flies on through it); zero for the
+  /// present pose, where the executor asks for moves only at rest [-].
+  Eigen::Vector3d flight_direction() const { return direction_; }
   const geometry::SE3& T_O_B() const;       ///< the raw odometry pose (never corrected)
   const VoxelMap& map() const;              ///< the agent's OctoMap (queued scans inserted)
   const ObstacleMemory& obstacles() const;  ///< recent surface points
@@ -60,6 +66,7 @@ class AgentView {
  private:
   FlightSimulator* sim_;
   std::optional<Waypoint> planned_;
+  Eigen::Vector3d direction_ = Eigen::Vector3d::Zero();
 };
 
 /// Moves waypoints planned in the estimated frame with the estimate when a

@@ -20,6 +20,14 @@ namespace fpx::explorer {
 double time_lower_bound(double length_m, double yaw_a, double yaw_b, double v_max_mps,
                         double yaw_rate_max_radps);
 
+/// FUEL's cost of the first move, from the agent (Zhou et al. 2021, eq. 4):
+///   t(0, k) = max(L / v_max + w_c acos(v0^ . (p_k - p0)^), |wrap(yaw_k - yaw_0)| / yaw_rate_max),
+/// `direction` v0^ the unit direction the agent flies in (zero at rest: no
+/// term), `weight_s_per_rad` w_c [s].
+double time_from_agent(double length_m, const Waypoint& agent, const Waypoint& to,
+                       const Eigen::Vector3d& direction, double weight_s_per_rad, double v_max_mps,
+                       double yaw_rate_max_radps);
+
 /// The global tour: `from_agent[i]` the cost from the agent to node i,
 /// `between(i, j)` the symmetric cost between nodes (both finite). Returns
 /// every node once, in tour order (the agent not included).
