@@ -54,7 +54,9 @@ struct FuelConfig {
   /// FUEL's motion consistency (w_c of eq. 4): each second per radian the
   /// first move turns the flight's direction, acos(v0^ . (p_k - p0)^), costs
   /// this much more on the tour's first edge and the refinement's; a MAV at
-  /// rest has no direction to keep. FUEL's own value is 1.5 [s/rad], >= 0.
+  /// rest has no direction to keep. FUEL's own value is 1.5; off here: on
+  /// maze seeds 141-180 it left 4 of 40 runs short of 90 % (bench/results/
+  /// explore.md, "At 1ee4548") [s/rad], >= 0.
   double direction_weight_s_per_rad = 0.0;
   int tsp_iterations = 200;    ///< double-bridge kicks of the global tour's TSP [-]
   int refined_clusters = 3;    ///< clusters of the tour whose viewpoints are refined together [-]
