@@ -23,7 +23,7 @@ double time_lower_bound(double length_m, double yaw_a, double yaw_b, double v_ma
 /// FUEL's cost of the first move, from the agent (Zhou et al. 2021, eq. 4):
 ///   t(0, k) = max(L / v_max + w_c acos(v0^ . (p_k - p0)^), |wrap(yaw_k - yaw_0)| / yaw_rate_max),
 /// `direction` v0^ the unit direction the agent flies in (zero at rest: no
-/// term), `weight_s_per_rad` w_c [s].
+/// term), `weight_s_per_rad` w_c [s/rad].
 double time_from_agent(double length_m, const Waypoint& agent, const Waypoint& to,
                        const Eigen::Vector3d& direction, double weight_s_per_rad, double v_max_mps,
                        double yaw_rate_max_radps);
