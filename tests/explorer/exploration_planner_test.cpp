@@ -102,18 +102,26 @@ TEST(ExploreWithAPlanner, TheExecutorFliesTheCallersWaypoints) {
   EXPECT_EQ(r.observed_fraction.size(), 61u);
 }
 
-// The farthest the estimate gets from the start along a fly-through path
-// (4 m east, then 4 m north; its end is 5.66 m away) flown under `c`: after
-// a brake the planner has nothing more and the MAV hovers [m].
-double farthest_along_path(ExploreConfig c) {
-  const World world = ring_room();
-  c.simulation.follow = FollowMode::kEstimate;
-  c.duration_s = 20.0;
-  c.executor.well_tracked_min_landmarks = 0;  // every move is flown through its corners
-  const Eigen::Vector3d start = world.start().position;
-  Scripted planner({{start + Eigen::Vector3d(4.0, 0.0, 0.0), 0.0}},
-                   {{start + Eigen::Vector3d(4.0, 4.0, 0.0), 1.57}});
-  const ExploreResult r = explore(world, c, 3, planner);
+// 20 s of a fly-through path from the ring room's start, 4 m east, then 4 m
+// north (its end is 5.66 m away), flown on the estimate under `c`; after a
+// brake the planner has nothing more and the MAV hovers.
+struct EastThenNorth {
+  World world = ring_room();
+  Scripted planner{{{world.start().position + Eigen::Vector3d(4.0, 0.0, 0.0), 0.0}},
+                   {{world.start().position + Eigen::Vector3d(4.0, 4.0, 0.0), 1.57}}};
+  ExploreResult fly(ExploreConfig c) {
+    c.simulation.follow = FollowMode::kEstimate;
+    c.duration_s = 20.0;
+    c.executor.well_tracked_min_landmarks = 0;  // every move is flown through its corners
+    return explore(world, c, 3, planner);
+  }
+};
+
+// The farthest the estimate gets from the start along EastThenNorth [m].
+double farthest_along_path(const ExploreConfig& c) {
+  EastThenNorth flight;
+  const ExploreResult r = flight.fly(c);
+  const Eigen::Vector3d start = flight.world.start().position;
   double farthest = 0.0;
   for (const geometry::SE3& T_W_B : r.simulation.estimate.poses)
     farthest = std::max(farthest, (T_W_B.translation - start).norm());
@@ -161,21 +169,16 @@ TEST(MoveExecutor, ADetectedDivergenceBrakesThePathInFlight) {
   EXPECT_LT(held, 5.0);
 }
 
-// Planning ahead from the end of the path (4 m east, then 4 m north), the
-// planner sees the direction of its last leg; asked at rest, none.
+// Planning ahead from the end of EastThenNorth's path, the planner sees the
+// direction of its last leg, north; asked at rest, none.
 TEST(MoveExecutor, ThePlannedEndCarriesTheDirectionOfTheLastLeg) {
-  const World world = ring_room();
   ExploreConfig c;
-  c.simulation.follow = FollowMode::kEstimate;
-  c.duration_s = 20.0;
-  ContinuousFlightConfig flight;
-  flight.fly_through_min_landmarks = 0;  // no tracking dip
-  c.executor = with_continuous_flight(c.executor, flight);
-  c.executor.well_tracked_min_landmarks = 0;
-  const Eigen::Vector3d start = world.start().position;
-  Scripted planner({{start + Eigen::Vector3d(4.0, 0.0, 0.0), 0.0}},
-                   {{start + Eigen::Vector3d(4.0, 4.0, 0.0), 1.57}});
-  explore(world, c, 3, planner);
+  ContinuousFlightConfig continuous;
+  continuous.fly_through_min_landmarks = 0;  // no tracking dip
+  c.executor = with_continuous_flight(c.executor, continuous);
+  EastThenNorth flight;
+  flight.fly(c);
+  const Scripted& planner = flight.planner;
   ASSERT_FALSE(planner.ahead_directions.empty());
   for (const Eigen::Vector3d& d : planner.ahead_directions)
     EXPECT_LT((d - Eigen::Vector3d::UnitY()).norm(), 1e-9) << d.transpose();
