@@ -10,10 +10,18 @@
 
 namespace fpx::explorer {
 
+namespace {
+
+// |wrap(yaw_b - yaw_a)| / yaw_rate_max: the turn's time the short way round [s].
+double turn_time(double yaw_a, double yaw_b, double yaw_rate_max_radps) {
+  return std::abs(std::remainder(yaw_b - yaw_a, 2.0 * std::numbers::pi)) / yaw_rate_max_radps;
+}
+
+}  // namespace
+
 double time_lower_bound(double length_m, double yaw_a, double yaw_b, double v_max_mps,
                         double yaw_rate_max_radps) {
-  const double turn = std::abs(std::remainder(yaw_b - yaw_a, 2.0 * std::numbers::pi));
-  return std::max(length_m / v_max_mps, turn / yaw_rate_max_radps);
+  return std::max(length_m / v_max_mps, turn_time(yaw_a, yaw_b, yaw_rate_max_radps));
 }
 
 double time_from_agent(double length_m, const Waypoint& agent, const Waypoint& to,
@@ -21,11 +29,10 @@ double time_from_agent(double length_m, const Waypoint& agent, const Waypoint& t
                        double yaw_rate_max_radps) {
   double translation = length_m / v_max_mps;
   const Eigen::Vector3d move = to.position - agent.position;
-  if (direction.norm() > 1e-9 && move.norm() > 1e-9)
-    translation += weight_s_per_rad *
-                   std::acos(std::clamp(direction.normalized().dot(move.normalized()), -1.0, 1.0));
-  const double turn = std::abs(std::remainder(to.yaw - agent.yaw, 2.0 * std::numbers::pi));
-  return std::max(translation, turn / yaw_rate_max_radps);
+  if (direction.norm() > 1e-9 && move.norm() > 1e-9)  // `direction` is a unit vector or zero
+    translation +=
+        weight_s_per_rad * std::acos(std::clamp(direction.dot(move.normalized()), -1.0, 1.0));
+  return std::max(translation, turn_time(agent.yaw, to.yaw, yaw_rate_max_radps));
 }
 
 std::vector<std::size_t> solve_global_tour(

@@ -20,6 +20,18 @@ MoveExecutorConfig with_continuous_flight(MoveExecutorConfig config,
   return config;
 }
 
+namespace {
+
+// The unit direction a path flies on in at its end, its last leg's; zero
+// without one (a path in flight has two waypoints or more: fly(), extensions).
+Eigen::Vector3d last_leg_direction(const std::vector<Waypoint>& path) {
+  if (path.size() < 2) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d leg = path.back().position - path[path.size() - 2].position;
+  return leg.norm() > 1e-9 ? Eigen::Vector3d(leg.normalized()) : Eigen::Vector3d::Zero();
+}
+
+}  // namespace
+
 void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
   const Waypoint agent = view.estimate();
   switch (phase_) {
@@ -108,13 +120,7 @@ void MoveExecutor::plan_ahead(FlightSimulator& sim, AgentView& view, Exploration
   if (!remaining || *remaining > config_.plan_ahead_m + k.v_max * k.v_max / (2.0 * k.a_max)) return;
   if (sim.next_scan_tick() != sim.ticks()) return;  // asked again with every depth image
   const Waypoint end = path_.back();
-  // A path in flight has two waypoints or more (fly(), extensions): it flies on along its last leg.
-  const Eigen::Vector3d last_leg =
-      path_.size() >= 2 ? Eigen::Vector3d(end.position - path_[path_.size() - 2].position)
-                        : Eigen::Vector3d::Zero();
-  AgentView from_end(
-      sim, end,
-      last_leg.norm() > 1e-9 ? Eigen::Vector3d(last_leg.normalized()) : Eigen::Vector3d::Zero());
+  AgentView from_end(sim, end, last_leg_direction(path_));
   const std::optional<Waypoint> ahead_move = planner.next_ahead(from_end);
   if (!ahead_move) return;  // not yet: the planner would stop there
   planned_ahead_ = true;
