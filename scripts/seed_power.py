@@ -26,6 +26,8 @@ import os
 import random
 import sys
 
+from time_to_coverage import bootstrap_interval
+
 
 def metric_of(run_dir, metric):
     """The run's value of `metric`, None when the run lacks it."""
@@ -69,10 +71,9 @@ def ratio_of_means(pairs):
     return sum(a for a, _ in pairs) / base if base else float("inf")
 
 
-def interval(pairs, rng, resamples):
+def interval(pairs, seed, resamples):
     """95 % percentile interval of the ratio of means over seed resamples."""
-    stats = sorted(ratio_of_means(rng.choices(pairs, k=len(pairs))) for _ in range(resamples))
-    return stats[int(0.025 * resamples)], stats[min(int(0.975 * resamples), resamples - 1)]
+    return bootstrap_interval(pairs, ratio_of_means, resamples, seed)
 
 
 def separable(lo, hi, assumed):
@@ -85,7 +86,7 @@ def power(pairs, assumed, n, trials, inner, rng):
     scaled = [(a * assumed / observed, b) for a, b in pairs]
     hits = 0
     for _ in range(trials):
-        lo, hi = interval(rng.choices(scaled, k=n), rng, inner)
+        lo, hi = interval(rng.choices(scaled, k=n), rng.randrange(2**31), inner)
         hits += separable(lo, hi, assumed)
     return hits / trials
 
@@ -106,7 +107,8 @@ def main(argv=None):
                    help="the ratio of means assumed true (1.5)")
     p.add_argument("--seeds", default="20,40,80", help="grid sizes to test (20,40,80)")
     p.add_argument("--env", action="append", help="environments (default: the manifest's)")
-    p.add_argument("--trials", type=int, default=500, help="simulated grids per size (500)")
+    p.add_argument("--trials", type=int, default=2000,
+                   help="simulated grids per size (2000: the share within about 1 point)")
     p.add_argument("--inner", type=int, default=1000,
                    help="bootstrap resamples per simulated grid (1000)")
     args = p.parse_args(argv)
@@ -129,7 +131,7 @@ def main(argv=None):
         if len(pairs) < 2 or ratio_of_means(pairs) in (0.0, float("inf")):
             print(f"| {env} | {len(pairs)} | too few pairs or a zero mean |" + " - |" * len(sizes))
             continue
-        lo, hi = interval(pairs, random.Random(1), 10000)
+        lo, hi = interval(pairs, 1, 10000)
         cells = [env, str(len(pairs)), f"{ratio_of_means(pairs):.2f}x ({lo:.2f} ... {hi:.2f})"]
         cells += [f"{power(pairs, args.ratio, n, args.trials, args.inner, rng):.0%}"
                   for n in sizes]
