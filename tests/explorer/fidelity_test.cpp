@@ -6,10 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <stdexcept>
 
 #include "box_world.hpp"
 #include "fpx/explorer/sim/kinematics.hpp"
@@ -215,7 +217,8 @@ TEST(FidelityYaml, ProfilesOverridesAndUnknownKeys) {
 
   EXPECT_NE(error_of(write_temp("fpx_fidelity_bad1.yaml", "drift: {scale: 1}\n"))
                 .find("drift: unknown key 'scale' (valid: believed_noise_share, "
-                      "gyro_bias_deg_per_h, gyro_bias_walk_deg_per_h_sqrt_s, scale_error_sigma)"),
+                      "gyro_bias_deg_per_h, gyro_bias_walk_deg_per_h_sqrt_s, scale_error_sigma, "
+                      "white_noise_scale)"),
             std::string::npos);
   EXPECT_NE(
       error_of(write_temp("fpx_fidelity_bad2.yaml", "sensor: {}\n")).find("unknown key 'sensor'"),
@@ -272,6 +275,45 @@ TEST(Fidelity, IdealLeavesTodaysSimulationAsItWas) {
     return out;
   };
   EXPECT_EQ(fly(sim.odometry), fly(OdometryConfig{}));
+}
+
+// white_noise_scale multiplies the white noise: 0 with the bias and scale
+// terms at 0 flies a loop of the textured room without drift (the estimate is
+// the truth); 2 doubles each std.
+TEST(Fidelity, WhiteNoiseScaleZeroIsOdometryWithoutDrift) {
+  FidelityConfig f = fidelity_profile(FidelityProfile::kRealistic);
+  f.drift = {0.0, 0.0, 0.0, 0.8, 0.0};
+  WorldConfig world;
+  SimulationConfig sim;
+  apply_fidelity(f, world, sim);
+  const Room r = room(TextureClass::kTextured);
+  std::mt19937_64 lm_rng(1);
+  const LandmarkGrid grid(sample_landmarks(r.mesh, {}, lm_rng));
+  const test::BoxLineOfSight los(r.solids);
+  WaypointFollower follower({}, {{1, 1, 1.5}, 0.0});
+  for (const Waypoint& w : {Waypoint{{9, 1, 1.5}, 1.0}, Waypoint{{9, 9, 1.5}, 2.5},
+                            Waypoint{{1, 9, 1.5}, -2.0}, Waypoint{{1, 1, 1.5}, 0.0}})
+    follower.push(w);
+  OdometrySimulator odo(sim.odometry, grid, los, OdometryRngs::from_seed(9),
+                        follower.state().T_W_B);
+  double largest_error_m = 0.0;
+  while (!follower.idle()) {
+    const MavState& m = follower.step();
+    const geometry::SE3 T_W_B_est = odo.step(m.tick, m.T_W_B).T_W_B_est;
+    largest_error_m =
+        std::max(largest_error_m, (T_W_B_est.translation - m.T_W_B.translation).norm());
+  }
+  EXPECT_LT(largest_error_m, 1e-9);
+
+  f.drift.white_noise_scale = 2.0;
+  SimulationConfig doubled;
+  apply_fidelity(f, world, doubled);
+  const DriftConfig d0;
+  EXPECT_DOUBLE_EQ(doubled.odometry.drift.sigma_position_per_sqrt_m,
+                   2.0 * d0.sigma_position_per_sqrt_m);
+  EXPECT_DOUBLE_EQ(doubled.odometry.drift.sigma_yaw_per_sqrt_rad, 2.0 * d0.sigma_yaw_per_sqrt_rad);
+  f.drift.white_noise_scale = -1.0;
+  EXPECT_THROW(f.validate(), std::invalid_argument);
 }
 
 }  // namespace

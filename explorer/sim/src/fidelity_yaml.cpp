@@ -135,6 +135,7 @@ void read_sections(const std::string& path, const YAML::Node& doc, FidelityConfi
   drift.number("gyro_bias_walk_deg_per_h_sqrt_s", f.drift.gyro_bias_walk_rad_per_s_sqrt_s, per_h);
   drift.number("scale_error_sigma", f.drift.scale_error_sigma);
   drift.number("believed_noise_share", f.drift.believed_noise_share);
+  drift.number("white_noise_scale", f.drift.white_noise_scale);
 
   Section divergence(path, "divergence");
   divergence.choice(

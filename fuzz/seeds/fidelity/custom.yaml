@@ -30,6 +30,7 @@ drift:
   gyro_bias_walk_deg_per_h_sqrt_s: 0.5
   scale_error_sigma: 0.01
   believed_noise_share: 0.8
+  white_noise_scale: 1.5
 divergence:
   detector: observed
   spurious_tracks_mean: 2

@@ -47,6 +47,9 @@ struct DriftFidelity {
   double gyro_bias_walk_rad_per_s_sqrt_s = 0.0;  ///< its random walk [rad/s/sqrt(s)]
   double scale_error_sigma = 0.0;                ///< per-run scale error std [-]
   double believed_noise_share = 1.0;  ///< share of the true std the estimator believes [-]
+  /// A factor on the white VIO noise of DriftConfig (s_pd, s_pr, s_yd, s_yr);
+  /// 0 with the bias and scale terms at 0: odometry without drift [-], [0, 10].
+  double white_noise_scale = 1.0;
 };
 
 struct DivergenceFidelity {
