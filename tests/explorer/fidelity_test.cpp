@@ -12,6 +12,7 @@
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "box_world.hpp"
 #include "fpx/explorer/sim/kinematics.hpp"
@@ -248,6 +249,30 @@ TEST(FidelityYaml, WhatASummaryRecordsReadsBackAsTheSameFidelity) {
   }
 }
 
+// One loop of the textured room (four corners, a turn at each) flown with
+// `cfg`: the true and the estimated position at every tick.
+struct LoopFlight {
+  std::vector<Eigen::Vector3d> truth, estimate;
+};
+LoopFlight fly_room_loop(const OdometryConfig& cfg) {
+  const Room r = room(TextureClass::kTextured);
+  std::mt19937_64 lm_rng(1);
+  const LandmarkGrid grid(sample_landmarks(r.mesh, {}, lm_rng));
+  const test::BoxLineOfSight los(r.solids);
+  WaypointFollower follower({}, {{1, 1, 1.5}, 0.0});
+  for (const Waypoint& w : {Waypoint{{9, 1, 1.5}, 1.0}, Waypoint{{9, 9, 1.5}, 2.5},
+                            Waypoint{{1, 9, 1.5}, -2.0}, Waypoint{{1, 1, 1.5}, 0.0}})
+    follower.push(w);
+  OdometrySimulator odo(cfg, grid, los, OdometryRngs::from_seed(9), follower.state().T_W_B);
+  LoopFlight out;
+  while (!follower.idle()) {
+    const MavState& m = follower.step();
+    out.truth.push_back(m.T_W_B.translation);
+    out.estimate.push_back(odo.step(m.tick, m.T_W_B).T_W_B_est.translation);
+  }
+  return out;
+}
+
 TEST(Fidelity, IdealLeavesTodaysSimulationAsItWas) {
   WorldConfig world;
   SimulationConfig sim;
@@ -257,24 +282,7 @@ TEST(Fidelity, IdealLeavesTodaysSimulationAsItWas) {
   EXPECT_FALSE(render::DepthCamera(sim.mapping.camera).noisy());
   // The same flight with the ideal-applied and the untouched odometry config:
   // the same estimates, bit for bit.
-  const Room r = room(TextureClass::kTextured);
-  std::mt19937_64 lm_rng(1);
-  const LandmarkGrid grid(sample_landmarks(r.mesh, {}, lm_rng));
-  const test::BoxLineOfSight los(r.solids);
-  auto fly = [&](const OdometryConfig& cfg) {
-    WaypointFollower follower({}, {{1, 1, 1.5}, 0.0});
-    for (const Waypoint& w : {Waypoint{{9, 1, 1.5}, 1.0}, Waypoint{{9, 9, 1.5}, 2.5},
-                              Waypoint{{1, 9, 1.5}, -2.0}, Waypoint{{1, 1, 1.5}, 0.0}})
-      follower.push(w);
-    OdometrySimulator odo(cfg, grid, los, OdometryRngs::from_seed(9), follower.state().T_W_B);
-    std::vector<Eigen::Vector3d> out;
-    while (!follower.idle()) {
-      const MavState& m = follower.step();
-      out.push_back(odo.step(m.tick, m.T_W_B).T_W_B_est.translation);
-    }
-    return out;
-  };
-  EXPECT_EQ(fly(sim.odometry), fly(OdometryConfig{}));
+  EXPECT_EQ(fly_room_loop(sim.odometry).estimate, fly_room_loop(OdometryConfig{}).estimate);
 }
 
 // white_noise_scale multiplies the white noise: 0 with the bias and scale
@@ -286,23 +294,11 @@ TEST(Fidelity, WhiteNoiseScaleZeroIsOdometryWithoutDrift) {
   WorldConfig world;
   SimulationConfig sim;
   apply_fidelity(f, world, sim);
-  const Room r = room(TextureClass::kTextured);
-  std::mt19937_64 lm_rng(1);
-  const LandmarkGrid grid(sample_landmarks(r.mesh, {}, lm_rng));
-  const test::BoxLineOfSight los(r.solids);
-  WaypointFollower follower({}, {{1, 1, 1.5}, 0.0});
-  for (const Waypoint& w : {Waypoint{{9, 1, 1.5}, 1.0}, Waypoint{{9, 9, 1.5}, 2.5},
-                            Waypoint{{1, 9, 1.5}, -2.0}, Waypoint{{1, 1, 1.5}, 0.0}})
-    follower.push(w);
-  OdometrySimulator odo(sim.odometry, grid, los, OdometryRngs::from_seed(9),
-                        follower.state().T_W_B);
+  const LoopFlight flight = fly_room_loop(sim.odometry);
+  ASSERT_FALSE(flight.truth.empty());
   double largest_error_m = 0.0;
-  while (!follower.idle()) {
-    const MavState& m = follower.step();
-    const geometry::SE3 T_W_B_est = odo.step(m.tick, m.T_W_B).T_W_B_est;
-    largest_error_m =
-        std::max(largest_error_m, (T_W_B_est.translation - m.T_W_B.translation).norm());
-  }
+  for (std::size_t k = 0; k < flight.truth.size(); ++k)
+    largest_error_m = std::max(largest_error_m, (flight.estimate[k] - flight.truth[k]).norm());
   EXPECT_LT(largest_error_m, 1e-9);
 
   f.drift.white_noise_scale = 2.0;

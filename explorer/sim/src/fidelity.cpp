@@ -150,6 +150,7 @@ void apply_fidelity(const FidelityConfig& f, WorldConfig& world, SimulationConfi
   o.drift.gyro_bias_walk_rad_per_s_sqrt_s = f.drift.gyro_bias_walk_rad_per_s_sqrt_s;
   o.drift.scale_error_sigma = f.drift.scale_error_sigma;
   o.drift.believed_noise_share = f.drift.believed_noise_share;
+  // Scales the caller's white noise (DriftConfig's defaults unless set).
   o.drift.sigma_position_per_sqrt_m *= f.drift.white_noise_scale;
   o.drift.sigma_position_per_sqrt_rad *= f.drift.white_noise_scale;
   o.drift.sigma_yaw_per_sqrt_m *= f.drift.white_noise_scale;
