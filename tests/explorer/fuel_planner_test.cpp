@@ -374,5 +374,61 @@ TEST(FuelPlanner, ARouteWhoseHandedOutLegsWereNotFlownIsPlannedAgain) {
   EXPECT_EQ(planner.stats().global_routes, 3u);
 }
 
+// A U of two 3 m wide, 28 m long arms joined at the far end (y 28-31 m).
+World long_u() {
+  floorplan::EnvironmentPlan env;
+  env.plan.free.outer = {
+      {{0, 0}, {3, 0}, {3, 28}, {3.3, 28}, {3.3, 0}, {6.3, 0}, {6.3, 31}, {0, 31}}};
+  return World(std::move(env), {}, 7);
+}
+
+// Flies to `target` (agent frame) tick by tick, the planner thinking every tick.
+void fly_to(FlightSimulator& sim, AgentView& view, FuelPlanner& planner, const Waypoint& target) {
+  sim.command(target);
+  for (int k = 0; k < 4000 && !sim.idle(); ++k) {
+    sim.tick();
+    planner.think(view);
+  }
+  ASSERT_TRUE(sim.idle()) << "did not reach " << target.position.transpose();
+}
+
+// The agent mapped the U up its left arm, along the top and 7.5 m down the
+// right arm, then flew back to the left arm's foot. The only frontier left is
+// in the right arm, about 11 m below the top; the only way there runs over
+// the top, at least 6 m beyond the box around the agent and the viewpoints
+// plus the grid's 3-m margin: the path grid must span what the agent has
+// mapped, not only that box.
+TEST(FuelPlanner, ARouteThatMustLeaveTheBoxAroundAgentAndViewpointsIsFound) {
+  const World world = long_u();
+  SimulationConfig config;
+  config.follow = FollowMode::kEstimate;
+  DriftConfig& drift = config.odometry.drift;  // a map without drift: the test is the grid's span
+  drift.sigma_position_per_sqrt_m = drift.sigma_position_per_sqrt_rad = 0.0;
+  drift.sigma_yaw_per_sqrt_m = drift.sigma_yaw_per_sqrt_rad = 0.0;
+  const double up = std::numbers::pi / 2.0;
+  FlightSimulator sim(world, config, 5, {{1.5, 1.0, kZ}, up});
+  sim.clear_start({0.6, 0.6, 0.6});
+  AgentView view(sim);
+  FuelPlanner planner;
+  for (const Waypoint& w : std::vector<Waypoint>{{{1.5, 29.5, kZ}, up},
+                                                 {{4.8, 29.5, kZ}, 0.0},
+                                                 {{4.8, 22.0, kZ}, -up},
+                                                 {{4.8, 29.5, kZ}, up},
+                                                 {{1.5, 29.5, kZ}, std::numbers::pi},
+                                                 {{1.5, 1.5, kZ}, -up}}) {
+    fly_to(sim, view, planner, w);
+    if (HasFatalFailure()) return;
+  }
+  const Waypoint first = planner.next(view, std::nullopt);
+  ASSERT_EQ(planner.stats().global_routes, 1u) << "no viewpoint reachable";
+  std::vector<Waypoint> route{first};
+  for (const Waypoint& w : planner.legs_ahead(view, first, 100)) route.push_back(w);
+  double top = 0.0;
+  for (const Waypoint& w : route) top = std::max(top, w.position.y());
+  EXPECT_GT(top, 28.0) << "the route does not go over the top";
+  EXPECT_GT(route.back().position.x(), 3.3) << "the route does not end in the right arm";
+  EXPECT_LT(route.back().position.y(), 24.0);
+}
+
 }  // namespace
 }  // namespace fpx::explorer

@@ -62,6 +62,7 @@ void FuelPlanner::update_frontier(AgentView& view) {
   // Scans since the last update reached the map's range from the agent's path.
   const double reach = view.map().config().max_range_m + view.map().config().resolution_m;
   const Eigen::AlignedBox2d region(changed_.min().array() - reach, changed_.max().array() + reach);
+  mapped_.extend(region);
   const FrontierUpdateStats s = clusters_.update(view.map(), region, *flight_z_);
   stats_.nodes_added += s.added;
   stats_.gain_evaluations += s.added + s.dropped;
@@ -178,7 +179,10 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
   const std::vector<FrontierCluster>& all = clusters_.clusters();
   if (all.empty()) return false;
   const double z = *flight_z_;
-  Eigen::AlignedBox2d bounds(agent.position.head<2>());
+  // The grid spans all the agent can have mapped: a path to a viewpoint may
+  // have to leave the box around the agent and the viewpoints (a maze's detour).
+  Eigen::AlignedBox2d bounds = mapped_;
+  bounds.extend(agent.position.head<2>());
   for (const FrontierCluster& c : all)
     for (const FuelViewpoint& v : c.viewpoints) bounds.extend(v.pose.position.head<2>());
   bounds = Eigen::AlignedBox2d(bounds.min().array() - config_.grid_margin_m,

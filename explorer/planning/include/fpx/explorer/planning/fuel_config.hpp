@@ -60,7 +60,9 @@ struct FuelConfig {
   double direction_weight_s_per_rad = 0.0;
   int tsp_iterations = 200;    ///< double-bridge kicks of the global tour's TSP [-]
   int refined_clusters = 3;    ///< clusters of the tour whose viewpoints are refined together [-]
-  double grid_margin_m = 3.0;  ///< the path grid spans the agent and viewpoints plus this [m]
+  /// The path grid spans the space the agent can have mapped (its path
+  /// widened by the depth range), the agent and the viewpoints, plus this [m].
+  double grid_margin_m = 3.0;
 
   // When no cluster has a reachable viewpoint.
   int fallback_turns = 4;               ///< quarter turns in place before the global search [-]

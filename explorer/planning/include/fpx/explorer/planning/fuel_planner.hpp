@@ -89,6 +89,7 @@ class FuelPlanner final : public ExplorationPlanner {
   FrontierClusters clusters_;
   std::optional<double> flight_z_;  // the slice height [m], agent frame
   Eigen::AlignedBox2d changed_;     // the agent's path since the last update [m]
+  Eigen::AlignedBox2d mapped_;      // every region the frontier updates looked at [m]
   std::size_t map_rebuilds_ = 0;    // AgentView::map_rebuilds() at the last update
   std::deque<Waypoint> route_;      // legs still to fly, next first
   std::optional<Target> target_;
