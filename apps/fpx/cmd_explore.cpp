@@ -132,7 +132,8 @@ void add_explore_command(CLI::App& app) {
               "Build the OctoMap again from the kept depth images at their corrected poses "
               "once a loop closure (or floor-plan fix) has moved them by more than 0.3 m, at "
               "most every 30 s (voxblox/maplab-style re-integration; costs memory for the images "
-              "and time for the rebuilds)");
+              "and time for the rebuilds; fuel's preset keeps them anyway and asks for a "
+              "rebuild when it is stuck)");
   c->callback([o] { run_explore(*o); });
 }
 

@@ -12,3 +12,6 @@ cluster_max_extent_m: 2.0
 viewpoints_per_cluster: 5
 refined_clusters: 3
 max_leg_m: 4.0
+# Stuck after its quarter turns, it asks for its map to be built again from
+# its kept depth images at the poses the loop closures have corrected.
+rebuild_map_when_stuck: true

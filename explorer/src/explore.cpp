@@ -266,6 +266,13 @@ ExploreResult explore_fuel(const World& world, const ExploreConfig& config, std:
   const FuelConfig& fuel = config.planner.fuel;
   FuelPlanner planner(fuel, config.simulation.kinematics);
   ExploreConfig flight = config;
+  // Its recovery needs the kept scans; without --map-reintegration the map is
+  // rebuilt only when it asks.
+  MapReintegrationConfig& reintegration = flight.simulation.mapping.reintegration;
+  if (fuel.rebuild_map_when_stuck && !reintegration.enabled) {
+    reintegration.enabled = true;
+    reintegration.automatic = false;
+  }
   if (fuel.fly_through_corners)
     flight.executor = with_continuous_flight(
         config.executor,

@@ -199,6 +199,11 @@ void bind_agent_view(py::module_& m) {
           "map_rebuilds", [](const ViewHandle& h) { return h.get().map_rebuilds(); },
           "How often the map was built again after loop closures (map_reintegration): "
           "what a planner derived from the map is stale when this changes")
+      .def(
+          "request_map_rebuild", [](const ViewHandle& h) { return h.get().request_map_rebuild(); },
+          "Asks for the map to be built again from the kept depth images at their corrected "
+          "poses (explore(map_reintegration=True) keeps them); False when there is nothing "
+          "to rebuild")
       .def_property_readonly(
           "map_resolution", [](const ViewHandle& h) { return h.get().map().config().resolution_m; },
           "The OctoMap's voxel size [m]")

@@ -293,6 +293,13 @@ TEST(FuelPreset, TheBuiltInPresetIsFuelAndTreeKeysAreRejected) {
     EXPECT_DOUBLE_EQ(read_planner_preset(bad.string()).fuel.direction_weight_s_per_rad, 1.5);
   }
   {
+    std::ofstream(bad) << "name: f\nplanner: fuel\nrebuild_map_when_stuck: true\n";
+    EXPECT_TRUE(read_planner_preset(bad.string()).fuel.rebuild_map_when_stuck);
+  }
+  EXPECT_NE(error_of("name: f\nplanner: fuel\nrebuild_map_when_stuck: 2\n")
+                .find("rebuild_map_when_stuck"),
+            std::string::npos);
+  {
     std::ofstream(bad) << "name: f\nplanner: fuel\ncamera_half_fov_deg: 30\n";
     EXPECT_NEAR(read_planner_preset(bad.string()).fuel.camera_half_fov_rad,
                 30.0 * std::numbers::pi / 180.0, 1e-12);

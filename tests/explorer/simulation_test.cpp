@@ -174,6 +174,45 @@ TEST(Simulation, MapReintegrationPutsScansWhereTheLoopClosuresMovedThem) {
   EXPECT_GT(share_rebuilt, share_kept + 0.05);
 }
 
+// Flies `path` like simulate_flight, then asks for a rebuild and ticks on
+// at rest; returns what the request answered.
+bool fly_then_request_rebuild(FlightSimulator& sim, const std::vector<Waypoint>& path) {
+  for (std::size_t next = 1; next < path.size() || !sim.idle(); sim.tick())
+    if (sim.idle() && next < path.size()) sim.command(path[next++]);
+  const bool asked = sim.request_map_rebuild();
+  for (int k = 0; k < 10; ++k) sim.tick();
+  return asked;
+}
+
+// Not automatic: the loop closures that rebuilt the map above leave it as
+// it was first built, byte for byte, until the agent asks; then it is built
+// again once, on the true walls as above.
+TEST(Simulation, MapReintegrationOnRequestRebuildsOnlyWhenAsked) {
+  const World world = hall();
+  const auto path = loop_path(3);
+  SimulationConfig config;
+  config.odometry.drift.sigma_position_per_sqrt_m = 0.04;
+  config.odometry.drift.sigma_yaw_per_sqrt_m = 0.01;
+  const SimulationResult kept = simulate_flight(world, path, config, 3);
+  config.mapping.reintegration.enabled = true;
+  config.mapping.reintegration.automatic = false;
+  config.mapping.reintegration.min_shift_m = 0.1;
+  const SimulationResult unasked = simulate_flight(world, path, config, 3);
+  EXPECT_EQ(unasked.stats.map_rebuilds, 0u);
+  EXPECT_EQ(unasked.map->binary(), kept.map->binary());
+
+  FlightSimulator sim(world, config, 3, path.front());
+  EXPECT_TRUE(fly_then_request_rebuild(sim, path));
+  EXPECT_EQ(sim.map_rebuilds(), 1u);
+  const SimulationResult asked = sim.finish();
+  EXPECT_GT(occupied_share_on_walls(*asked.map), occupied_share_on_walls(*kept.map) + 0.05);
+
+  config.mapping.reintegration.enabled = false;  // no scans kept: nothing to rebuild from
+  FlightSimulator none(world, config, 3, path.front());
+  EXPECT_FALSE(fly_then_request_rebuild(none, path));
+  EXPECT_EQ(none.map_rebuilds(), 0u);
+}
+
 TEST(Simulation, MapReintegrationIsTheSameBytesOnOneThread) {
   const World world = hall();
   const auto path = loop_path(2);

@@ -142,6 +142,22 @@ class Explore(unittest.TestCase):
                     self.assertEqual(Path(d, "py", name).read_bytes(),
                                      Path(d, "cli", name).read_bytes(), name)
 
+    def test_a_map_rebuild_request_without_kept_scans_is_refused(self):
+        class Asker(FrontierPlanner):
+            def __init__(self):
+                super().__init__()
+                self.answers = []
+
+            def next(self, view):
+                self.answers.append(view.request_map_rebuild())
+                return super().next(view)
+
+        planner = Asker()
+        run = fpx.explore("maze", planner=planner, duration_s=60.0, seed=2)
+        self.assertGreater(len(planner.answers), 3)
+        self.assertEqual(planner.answers, [False] * len(planner.answers))
+        self.assertEqual(run["summary"]["map_rebuilds"], 0)
+
     def test_example_python_planner_explores_the_maze_in_ten_minutes(self):
         # Flying continuously, seeds 1-10 cover 54.5 % on average (48.0-62.5 %;
         # rcp 43.0 %), seed 1 59.9 %; stopping at every move's end 47.9 %.

@@ -31,6 +31,8 @@ const VoxelMap& AgentView::map() const { return sim_->map(); }
 
 std::size_t AgentView::map_rebuilds() const { return sim_->map_rebuilds(); }
 
+bool AgentView::request_map_rebuild() { return sim_->request_map_rebuild(); }
+
 const ObstacleMemory& AgentView::obstacles() const { return sim_->obstacles(); }
 
 std::size_t AgentView::tracked_landmarks() const { return sim_->odometry().tracked_landmarks(); }

@@ -294,6 +294,7 @@ std::vector<Waypoint> FuelPlanner::legs(AgentView& view, const PathGrid& grid,
 
 Waypoint FuelPlanner::fallback(AgentView& view, const Waypoint& agent) {
   if (turns_left_ <= 0) {
+    if (config_.rebuild_map_when_stuck) view.request_map_rebuild();  // counted in map_rebuilds
     FrontierRouteConfig rc;
     rc.clearance_m = config_.clearance_m;
     rc.search_radius_m = config_.route_search_radius_m;

@@ -49,6 +49,7 @@ PresetFields fuel_fields(const std::string& path, PlannerConfig& c) {
   fields.number("route_search_radius_m", f.route_search_radius_m);
   fields.number("route_min_gain_m3", f.route_min_gain_m3);
   fields.number("route_leg_m", f.route_leg_m);
+  fields.boolean("rebuild_map_when_stuck", f.rebuild_map_when_stuck);
   return fields;
 }
 

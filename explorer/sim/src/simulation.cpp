@@ -205,8 +205,17 @@ struct FlightSimulator::Impl {
   // now off by more than allowed?
   void note_correction() {
     const MapReintegrationConfig& c = config.mapping.reintegration;
-    if (c.enabled && archive.max_shift(odometry.keyframes()) > c.min_shift_m)
+    if (c.enabled && c.automatic && archive.max_shift(odometry.keyframes()) > c.min_shift_m)
       rebuild_pending = true;
+  }
+
+  // The agent asks: rebuilt at the next tick the interval allows, if the pose
+  // graph has moved a kept scan by more than min_shift_m.
+  bool request_rebuild() {
+    const MapReintegrationConfig& c = config.mapping.reintegration;
+    if (!c.enabled || archive.max_shift(odometry.keyframes()) <= c.min_shift_m) return false;
+    rebuild_pending = true;
+    return true;
   }
 
   void reintegrate_if_due() {
@@ -365,6 +374,8 @@ bool FlightSimulator::add_floorplan_fix(const Waypoint& fix) {
   return true;
 }
 std::size_t FlightSimulator::map_rebuilds() const { return impl_->result.stats.map_rebuilds; }
+
+bool FlightSimulator::request_map_rebuild() { return impl_->request_rebuild(); }
 const SimulationConfig& FlightSimulator::config() const { return impl_->config; }
 
 const VoxelMap& FlightSimulator::map() {

@@ -50,6 +50,9 @@ class AgentView {
   /// moved them (MapReintegrationConfig): state derived from the map is stale
   /// when this changes [-].
   std::size_t map_rebuilds() const;
+  /// Asks for such a rebuild (FlightSimulator::request_map_rebuild); false
+  /// when there is nothing to rebuild.
+  bool request_map_rebuild();
   /// Keyframe positions, pose-graph edges (believed stds) and mapped landmarks.
   SlamSnapshot slam_snapshot() const;
   /// Frontier cells in the slice at the agent's height within `radius_m` [m].

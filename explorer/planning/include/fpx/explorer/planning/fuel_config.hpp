@@ -69,6 +69,13 @@ struct FuelConfig {
   double route_search_radius_m = 60.0;  ///< the global frontier search's window [m]
   double route_min_gain_m3 = 0.005;     ///< its goal must see this much unknown [m^3]
   double route_leg_m = 3.0;             ///< its longest leg [m]
+  /// After the quarter turns, ask for the map to be built again from the kept
+  /// depth images at their corrected poses (AgentView::request_map_rebuild;
+  /// explore() then keeps them, rebuilding only on such a request): a map
+  /// whose walls stand at poses the loop closures have since corrected can
+  /// cut the agent off from every viewpoint (maze seeds 141-180: -37 s to
+  /// 90 %, bench/results/explore.md "At 11f19cd") [-].
+  bool rebuild_map_when_stuck = true;
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const;

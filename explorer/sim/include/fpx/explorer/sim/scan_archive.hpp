@@ -33,6 +33,10 @@ struct MapReintegrationConfig {
   /// ... but at most once per this much simulated time (the rebuild is the
   /// cost: every kept scan is inserted again) [s].
   double min_interval_s = 30.0;
+  /// True: a correction beyond min_shift_m starts a rebuild by itself. False:
+  /// only the agent's request does (FlightSimulator::request_map_rebuild, a
+  /// planner's recovery when its map holds it in place).
+  bool automatic = true;
   /// std::invalid_argument naming the first bad field.
   void validate() const;
 };

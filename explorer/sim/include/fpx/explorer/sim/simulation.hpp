@@ -163,6 +163,12 @@ class FlightSimulator {
   /// How often the map was built again (MapReintegrationConfig): a planner
   /// keeping state derived from the map refreshes it when this changes [-].
   std::size_t map_rebuilds() const;
+  /// Agent side: asks for the map to be built again from its kept scans at
+  /// their corrected poses (MapReintegrationConfig, enabled), at the next tick
+  /// its min_interval_s allows. False when nothing is kept or no kept scan
+  /// has moved by more than min_shift_m (the map is as right as a rebuild
+  /// would make it).
+  bool request_map_rebuild();
   /// Agent knowledge: the surface points of the last seconds of depth images.
   const ObstacleMemory& obstacles() const;
   /// The agent marks the box of half-size `half_m` around its start free (its
