@@ -147,6 +147,14 @@ double occupied_share_on_walls(const VoxelMap& map) {
   return occupied == 0 ? 0.0 : double(on_wall) / double(occupied);
 }
 
+// A VIO whose loop closures on the hall's laps correct it by decimetres.
+SimulationConfig poor_vio() {
+  SimulationConfig config;
+  config.odometry.drift.sigma_position_per_sqrt_m = 0.04;
+  config.odometry.drift.sigma_yaw_per_sqrt_m = 0.01;
+  return config;
+}
+
 // Three laps of the hall with a poor VIO: its loop closures move the
 // keyframes by decimetres, and the map built again from the kept scans at
 // their corrected poses lies on the true walls more than the map that keeps
@@ -154,9 +162,7 @@ double occupied_share_on_walls(const VoxelMap& map) {
 TEST(Simulation, MapReintegrationPutsScansWhereTheLoopClosuresMovedThem) {
   const World world = hall();
   const auto path = loop_path(3);
-  SimulationConfig config;
-  config.odometry.drift.sigma_position_per_sqrt_m = 0.04;
-  config.odometry.drift.sigma_yaw_per_sqrt_m = 0.01;
+  SimulationConfig config = poor_vio();
   const SimulationResult kept = simulate_flight(world, path, config, 3);
   config.mapping.reintegration.enabled = true;
   config.mapping.reintegration.min_shift_m = 0.1;
@@ -190,9 +196,7 @@ bool fly_then_request_rebuild(FlightSimulator& sim, const std::vector<Waypoint>&
 TEST(Simulation, MapReintegrationOnRequestRebuildsOnlyWhenAsked) {
   const World world = hall();
   const auto path = loop_path(3);
-  SimulationConfig config;
-  config.odometry.drift.sigma_position_per_sqrt_m = 0.04;
-  config.odometry.drift.sigma_yaw_per_sqrt_m = 0.01;
+  SimulationConfig config = poor_vio();
   const SimulationResult kept = simulate_flight(world, path, config, 3);
   config.mapping.reintegration.enabled = true;
   config.mapping.reintegration.automatic = false;
