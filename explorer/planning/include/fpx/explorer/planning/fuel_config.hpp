@@ -74,7 +74,7 @@ struct FuelConfig {
   /// explore() then keeps them, rebuilding only on such a request): a map
   /// whose walls stand at poses the loop closures have since corrected can
   /// cut the agent off from every viewpoint (maze seeds 141-180: -37 s to
-  /// 90 %, bench/results/explore.md "At 11f19cd") [-].
+  /// 90 %, bench/results/explore.md "At c84012c") [-].
   bool rebuild_map_when_stuck = true;
 
   /// Throws std::invalid_argument naming the first field out of range.

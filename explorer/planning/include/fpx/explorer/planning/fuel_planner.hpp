@@ -18,7 +18,8 @@
 // route is flown, when the target cluster disappears from the structure,
 // when a leg is refused, or when the agent did not fly the legs handed out
 // (a path braked on the way). With no reachable viewpoint: quarter turns in
-// place, then the global frontier route (AgentView::route_to_frontier).
+// place, then a request to rebuild the map (rebuild_map_when_stuck) and the
+// global frontier route (AgentView::route_to_frontier).
 
 #include <deque>
 #include <map>
