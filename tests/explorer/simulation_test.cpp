@@ -155,19 +155,22 @@ SimulationConfig poor_vio() {
   return config;
 }
 
+// The hall's three laps flown with `config`, seed 3.
+SimulationResult three_laps(const SimulationConfig& config) {
+  return simulate_flight(hall(), loop_path(3), config, 3);
+}
+
 // Three laps of the hall with a poor VIO: its loop closures move the
 // keyframes by decimetres, and the map built again from the kept scans at
 // their corrected poses lies on the true walls more than the map that keeps
 // every scan where it was first placed.
 TEST(Simulation, MapReintegrationPutsScansWhereTheLoopClosuresMovedThem) {
-  const World world = hall();
-  const auto path = loop_path(3);
   SimulationConfig config = poor_vio();
-  const SimulationResult kept = simulate_flight(world, path, config, 3);
+  const SimulationResult kept = three_laps(config);
   config.mapping.reintegration.enabled = true;
   config.mapping.reintegration.min_shift_m = 0.1;
   config.mapping.reintegration.min_interval_s = 0.0;
-  const SimulationResult rebuilt = simulate_flight(world, path, config, 3);
+  const SimulationResult rebuilt = three_laps(config);
   EXPECT_EQ(kept.stats.map_rebuilds, 0u);
   EXPECT_GE(rebuilt.stats.map_rebuilds, 1u);
   // The flight and the SLAM are the same; only the map differs.
@@ -194,17 +197,17 @@ bool fly_then_request_rebuild(FlightSimulator& sim, const std::vector<Waypoint>&
 // it was first built, byte for byte, until the agent asks; then it is built
 // again once, on the true walls as above.
 TEST(Simulation, MapReintegrationOnRequestRebuildsOnlyWhenAsked) {
-  const World world = hall();
-  const auto path = loop_path(3);
   SimulationConfig config = poor_vio();
-  const SimulationResult kept = simulate_flight(world, path, config, 3);
+  const SimulationResult kept = three_laps(config);
   config.mapping.reintegration.enabled = true;
   config.mapping.reintegration.automatic = false;
   config.mapping.reintegration.min_shift_m = 0.1;
-  const SimulationResult unasked = simulate_flight(world, path, config, 3);
+  const SimulationResult unasked = three_laps(config);
   EXPECT_EQ(unasked.stats.map_rebuilds, 0u);
   EXPECT_EQ(unasked.map->binary(), kept.map->binary());
 
+  const World world = hall();
+  const auto path = loop_path(3);
   FlightSimulator sim(world, config, 3, path.front());
   EXPECT_TRUE(fly_then_request_rebuild(sim, path));
   EXPECT_EQ(sim.map_rebuilds(), 1u);
