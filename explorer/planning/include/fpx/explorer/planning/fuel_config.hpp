@@ -58,8 +58,8 @@ struct FuelConfig {
   /// maze seeds 141-180 it left 4 of 40 runs short of 90 % (bench/results/
   /// explore.md, "At 1ee4548") [s/rad], >= 0.
   double direction_weight_s_per_rad = 0.0;
-  int tsp_iterations = 200;    ///< double-bridge kicks of the global tour's TSP [-]
-  int refined_clusters = 3;    ///< clusters of the tour whose viewpoints are refined together [-]
+  int tsp_iterations = 200;  ///< double-bridge kicks of the global tour's TSP [-]
+  int refined_clusters = 3;  ///< clusters of the tour whose viewpoints are refined together [-]
   /// The path grid spans the space the agent can have mapped (its path
   /// widened by the depth range), the agent and the viewpoints, plus this [m].
   double grid_margin_m = 3.0;
