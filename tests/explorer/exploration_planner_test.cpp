@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -68,10 +69,11 @@ class Scripted final : public ExplorationPlanner {
     if (k_ < route_.size()) return route_[k_++];
     return view.estimate();
   }
-  bool segment_clear(AgentView&, const Eigen::Vector3d&, const Eigen::Vector3d&) override {
-    ++checks;  // the room is open: every move is flown
-    return true;
+  bool segment_clear(AgentView&, const Eigen::Vector3d&, const Eigen::Vector3d& b) override {
+    ++checks;  // the room is open: every move is flown, but one into blocked_end
+    return !blocked_end || (b - *blocked_end).norm() > 1e-9;
   }
+  std::optional<Eigen::Vector3d> blocked_end;  // legs ending here are refused
   int thoughts = 0, decisions = 0, checks = 0;
   double last_time_s = 0.0;
   std::vector<Eigen::Vector3d> ahead_directions;  // AgentView::flight_direction() in next_ahead
@@ -167,6 +169,34 @@ TEST(MoveExecutor, ADetectedDivergenceBrakesThePathInFlight) {
   const double held = farthest_along_path(c);
   EXPECT_GT(held, 0.5);  // it was flying
   EXPECT_LT(held, 5.0);
+}
+
+// A fly-through path of eight 0.25 m legs east (fuel's grid legs are that
+// short) whose last leg, from 1.75 m on, is blocked: a wall seen on the way.
+// It is checked once it starts within the flight until the next image plus
+// the braking distance (0.5 + 0.5 m), so the MAV stands still before it;
+// checking the next two legs only, it flew the blocked leg to the end (2 m).
+TEST(MoveExecutor, AFlyThroughPathStopsBeforeABlockedLegSeveralLegsAhead) {
+  const World world = ring_room();
+  const Eigen::Vector3d start = world.start().position;
+  std::vector<Waypoint> ahead;
+  for (int k = 2; k <= 8; ++k) ahead.push_back({start + Eigen::Vector3d(0.25 * k, 0.0, 0.0), 0.0});
+  Scripted planner({{start + Eigen::Vector3d(0.25, 0.0, 0.0), 0.0}}, ahead);
+  planner.blocked_end = ahead.back().position;
+  ExploreConfig c;
+  ContinuousFlightConfig flight;
+  flight.fly_through_min_landmarks = 0;  // no tracking dip
+  flight.plan_ahead_m = 0.0;
+  c.executor = with_continuous_flight(c.executor, flight);
+  c.executor.well_tracked_min_landmarks = 0;
+  c.simulation.follow = FollowMode::kEstimate;
+  c.duration_s = 10.0;
+  const ExploreResult r = explore(world, c, 3, planner);
+  double farthest = 0.0;
+  for (const geometry::SE3& T_W_B : r.simulation.estimate.poses)
+    farthest = std::max(farthest, (T_W_B.translation - start).norm());
+  EXPECT_GT(farthest, 0.5);  // it flew on while the blocked leg was far
+  EXPECT_LT(farthest, 1.75);
 }
 
 // Planning ahead from the end of EastThenNorth's path, the planner sees the

@@ -73,12 +73,22 @@ void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPla
   const std::optional<std::size_t> leg = sim.path_leg();
   if (!leg) return;
   if (sim.next_scan_tick() == sim.ticks()) {
+    // The leg in flight, the next, and every leg that starts within the
+    // distance the MAV may cover before it stands still if the next image
+    // blocks it: h = v_max / rate + v_max^2 / (2 a_max) along the path. Legs
+    // of a few decimetres put that several legs ahead.
+    const KinematicsConfig& k = sim.config().kinematics;
+    const double horizon_m =
+        k.v_max / sim.config().mapping.rate_hz + k.v_max * k.v_max / (2.0 * k.a_max);
     Eigen::Vector3d from = view.estimate().position;
-    for (std::size_t j = *leg; j < std::min(path_.size(), *leg + 2); ++j) {
+    double ahead_m = 0.0;  // along the path to the start of leg j
+    for (std::size_t j = *leg; j < path_.size(); ++j) {
+      if (j >= *leg + 2 && ahead_m > horizon_m) break;
       if (!planner.segment_clear(view, from, path_[j].position)) {
         brake_and_replan(sim);  // at rest: plan again from there
         return;
       }
+      ahead_m += (path_[j].position - from).norm();
       from = path_[j].position;
     }
   }

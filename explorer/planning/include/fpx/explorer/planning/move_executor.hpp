@@ -107,8 +107,10 @@ class MoveExecutor {
   /// the current one on (turn, look, fly, turn to the view) through `sim`.
   void step(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
   /// While a fly-through path is in flight, with every new depth image: the
-  /// leg flown and the one after it are checked again (planner.segment_clear)
-  /// and the MAV brakes when one is blocked, then plans again at rest. It
+  /// leg flown, the one after it and every leg starting within the distance
+  /// the MAV covers until the next image plus its braking distance (both at
+  /// v_max) are checked again (planner.segment_clear) and the MAV brakes
+  /// when one is blocked, then plans again at rest. It
   /// also brakes when the VIO tracks fewer than fly_through_min_landmarks (at
   /// once, or up to tracking_dip_fly_on_m later within the leg in flight).
   void monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
