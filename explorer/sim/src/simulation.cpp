@@ -204,18 +204,21 @@ struct FlightSimulator::Impl {
   // MappingConfig::reintegration. The pose graph moved keyframes: is the map
   // now off by more than allowed?
   void note_correction() {
-    const MapReintegrationConfig& c = config.mapping.reintegration;
-    if (c.enabled && c.automatic && archive.max_shift(odometry.keyframes()) > c.min_shift_m)
-      rebuild_pending = true;
+    if (config.mapping.reintegration.automatic && kept_scans_moved()) rebuild_pending = true;
   }
 
   // The agent asks: rebuilt at the next tick the interval allows, if the pose
   // graph has moved a kept scan by more than min_shift_m.
   bool request_rebuild() {
-    const MapReintegrationConfig& c = config.mapping.reintegration;
-    if (!c.enabled || archive.max_shift(odometry.keyframes()) <= c.min_shift_m) return false;
+    if (!kept_scans_moved()) return false;
     rebuild_pending = true;
     return true;
+  }
+
+  // Scans are kept and the pose graph has moved one by more than min_shift_m.
+  bool kept_scans_moved() const {
+    const MapReintegrationConfig& c = config.mapping.reintegration;
+    return c.enabled && archive.max_shift(odometry.keyframes()) > c.min_shift_m;
   }
 
   void reintegrate_if_due() {
