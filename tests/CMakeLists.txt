@@ -80,6 +80,10 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} -m unittest -v test_flight_budget
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
   set_tests_properties(scripts.flight_budget PROPERTIES LABELS scripts TIMEOUT 60)
+  add_test(NAME scripts.drift_budget
+           COMMAND ${Python3_EXECUTABLE} -m unittest -v test_drift_budget
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+  set_tests_properties(scripts.drift_budget PROPERTIES LABELS scripts TIMEOUT 60)
   add_test(NAME scripts.seed_power
            COMMAND ${Python3_EXECUTABLE} -m unittest -v test_seed_power
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
