@@ -14,19 +14,17 @@ with d and theta the step's distance and yaw change and n the landmarks tracked 
 (tracking.csv). The defaults are DriftConfig's (s_pd 0.01 m/sqrt(m), s_pr 0.005 m/sqrt(rad),
 k 20); the profile's white_noise_scale multiplies every term alike and leaves the shares as
 they are. Prints the share of the summed variance and the seconds per run for each motion
-state (moving, turning in place, hovering: flight_budget.py's rules) and landmark band,
+state (moving, turning (in place), hovering: flight_budget.py's rules) and landmark band,
 over all runs given. Only the horizontal position term is summed: the yaw term grows with the
 same f^2. The gyro bias and the scale error are not counted.
 """
-import argparse
 import bisect
 import csv
-import math
 import os
 import sys
 from collections import Counter
 
-from flight_budget import read_tum
+from flight_budget import motion, read_tum, run_arguments, steps
 from time_to_coverage import coverage_rows, time_to
 
 BANDS = [(0, 1, "0-1"), (2, 5, "2-5"), (6, 11, "6-11"), (12, 29, "12-29"), (30, 10**9, "30+")]
@@ -48,38 +46,20 @@ def add_run(run_dir, args, variance, seconds):
     end = t if t is not None else rows[-1][0]
     tracking = read_tracking(run_dir)
     stamps = [t for t, _ in tracking]
-    poses = read_tum(os.path.join(run_dir, "gt.tum"))
-    for a, b in zip(poses, poses[1:]):
-        if b[0] > end:
-            break
-        dt = b[0] - a[0]
-        if dt <= 0.0:
-            continue
-        d = math.dist(a[1:4], b[1:4])
-        theta = abs(math.remainder(b[4] - a[4], 2.0 * math.pi))
-        k = bisect.bisect_right(stamps, b[0]) - 1
+    for t_end, dt, d, theta in steps(read_tum(os.path.join(run_dir, "gt.tum")), end):
+        k = bisect.bisect_right(stamps, t_end) - 1
         n = tracking[k][1] if k >= 0 else 0
         f = 1.0 + args.gain / max(1, n)
-        if d / dt > args.moving_speed:
-            state = "moving"
-        elif theta / dt > args.turning_rate:
-            state = "turning in place"
-        else:
-            state = "hovering"
-        key = (state, band(n))
+        key = (motion(dt, d, theta, args.moving_speed, args.turning_rate), band(n))
         variance[key] += (args.s_pd ** 2 * d + args.s_pr ** 2 * theta) * f * f
         seconds[key] += dt
 
 
 def main(argv):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("runs", nargs="+", help="fpx explore output directories")
-    p.add_argument("--fraction", type=float, default=0.9, help="coverage fraction (0.9)")
+    p = run_arguments(__doc__.split("\n")[0])
     p.add_argument("--s-pd", type=float, default=0.01, help="s_pd [m/sqrt(m)] (0.01)")
     p.add_argument("--s-pr", type=float, default=0.005, help="s_pr [m/sqrt(rad)] (0.005)")
     p.add_argument("--gain", type=float, default=20.0, help="k, few_landmarks_gain (20)")
-    p.add_argument("--moving-speed", type=float, default=0.05, help="moving above [m/s] (0.05)")
-    p.add_argument("--turning-rate", type=float, default=0.05, help="turning above [rad/s] (0.05)")
     args = p.parse_args(argv)
     variance, seconds = Counter(), Counter()
     try:
@@ -95,7 +75,7 @@ def main(argv):
     print(f"{len(args.runs)} runs, until {args.fraction:.0%} of the free area (or the end)\n")
     print("| motion | landmarks tracked | share of the white drift variance | seconds per run |")
     print("| --- | --- | ---: | ---: |")
-    for state in ("moving", "turning in place", "hovering"):
+    for state in ("moving", "turning", "hovering"):
         for _, _, label in BANDS:
             key = (state, label)
             if seconds[key] > 0.0:

@@ -39,31 +39,41 @@ def read_tum(path):
     return poses
 
 
-def budget(poses, end_s, moving_speed=0.05, turning_rate=0.05):
-    """Seconds moving, turning in place and hovering before end_s, the stops, the mean speed."""
-    moving = turning = hovering = distance = 0.0
-    stops = 0
-    was_moving = False
+def steps(poses, end_s):
+    """(t at its end, dt, distance, |yaw change|) of each step between two poses up to end_s."""
     for a, b in zip(poses, poses[1:]):
         if b[0] > end_s:
             break
         dt = b[0] - a[0]
-        if dt <= 0.0:
-            continue
-        step = math.dist(a[1:4], b[1:4])
-        rate = abs(math.remainder(b[4] - a[4], 2.0 * math.pi)) / dt
-        is_moving = step / dt > moving_speed
+        if dt > 0.0:
+            yield b[0], dt, math.dist(a[1:4], b[1:4]), abs(math.remainder(b[4] - a[4], 2.0 * math.pi))
+
+
+def motion(dt, step, turn, moving_speed, turning_rate):
+    """A step's state: "moving" above moving_speed, else "turning" above turning_rate, else "hovering"."""
+    if step / dt > moving_speed:
+        return "moving"
+    return "turning" if turn / dt > turning_rate else "hovering"
+
+
+def budget(poses, end_s, moving_speed=0.05, turning_rate=0.05):
+    """Seconds moving, turning in place and hovering before end_s, the stops, the mean speed."""
+    seconds = {"moving": 0.0, "turning": 0.0, "hovering": 0.0}
+    distance = 0.0
+    stops = 0
+    was_moving = False
+    for _, dt, step, turn in steps(poses, end_s):
+        state = motion(dt, step, turn, moving_speed, turning_rate)
+        seconds[state] += dt
+        is_moving = state == "moving"
         if is_moving:
-            moving += dt
             distance += step
-        elif rate > turning_rate:
-            turning += dt
-        else:
-            hovering += dt
         stops += was_moving and not is_moving
         was_moving = is_moving
-    return {"moving_s": moving, "turning_s": turning, "hovering_s": hovering, "stops": stops,
-            "distance_m": distance, "mean_speed": distance / moving if moving > 0 else 0.0}
+    moving = seconds["moving"]
+    return {"moving_s": moving, "turning_s": seconds["turning"], "hovering_s": seconds["hovering"],
+            "stops": stops, "distance_m": distance,
+            "mean_speed": distance / moving if moving > 0 else 0.0}
 
 
 def dips(run_dir, end_s, min_landmarks):
@@ -103,13 +113,19 @@ COLUMNS = [("end_s", "until [s]", "{:.0f}"), ("distance_m", "flown [m]", "{:.0f}
            ("single_sample_dips", "one-sample dips", "{:.0f}")]
 
 
-def main(argv):
-    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+def run_arguments(description):
+    """The parser both budgets share: the run directories, the fraction, the motion thresholds."""
+    p = argparse.ArgumentParser(description=description)
     p.add_argument("runs", nargs="+", help="fpx explore output directories")
     p.add_argument("--fraction", type=float, default=0.9, help="coverage fraction (0.9)")
-    p.add_argument("--min-landmarks", type=int, default=12, help="a dip's landmark limit (12)")
     p.add_argument("--moving-speed", type=float, default=0.05, help="moving above [m/s] (0.05)")
     p.add_argument("--turning-rate", type=float, default=0.05, help="turning above [rad/s] (0.05)")
+    return p
+
+
+def main(argv):
+    p = run_arguments(__doc__.split("\n")[0])
+    p.add_argument("--min-landmarks", type=int, default=12, help="a dip's landmark limit (12)")
     args = p.parse_args(argv)
     try:
         rows = [(d, run_row(d, args)) for d in args.runs]

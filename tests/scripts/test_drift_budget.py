@@ -28,13 +28,13 @@ class DriftBudget(unittest.TestCase):
             # Until 25 s: 10 m at f 2, 2 rad turned in place at f 2, 6 s hovering,
             # 2.5 m at f 21: var = (s_pd^2 d + s_pr^2 theta) f^2.
             self.assertAlmostEqual(variance[("moving", "12-29")], 0.01**2 * 10 * 4, places=9)
-            self.assertAlmostEqual(variance[("turning in place", "12-29")],
+            self.assertAlmostEqual(variance[("turning", "12-29")],
                                    0.005**2 * 2 * 4, places=9)
             self.assertAlmostEqual(variance[("moving", "0-1")], 0.01**2 * 2.5 * 441, places=9)
             self.assertEqual(sum(v for k, v in variance.items() if k[0] == "hovering"), 0.0)
             self.assertAlmostEqual(seconds[("moving", "12-29")], 10.0, places=6)
             self.assertAlmostEqual(seconds[("moving", "0-1")], 5.0, places=6)
-            self.assertAlmostEqual(seconds[("turning in place", "12-29")], 4.0, places=6)
+            self.assertAlmostEqual(seconds[("turning", "12-29")], 4.0, places=6)
             self.assertAlmostEqual(seconds[("hovering", "12-29")], 6.0, places=6)
             self.assertAlmostEqual(sum(seconds.values()), 25.0, places=6)
 
