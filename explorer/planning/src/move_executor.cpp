@@ -22,6 +22,9 @@ MoveExecutorConfig with_continuous_flight(MoveExecutorConfig config,
 
 namespace {
 
+// The distance to stand still from v_max at a_max: v_max^2 / (2 a_max) [m].
+double braking_distance_m(const KinematicsConfig& k) { return k.v_max * k.v_max / (2.0 * k.a_max); }
+
 // The unit direction a path flies on in at its end, its last leg's; zero
 // without one (a path in flight has two waypoints or more: fly(), extensions).
 Eigen::Vector3d last_leg_direction(const std::vector<Waypoint>& path) {
@@ -78,8 +81,7 @@ void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPla
     // blocks it: h = v_max / rate + v_max^2 / (2 a_max) along the path. Legs
     // of a few decimetres put that several legs ahead.
     const KinematicsConfig& k = sim.config().kinematics;
-    const double horizon_m =
-        k.v_max / sim.config().mapping.rate_hz + k.v_max * k.v_max / (2.0 * k.a_max);
+    const double horizon_m = k.v_max / sim.config().mapping.rate_hz + braking_distance_m(k);
     Eigen::Vector3d from = view.estimate().position;
     double ahead_m = 0.0;  // along the path to the start of leg j
     for (std::size_t j = *leg; j < path_.size(); ++j) {
@@ -126,8 +128,8 @@ void MoveExecutor::plan_ahead(FlightSimulator& sim, AgentView& view, Exploration
       view.tracked_landmarks() < config_.well_tracked_min_landmarks)
     return;
   const std::optional<double> remaining = sim.last_leg_remaining_m();
-  const KinematicsConfig& k = sim.config().kinematics;
-  if (!remaining || *remaining > config_.plan_ahead_m + k.v_max * k.v_max / (2.0 * k.a_max)) return;
+  if (!remaining || *remaining > config_.plan_ahead_m + braking_distance_m(sim.config().kinematics))
+    return;
   if (sim.next_scan_tick() != sim.ticks()) return;  // asked again with every depth image
   const Waypoint end = path_.back();
   AgentView from_end(sim, end, last_leg_direction(path_));
