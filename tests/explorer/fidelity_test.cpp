@@ -219,7 +219,7 @@ TEST(FidelityYaml, ProfilesOverridesAndUnknownKeys) {
   EXPECT_NE(error_of(write_temp("fpx_fidelity_bad1.yaml", "drift: {scale: 1}\n"))
                 .find("drift: unknown key 'scale' (valid: believed_noise_share, "
                       "gyro_bias_deg_per_h, gyro_bias_walk_deg_per_h_sqrt_s, scale_error_sigma, "
-                      "white_noise_scale)"),
+                      "vertical_noise_scale, white_noise_scale)"),
             std::string::npos);
   EXPECT_NE(
       error_of(write_temp("fpx_fidelity_bad2.yaml", "sensor: {}\n")).find("unknown key 'sensor'"),
@@ -290,7 +290,7 @@ TEST(Fidelity, IdealLeavesTodaysSimulationAsItWas) {
 // the truth); 2 doubles each std.
 TEST(Fidelity, WhiteNoiseScaleZeroIsOdometryWithoutDrift) {
   FidelityConfig f = fidelity_profile(FidelityProfile::kRealistic);
-  f.drift = {0.0, 0.0, 0.0, 0.8, 0.0};
+  f.drift = {0.0, 0.0, 0.0, 0.8, 0.0, 1.0};
   WorldConfig world;
   SimulationConfig sim;
   apply_fidelity(f, world, sim);
@@ -309,6 +309,36 @@ TEST(Fidelity, WhiteNoiseScaleZeroIsOdometryWithoutDrift) {
                    2.0 * d0.sigma_position_per_sqrt_m);
   EXPECT_DOUBLE_EQ(doubled.odometry.drift.sigma_yaw_per_sqrt_rad, 2.0 * d0.sigma_yaw_per_sqrt_rad);
   f.drift.white_noise_scale = -1.0;
+  EXPECT_THROW(f.validate(), std::invalid_argument);
+}
+
+// vertical_noise_scale 0: the same loop drifts horizontally as before (the
+// draws are the same) while the estimate's height stays the true height.
+TEST(Fidelity, VerticalNoiseScaleZeroKeepsTheHeightAndTheHorizontalDrift) {
+  FidelityConfig f = fidelity_profile(FidelityProfile::kRealistic);
+  f.drift = {0.0, 0.0, 0.0, 0.8, 1.0, 0.0};
+  WorldConfig world;
+  SimulationConfig flat, drifting;
+  apply_fidelity(f, world, flat);
+  f.drift.vertical_noise_scale = 1.0;
+  apply_fidelity(f, world, drifting);
+  EXPECT_DOUBLE_EQ(flat.odometry.drift.vertical_ratio, 0.0);
+  EXPECT_DOUBLE_EQ(drifting.odometry.drift.vertical_ratio, DriftConfig{}.vertical_ratio);
+  const LoopFlight a = fly_room_loop(flat.odometry);
+  const LoopFlight b = fly_room_loop(drifting.odometry);
+  ASSERT_EQ(a.truth.size(), b.truth.size());
+  double largest_z_m = 0.0, largest_z_drifting_m = 0.0, largest_xy_m = 0.0;
+  for (std::size_t k = 0; k < a.truth.size(); ++k) {
+    largest_z_m = std::max(largest_z_m, std::abs(a.estimate[k].z() - a.truth[k].z()));
+    largest_z_drifting_m =
+        std::max(largest_z_drifting_m, std::abs(b.estimate[k].z() - b.truth[k].z()));
+    largest_xy_m = std::max(largest_xy_m, (a.estimate[k] - a.truth[k]).head<2>().norm());
+    EXPECT_NEAR((a.estimate[k] - b.estimate[k]).head<2>().norm(), 0.0, 1e-12) << k;
+  }
+  EXPECT_LT(largest_z_m, 1e-12);
+  EXPECT_GT(largest_z_drifting_m, 1e-3);
+  EXPECT_GT(largest_xy_m, 1e-3);
+  f.drift.vertical_noise_scale = 11.0;
   EXPECT_THROW(f.validate(), std::invalid_argument);
 }
 

@@ -32,7 +32,7 @@ FidelityConfig realistic() {
   // (5 deg of yaw in 30 min without a loop), walking by 0.2 deg/h/sqrt(s)
   // (another 2.5 deg in 30 min: s_bw T^1.5 / sqrt(3)); 0.5 % scale error;
   // the estimator believes 80 % of its noise.
-  f.drift = {5e-5, 1e-6, 0.005, 0.8, 1.0};
+  f.drift = {5e-5, 1e-6, 0.005, 0.8, 1.0, 1.0};
   f.divergence.detector = DivergenceDetector::kObserved;
   return f;
 }
@@ -52,7 +52,7 @@ FidelityConfig harsh() {
   f.matching.appearance.vocabulary_sparse = 500;
   f.matching.appearance.wallpaper_density_per_m2 = 2.0;
   f.matching.view_bin_rad = 30.0 * kDeg;
-  f.drift = {2e-4, 5e-6, 0.01, 0.6, 1.0};
+  f.drift = {2e-4, 5e-6, 0.01, 0.6, 1.0, 1.0};
   f.divergence.spurious_tracks_mean = 4.0;
   f.divergence.observed_min_duration_s = 20.0;
   return f;
@@ -118,6 +118,8 @@ void FidelityConfig::validate() const {
           "drift: believed_noise_share must be in (0, 10]");
   require(drift.white_noise_scale >= 0.0 && drift.white_noise_scale <= 10.0,
           "drift: white_noise_scale must be in [0, 10]");
+  require(drift.vertical_noise_scale >= 0.0 && drift.vertical_noise_scale <= 10.0,
+          "drift: vertical_noise_scale must be in [0, 10]");
   require(divergence.spurious_tracks_mean >= 0.0 && divergence.spurious_tracks_mean <= 50.0,
           "divergence: spurious_tracks_mean must be in [0, 50]");
   require(divergence.observed_min_duration_s >= 0.0 && divergence.innovation_alarm_m > 0.0,
@@ -155,6 +157,7 @@ void apply_fidelity(const FidelityConfig& f, WorldConfig& world, SimulationConfi
   o.drift.sigma_position_per_sqrt_rad *= f.drift.white_noise_scale;
   o.drift.sigma_yaw_per_sqrt_m *= f.drift.white_noise_scale;
   o.drift.sigma_yaw_per_sqrt_rad *= f.drift.white_noise_scale;
+  o.drift.vertical_ratio *= f.drift.vertical_noise_scale;
   o.divergence.detector = f.divergence.detector;
   o.divergence.spurious_tracks_mean = f.divergence.spurious_tracks_mean;
   o.divergence.observed_min_tracked = f.divergence.observed_min_tracked;
@@ -198,7 +201,8 @@ nlohmann::ordered_json fidelity_json(const FidelityConfig& f) {
       {"gyro_bias_walk_deg_per_h_sqrt_s", f.drift.gyro_bias_walk_rad_per_s_sqrt_s / kDeg * 3600.0},
       {"scale_error_sigma", f.drift.scale_error_sigma},
       {"believed_noise_share", f.drift.believed_noise_share},
-      {"white_noise_scale", f.drift.white_noise_scale}};
+      {"white_noise_scale", f.drift.white_noise_scale},
+      {"vertical_noise_scale", f.drift.vertical_noise_scale}};
   j["divergence"] = {
       {"detector", f.divergence.detector == DivergenceDetector::kTruth ? "truth" : "observed"},
       {"spurious_tracks_mean", f.divergence.spurious_tracks_mean},

@@ -136,6 +136,7 @@ void read_sections(const std::string& path, const YAML::Node& doc, FidelityConfi
   drift.number("scale_error_sigma", f.drift.scale_error_sigma);
   drift.number("believed_noise_share", f.drift.believed_noise_share);
   drift.number("white_noise_scale", f.drift.white_noise_scale);
+  drift.number("vertical_noise_scale", f.drift.vertical_noise_scale);
 
   Section divergence(path, "divergence");
   divergence.choice(

@@ -31,6 +31,7 @@ drift:
   scale_error_sigma: 0.01
   believed_noise_share: 0.8
   white_noise_scale: 1.5
+  vertical_noise_scale: 0.5
 divergence:
   detector: observed
   spurious_tracks_mean: 2

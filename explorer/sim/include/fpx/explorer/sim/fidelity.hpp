@@ -50,6 +50,10 @@ struct DriftFidelity {
   /// A factor on the white VIO noise of DriftConfig (s_pd, s_pr, s_yd, s_yr);
   /// 0 with the bias and scale terms at 0: odometry without drift [-], [0, 10].
   double white_noise_scale = 1.0;
+  /// A factor on the white noise's vertical share (DriftConfig::vertical_ratio):
+  /// 0 is an estimator whose height does not drift, as with a fused barometer
+  /// or downward rangefinder [-], [0, 10].
+  double vertical_noise_scale = 1.0;
 };
 
 struct DivergenceFidelity {
