@@ -290,7 +290,7 @@ TEST(Fidelity, IdealLeavesTodaysSimulationAsItWas) {
 // the truth); 2 doubles each std.
 TEST(Fidelity, WhiteNoiseScaleZeroIsOdometryWithoutDrift) {
   FidelityConfig f = fidelity_profile(FidelityProfile::kRealistic);
-  f.drift = {0.0, 0.0, 0.0, 0.8, 0.0, 1.0};
+  f.drift = {.believed_noise_share = 0.8, .white_noise_scale = 0.0};
   WorldConfig world;
   SimulationConfig sim;
   apply_fidelity(f, world, sim);
@@ -316,7 +316,7 @@ TEST(Fidelity, WhiteNoiseScaleZeroIsOdometryWithoutDrift) {
 // draws are the same) while the estimate's height stays the true height.
 TEST(Fidelity, VerticalNoiseScaleZeroKeepsTheHeightAndTheHorizontalDrift) {
   FidelityConfig f = fidelity_profile(FidelityProfile::kRealistic);
-  f.drift = {0.0, 0.0, 0.0, 0.8, 1.0, 0.0};
+  f.drift = {.believed_noise_share = 0.8, .vertical_noise_scale = 0.0};
   WorldConfig world;
   SimulationConfig flat, drifting;
   apply_fidelity(f, world, flat);

@@ -32,7 +32,10 @@ FidelityConfig realistic() {
   // (5 deg of yaw in 30 min without a loop), walking by 0.2 deg/h/sqrt(s)
   // (another 2.5 deg in 30 min: s_bw T^1.5 / sqrt(3)); 0.5 % scale error;
   // the estimator believes 80 % of its noise.
-  f.drift = {5e-5, 1e-6, 0.005, 0.8, 1.0, 1.0};
+  f.drift = {.gyro_bias_sigma_rad_per_s = 5e-5,
+             .gyro_bias_walk_rad_per_s_sqrt_s = 1e-6,
+             .scale_error_sigma = 0.005,
+             .believed_noise_share = 0.8};
   f.divergence.detector = DivergenceDetector::kObserved;
   return f;
 }
@@ -52,7 +55,10 @@ FidelityConfig harsh() {
   f.matching.appearance.vocabulary_sparse = 500;
   f.matching.appearance.wallpaper_density_per_m2 = 2.0;
   f.matching.view_bin_rad = 30.0 * kDeg;
-  f.drift = {2e-4, 5e-6, 0.01, 0.6, 1.0, 1.0};
+  f.drift = {.gyro_bias_sigma_rad_per_s = 2e-4,
+             .gyro_bias_walk_rad_per_s_sqrt_s = 5e-6,
+             .scale_error_sigma = 0.01,
+             .believed_noise_share = 0.6};
   f.divergence.spurious_tracks_mean = 4.0;
   f.divergence.observed_min_duration_s = 20.0;
   return f;
