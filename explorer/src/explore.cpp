@@ -273,6 +273,8 @@ ExploreResult explore_fuel(const World& world, const ExploreConfig& config, std:
     reintegration.enabled = true;
     reintegration.automatic = false;
   }
+  flight.simulation.mapping.voxels =
+      with_map_fusion(flight.simulation.mapping.voxels, fuel.map_fusion);
   if (fuel.fly_through_corners)
     flight.executor = with_continuous_flight(
         config.executor,

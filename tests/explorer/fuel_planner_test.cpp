@@ -300,11 +300,58 @@ TEST(FuelPreset, TheBuiltInPresetIsFuelAndTreeKeysAreRejected) {
                 .find("rebuild_map_when_stuck"),
             std::string::npos);
   {
+    std::ofstream(bad) << "name: f\nplanner: fuel\nmap_fusion: fuel\n";
+    EXPECT_EQ(read_planner_preset(bad.string()).fuel.map_fusion, FuelMapFusion::kFuel);
+  }
+  const std::string fusion = error_of("name: f\nplanner: fuel\nmap_fusion: sdf\n");
+  EXPECT_NE(fusion.find("'map_fusion': unknown value 'sdf' (valid: fuel, octomap)"),
+            std::string::npos)
+      << fusion;
+  {
     std::ofstream(bad) << "name: f\nplanner: fuel\ncamera_half_fov_deg: 30\n";
     EXPECT_NEAR(read_planner_preset(bad.string()).fuel.camera_half_fov_rad,
                 30.0 * std::numbers::pi / 180.0, 1e-12);
   }
   std::filesystem::remove(bad);
+}
+
+// A voxel on the axis of a 1-voxel-wide beam: `hits` scans end in it, then
+// `misses` scans pass through it to a point beyond. Its state afterwards.
+VoxelState after_hits_then_misses(FuelMapFusion fusion, int hits, int misses) {
+  VoxelMapConfig voxels;
+  voxels.resolution_m = 0.1;
+  voxels = with_map_fusion(voxels, fusion);
+  VoxelMap map(voxels);
+  const Eigen::Vector3d origin(0.05, 0.05, 0.05);
+  const std::vector<Eigen::Vector3f> at_voxel = {Eigen::Vector3f(1.05f, 0.05f, 0.05f)};
+  const std::vector<Eigen::Vector3f> beyond = {Eigen::Vector3f(2.05f, 0.05f, 0.05f)};
+  for (int k = 0; k < hits; ++k) map.insert(origin, at_voxel);
+  for (int k = 0; k < misses; ++k) map.insert(origin, beyond);
+  return map.state({1.05, 0.05, 0.05});
+}
+
+// Log-odds l(p) = ln(p / (1 - p)), clamped; occupied at l >= l(threshold).
+// OctoMap's: hit 0.847, miss -0.405, max 3.511, threshold 0: a saturated
+// voxel stays occupied for 8 scans through it and is free after the 9th.
+// FUEL's: hit 0.619, miss -0.619, max 2.197, threshold 1.386: free after 2,
+// and a new surface is occupied only after its 3rd hit (0.619 k >= 1.386).
+TEST(FuelMapFusion, FuelsSensorModelForgetsAStaleSurfaceAfterTwoScansThroughIt) {
+  EXPECT_EQ(after_hits_then_misses(FuelMapFusion::kOctoMap, 20, 8), VoxelState::kOccupied);
+  EXPECT_EQ(after_hits_then_misses(FuelMapFusion::kOctoMap, 20, 9), VoxelState::kFree);
+  EXPECT_EQ(after_hits_then_misses(FuelMapFusion::kFuel, 20, 1), VoxelState::kOccupied);
+  EXPECT_EQ(after_hits_then_misses(FuelMapFusion::kFuel, 20, 2), VoxelState::kFree);
+  EXPECT_EQ(after_hits_then_misses(FuelMapFusion::kOctoMap, 1, 0), VoxelState::kOccupied);
+  EXPECT_EQ(after_hits_then_misses(FuelMapFusion::kFuel, 2, 0), VoxelState::kFree);
+  EXPECT_EQ(after_hits_then_misses(FuelMapFusion::kFuel, 3, 0), VoxelState::kOccupied);
+  // Only the probabilities change.
+  VoxelMapConfig voxels;
+  voxels.resolution_m = 0.2;
+  voxels.max_range_m = 7.0;
+  const VoxelMapConfig fuel = with_map_fusion(voxels, FuelMapFusion::kFuel);
+  EXPECT_DOUBLE_EQ(fuel.resolution_m, 0.2);
+  EXPECT_DOUBLE_EQ(fuel.max_range_m, 7.0);
+  EXPECT_DOUBLE_EQ(fuel.occupancy_threshold, 0.80);
+  EXPECT_DOUBLE_EQ(with_map_fusion(voxels, FuelMapFusion::kOctoMap).prob_hit, voxels.prob_hit);
 }
 
 TEST(FuelPlanner, ValidateNamesTheField) {

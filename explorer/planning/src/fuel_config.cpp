@@ -17,6 +17,17 @@ bool non_negative(double v) { return v >= 0.0 && std::isfinite(v); }
 
 }  // namespace
 
+VoxelMapConfig with_map_fusion(VoxelMapConfig voxels, FuelMapFusion fusion) {
+  if (fusion == FuelMapFusion::kFuel) {
+    voxels.prob_hit = 0.65;
+    voxels.prob_miss = 0.35;
+    voxels.clamping_min = 0.12;
+    voxels.clamping_max = 0.90;
+    voxels.occupancy_threshold = 0.80;
+  }
+  return voxels;
+}
+
 void FuelConfig::validate() const {
   require(non_negative(clearance_m), "clearance_m", "a finite number >= 0");
   require(non_negative(path_margin_m), "path_margin_m", "a finite number >= 0");

@@ -50,6 +50,15 @@ PresetFields fuel_fields(const std::string& path, PlannerConfig& c) {
   fields.number("route_min_gain_m3", f.route_min_gain_m3);
   fields.number("route_leg_m", f.route_leg_m);
   fields.boolean("rebuild_map_when_stuck", f.rebuild_map_when_stuck);
+  fields.custom("map_fusion", [&path, &f](const YAML::Node& n) {
+    const std::string v = n.IsScalar() ? n.as<std::string>() : "";
+    if (v == "octomap")
+      f.map_fusion = FuelMapFusion::kOctoMap;
+    else if (v == "fuel")
+      f.map_fusion = FuelMapFusion::kFuel;
+    else
+      throw InputError(path, "'map_fusion': unknown value '" + v + "' (valid: fuel, octomap)");
+  });
   return fields;
 }
 

@@ -3,7 +3,23 @@
 // the frontier information structure, the viewpoints, the global tour, the
 // local refinement and the flight. Preset keys are the field names.
 
+#include "fpx/explorer/mapping/voxel_map.hpp"
+
 namespace fpx::explorer {
+
+/// The sensor model the agent's occupancy map fuses depth with while fuel
+/// flies (log-odds updates, clamping and the occupied threshold).
+enum class FuelMapFusion {
+  kOctoMap,  ///< the agent's map as every other planner has it (OctoMap's defaults)
+  /// FUEL's own map (SDFMap; fuel_planner/exploration_manager/launch/
+  /// algorithm.xml): p_hit 0.65, p_miss 0.35, clamped to [0.12, 0.90],
+  /// occupied above 0.80. A saturated occupied voxel is free again after 2
+  /// scans through it (OctoMap's: 9); a new surface is occupied after 3 hits.
+  kFuel,
+};
+
+/// `voxels` with the fusion's probabilities (resolution, range and bounds kept).
+VoxelMapConfig with_map_fusion(VoxelMapConfig voxels, FuelMapFusion fusion);
 
 struct FuelConfig {
   // The flight (its time model takes the MAV's limits: FuelPlanner's KinematicsConfig).
@@ -76,6 +92,8 @@ struct FuelConfig {
   /// cut the agent off from every viewpoint (maze seeds 141-180: -37 s to
   /// 90 %, bench/results/explore.md "At c84012c") [-].
   bool rebuild_map_when_stuck = true;
+  /// The map's fusion while fuel flies (FuelMapFusion) [-].
+  FuelMapFusion map_fusion = FuelMapFusion::kOctoMap;
 
   /// Throws std::invalid_argument naming the first field out of range.
   void validate() const;
