@@ -93,8 +93,9 @@ void add_report_command(CLI::App& app) {
       "reloc_histogram, reloc_heatmap, ate, ate_boxes, coverage_final, coverage_curve, "
       "floorplan_localization, baseline_ratios) next to the page. Every planner is compared "
       "with the baseline (--baseline) seed by seed: the ratio of means of queries localized "
-      "within 1 m, of queries localized and of the final coverage, with a paired percentile "
-      "bootstrap interval. Runs without DONE are listed as missing.");
+      "within 1 m, of queries localized, of the final coverage and of the time to cover "
+      "--coverage-fraction of the free area (over the seeds where both runs get there), with a "
+      "paired percentile bootstrap interval. Runs without DONE are listed as missing.");
   c->add_option("dir", o->sweep, "Sweep directory (has manifest.json)")->required();
   c->add_option("-o,--output", o->output,
                 "Output HTML file; the JSON and CSV tables go into the same directory")
@@ -113,6 +114,17 @@ void add_report_command(CLI::App& app) {
       ->check(CLI::Range(std::size_t{100}, std::size_t{100000000}));
   c->add_option("--bootstrap-seed", bootstrap.seed, "Seed of the bootstrap's resampling")
       ->capture_default_str();
+  c->add_option("--coverage-fraction", o->config.aggregate.baseline.coverage_fraction,
+                "Share of the free area whose time to cover is reported and compared, in (0, 1]")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](const std::string& value) {
+            double f = 0.0;
+            const bool number = CLI::detail::lexical_cast(value, f);
+            return number && f > 0.0 && f <= 1.0 ? std::string()
+                                                 : "must be a number in (0, 1], got " + value;
+          },
+          "in (0, 1]"));
   c->callback([o] { run_report(*o); });
 }
 

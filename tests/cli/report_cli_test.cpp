@@ -106,14 +106,37 @@ TEST(ReportCli, BaselineRatiosWithBootstrapIntervals) {
   EXPECT_EQ(b.at("planner"), "rcp");
   EXPECT_EQ(b.at("seed"), 7);
   EXPECT_EQ(b.at("resamples"), 10000);
-  ASSERT_EQ(b.at("ratios").size(), 3u);
+  ASSERT_EQ(b.at("ratios").size(), 4u);
   EXPECT_EQ(b.at("ratios").at(2).at("metric"), "final_free_area");
   EXPECT_EQ(b.at("ratios").at(2).at("pairs"), 2);
   EXPECT_EQ(b.at("ratios").at(2).at("verdict"), "too few seeds");
+  // No run covers 90 %: both seeds both ran are left out of the time's ratio.
+  EXPECT_EQ(b.at("coverage_fraction"), 0.9);
+  EXPECT_EQ(b.at("ratios").at(3).at("metric"), "time_to_free_area");
+  EXPECT_EQ(b.at("ratios").at(3).at("pairs"), 0);
+  EXPECT_EQ(b.at("ratios").at(3).at("short_of_fraction"), 2);
   const std::string csv = read_text(tmp.path() / "out/baseline_ratios.csv");
   EXPECT_NE(csv.find("maze,rcp,dafp,queries_under_1m,1,,,,0.95,too few seeds"), std::string::npos)
       << csv;
   EXPECT_NE(read_text(tmp.path() / "out/report.html").find("Against rcp"), std::string::npos);
+  // 20 %: rcp gets there at 2 s and 1 s, dafp at 1 s on both seeds.
+  ASSERT_EQ(run_fpx("report sweep -o fifth/report.html --coverage-fraction 0.2", tmp.path()).status,
+            0);
+  const json f = json::parse(read_text(tmp.path() / "fifth/summary.json")).at("environments").at(0);
+  EXPECT_EQ(f.at("baseline").at("ratios").at(3).at("pairs"), 2);
+  EXPECT_EQ(f.at("baseline").at("ratios").at(3).at("short_of_fraction"), 0);
+  const json& rcp_time = f.at("planners").at(0).at("coverage").at("time_to_fraction_s");
+  EXPECT_EQ(rcp_time.at("n"), 2);
+  EXPECT_DOUBLE_EQ(rcp_time.at("mean").get<double>(), 1.5);
+  EXPECT_NE(read_text(tmp.path() / "fifth/coverage_final.csv").find("maze,rcp,2,"),
+            std::string::npos);
+  const CommandResult bad_fraction =
+      run_fpx("report sweep -o frac/report.html --coverage-fraction 0", tmp.path());
+  EXPECT_EQ(bad_fraction.status, 2);
+  EXPECT_NE(bad_fraction.err.find("--coverage-fraction: must be a number in (0, 1], got 0"),
+            std::string::npos)
+      << bad_fraction.err;
+  EXPECT_FALSE(fs::exists(tmp.path() / "frac"));
   // --baseline none: no comparison; a planner not in the sweep is an error.
   ASSERT_EQ(run_fpx("report sweep -o none/report.html --baseline none", tmp.path()).status, 0);
   EXPECT_TRUE(json::parse(read_text(tmp.path() / "none/summary.json"))

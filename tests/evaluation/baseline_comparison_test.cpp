@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+
 #include "evaluation/synthetic_sweep.hpp"
 #include "fpx/evaluation/experiments/sweep_aggregate.hpp"
 
@@ -59,7 +61,7 @@ TEST(BaselineComparison, RatiosPairTheSeeds) {
   const auto c = compare_with_baseline(six_seeds(), "maze", {});
   ASSERT_TRUE(c);
   EXPECT_EQ(c->baseline, "rcp");
-  ASSERT_EQ(c->ratios.size(), 6u);  // two planners x three metrics
+  ASSERT_EQ(c->ratios.size(), 8u);  // two planners x four metrics
   const BaselineRatio& under = find(*c, "better", RatioMetric::kQueriesUnder1m);
   EXPECT_EQ(under.pairs, 6u);
   ASSERT_TRUE(under.interval);
@@ -102,6 +104,67 @@ TEST(BaselineComparison, MissingSeedsAndZeroBaselines) {
   EXPECT_FALSE(compare_with_baseline(six_seeds(), "maze", config));
   config.planner = "";
   EXPECT_FALSE(compare_with_baseline(six_seeds(), "maze", config));
+}
+
+// Coverage rising linearly, (t + 0.25 s) / t_full up to 1, one row per second
+// up to `t_end`: a fraction f of whole seconds f t_full is first reached at
+// that second (the row before has 1 / t_full less), away from rounding.
+CoverageSeries linear_coverage(double t_full, double t_end) {
+  CoverageSeries c;
+  for (double t = 0.0; t <= t_end; t += 1.0) {
+    c.t_s.push_back(t);
+    c.free_area_fraction.push_back(std::min(1.0, (t + 0.25) / t_full));
+  }
+  return c;
+}
+
+TEST(BaselineComparison, TheTimeToCoverAShareIsTheFirstRowAtIt) {
+  // 0.9 of 1000 s is reached at 900 s (0.90025); the row at 899 s has 0.89925.
+  EXPECT_EQ(time_to_free_area(linear_coverage(1000.0, 1200.0), 0.9), 900.0);
+  EXPECT_EQ(time_to_free_area(linear_coverage(1000.0, 1200.0), 1.0), 1000.0);
+  EXPECT_FALSE(time_to_free_area(linear_coverage(1000.0, 800.0), 0.9));  // ends at 0.8
+  EXPECT_FALSE(time_to_free_area(CoverageSeries{}, 0.9));
+}
+
+TEST(BaselineComparison, TimesPairTheSeedsWhereBothRunsGetThere) {
+  SweepResults s = six_seeds();
+  // rcp covers all in 2000 s on every seed (0.9 at 1800 s), "better" in
+  // 1000 + 100 seed s (0.9 at 990, 1080, ..., 1440 s), but its seed 5 run
+  // ends at 1300 s, short of its 1350 s.
+  for (RunResult& r : s.runs) {
+    if (r.planner == "rcp") r.coverage = linear_coverage(2000.0, 2400.0);
+    if (r.planner == "better")
+      r.coverage = linear_coverage(1000.0 + 100.0 * static_cast<double>(r.seed),
+                                   r.seed == 5 ? 1300.0 : 2400.0);
+  }
+  const auto c = compare_with_baseline(s, "maze", {});
+  ASSERT_TRUE(c);
+  EXPECT_DOUBLE_EQ(c->coverage_fraction, 0.9);
+  const BaselineRatio& t = find(*c, "better", RatioMetric::kTimeToFreeArea);
+  EXPECT_EQ(t.pairs, 5u);
+  EXPECT_EQ(t.short_of_fraction, 1u);
+  ASSERT_TRUE(t.interval);
+  // 0.9 x (1100 + 1200 + 1300 + 1400 + 1600) against 5 x 1800 s.
+  const std::vector<double> a = {990, 1080, 1170, 1260, 1440}, b(5, 1800.0);
+  EXPECT_DOUBLE_EQ(t.interval->ratio, (990.0 + 1080 + 1170 + 1260 + 1440) / 9000.0);
+  const auto direct = paired_ratio_interval(a, b, {});
+  ASSERT_TRUE(direct);
+  EXPECT_DOUBLE_EQ(t.interval->low, direct->low);
+  EXPECT_DOUBLE_EQ(t.interval->high, direct->high);
+  EXPECT_EQ(t.verdict, RatioVerdict::kLower);
+  // idle has no coverage series: no pairs, none counted as short.
+  const BaselineRatio& idle = find(*c, "idle", RatioMetric::kTimeToFreeArea);
+  EXPECT_EQ(idle.pairs, 0u);
+  EXPECT_EQ(idle.short_of_fraction, 0u);
+  EXPECT_EQ(idle.verdict, RatioVerdict::kTooFewSeeds);
+  // Another share: 0.5 of every run is reached on all six seeds.
+  BaselineConfig half;
+  half.coverage_fraction = 0.5;
+  EXPECT_EQ(
+      find(*compare_with_baseline(s, "maze", half), "better", RatioMetric::kTimeToFreeArea).pairs,
+      6u);
+  half.coverage_fraction = 0.0;
+  EXPECT_THROW(compare_with_baseline(s, "maze", half), std::invalid_argument);
 }
 
 TEST(BaselineComparison, BinsThatDoNotSplitAtOneMetreGiveNoCount) {

@@ -11,7 +11,7 @@ namespace fpx::evaluation {
 namespace {
 
 constexpr RatioMetric kMetrics[] = {RatioMetric::kQueriesUnder1m, RatioMetric::kQueriesLocalized,
-                                    RatioMetric::kFinalFreeArea};
+                                    RatioMetric::kFinalFreeArea, RatioMetric::kTimeToFreeArea};
 
 // Queries in the histogram bins that end at or below 1 m; empty when the bins
 // do not split at 1 m (the last bin is open).
@@ -29,7 +29,7 @@ std::optional<double> queries_under_1m(const RunReloc& reloc) {
   return std::nullopt;
 }
 
-std::optional<double> metric_of(const RunResult& run, RatioMetric metric) {
+std::optional<double> metric_of(const RunResult& run, RatioMetric metric, double fraction) {
   switch (metric) {
     case RatioMetric::kQueriesUnder1m:
       return run.reloc ? queries_under_1m(*run.reloc) : std::nullopt;
@@ -38,6 +38,8 @@ std::optional<double> metric_of(const RunResult& run, RatioMetric metric) {
                        : std::nullopt;
     case RatioMetric::kFinalFreeArea:
       return run.summary.free_area_fraction;
+    case RatioMetric::kTimeToFreeArea:
+      return run.coverage ? time_to_free_area(*run.coverage, fraction) : std::nullopt;
   }
   return std::nullopt;
 }
@@ -68,8 +70,14 @@ BaselineRatio compare(const std::map<std::int64_t, const RunResult*>& planner,
   for (const auto& [seed, run] : planner) {
     const auto other = baseline.find(seed);
     if (other == baseline.end()) continue;
-    const auto va = metric_of(*run, metric), vb = metric_of(*other->second, metric);
-    if (!va || !vb) continue;
+    const double f = config.coverage_fraction;
+    const auto va = metric_of(*run, metric, f), vb = metric_of(*other->second, metric, f);
+    if (!va || !vb) {
+      // Both have a coverage series, and one of them never covers the fraction.
+      out.short_of_fraction +=
+          metric == RatioMetric::kTimeToFreeArea && run->coverage && other->second->coverage;
+      continue;
+    }
     a.push_back(*va);
     b.push_back(*vb);
   }
@@ -97,6 +105,8 @@ const char* to_string(RatioMetric metric) {
       return "queries_localized";
     case RatioMetric::kFinalFreeArea:
       return "final_free_area";
+    case RatioMetric::kTimeToFreeArea:
+      return "time_to_free_area";
   }
   return "?";
 }
@@ -117,10 +127,19 @@ const char* to_string(RatioVerdict verdict) {
   return "?";
 }
 
+std::optional<double> time_to_free_area(const CoverageSeries& coverage, double fraction) {
+  for (std::size_t i = 0; i < coverage.t_s.size() && i < coverage.free_area_fraction.size(); ++i)
+    if (coverage.free_area_fraction[i] >= fraction) return coverage.t_s[i];
+  return std::nullopt;
+}
+
 void BaselineConfig::validate() const {
   if (min_pairs < 2)
     throw std::invalid_argument("baseline min_pairs must be at least 2, got " +
                                 std::to_string(min_pairs));
+  if (!(coverage_fraction > 0.0 && coverage_fraction <= 1.0))
+    throw std::invalid_argument("baseline coverage_fraction must be in (0, 1], got " +
+                                std::to_string(coverage_fraction));
   bootstrap.validate();
 }
 
@@ -133,6 +152,7 @@ std::optional<BaselineComparison> compare_with_baseline(const SweepResults& swee
   BaselineComparison out;
   out.baseline = config.planner;
   out.bootstrap = config.bootstrap;
+  out.coverage_fraction = config.coverage_fraction;
   const auto baseline = complete_runs(sweep, env, config.planner);
   for (const std::string& p : sweep.planners) {
     if (p == config.planner) continue;

@@ -109,6 +109,12 @@ std::optional<CoverageAggregate> aggregate_coverage(const std::vector<const RunR
   }
   a.final_free = mean_interval(finals);
   if (!wall_finals.empty()) a.final_wall = mean_interval(wall_finals);
+  std::vector<double> times;
+  for (const CoverageSeries* s : series)
+    if (const auto t = time_to_free_area(*s, config.baseline.coverage_fraction))
+      times.push_back(*t);
+  a.coverage_fraction = config.baseline.coverage_fraction;
+  if (!times.empty()) a.time_to_fraction = mean_interval(times);
   for (double t : grid) {
     std::vector<double> free, wall;
     for (const CoverageSeries* s : series) {

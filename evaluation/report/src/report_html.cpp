@@ -178,6 +178,22 @@ void reloc_section(std::ostream& out, const SweepResults& sweep, const Environme
   out << "</figure>\n";
 }
 
+// "1217 &#177; 127 (20 / 20)": mean and sample std over the runs that cover
+// the fraction, and how many of the runs do.
+std::string time_to_fraction_cell(const CoverageAggregate& c) {
+  const std::string reached = " (" +
+                              std::to_string(c.time_to_fraction ? c.time_to_fraction->n : 0) +
+                              " / " + std::to_string(c.runs) + ")";
+  return (c.time_to_fraction ? pm(*c.time_to_fraction, 0) : std::string("&#8211;")) + reached;
+}
+
+// The share of the free area whose time is compared, in percent ("90").
+std::string percent_of(const EnvironmentAggregate& e) {
+  for (const PlannerAggregate& p : e.planners)
+    if (p.coverage) return fixed(100.0 * p.coverage->coverage_fraction, 0);
+  return "?";
+}
+
 // Each planner against the baseline, seed by seed: ratio of means and its paired
 // bootstrap interval per metric; a verdict only where the interval excludes 1.
 void baseline_section(std::ostream& out, const EnvironmentAggregate& e) {
@@ -189,12 +205,18 @@ void baseline_section(std::ostream& out, const EnvironmentAggregate& e) {
       << "\"><caption>Ratio of means to " << xml_escape(c.baseline)
       << " over the seeds both ran, with its " << level
       << " % paired percentile bootstrap interval (" << c.bootstrap.resamples << " resamples, seed "
-      << c.bootstrap.seed << "); higher / lower only where the interval excludes 1</caption>\n"
+      << c.bootstrap.seed << "); higher / lower only where the interval excludes 1; "
+      << "time_to_free_area: to " << fixed(100.0 * c.coverage_fraction, 0)
+      << " % of the free area, over the seeds where both runs get there (the others are "
+         "counted as left out)</caption>\n"
       << "<tr><th>planner</th><th>metric</th><th>seeds</th><th>ratio</th><th>" << level
       << " % interval</th><th>verdict</th></tr>\n";
   for (const BaselineRatio& r : c.ratios) {
     out << "<tr><td>" << xml_escape(r.planner) << "</td><td>" << to_string(r.metric) << "</td><td>"
-        << r.pairs << "</td>";
+        << r.pairs
+        << (r.short_of_fraction > 0 ? " (" + std::to_string(r.short_of_fraction) + " left out)"
+                                    : std::string())
+        << "</td>";
     if (r.interval)
       out << "<td>" << fixed(r.interval->ratio, 2) << "&#215;</td><td>" << fixed(r.interval->low, 2)
           << "&#8211;" << fixed(r.interval->high, 2) << "</td>";
@@ -296,7 +318,7 @@ void coverage_section(std::ostream& out, const SweepResults& sweep, const Enviro
                                         100 * c.final_wall->std, 0, 0},
                            1)
                       : std::string("&#8211;")) +
-        "</td></tr>\n";
+        "</td><td>" + time_to_fraction_cell(c) + "</td></tr>\n";
     if (!c.wall_mean.empty()) {
       any_wall = true;
       s.label = p.planner + " (" + std::to_string(c.final_wall ? c.final_wall->n : 0) + ")";
@@ -319,7 +341,8 @@ void coverage_section(std::ostream& out, const SweepResults& sweep, const Enviro
   if (!table.empty())
     out << "<table id=\"tab-coverage-" << id << "\"><tr><th>planner</th><th>runs</th>"
         << "<th>last time step [s]</th><th>final free area covered [%]</th>"
-        << "<th>final wall length seen [%]</th></tr>\n"
+        << "<th>final wall length seen [%]</th><th>time to " << percent_of(e)
+        << " % of the free area [s], runs that get there</th></tr>\n"
         << table << "</table>\n";
 }
 

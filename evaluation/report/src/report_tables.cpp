@@ -54,7 +54,8 @@ std::string csv_text(const std::string& s) {
 
 // Every planner against the baseline: one row per (environment, planner, metric).
 std::string baseline_csv(const SweepAggregate& aggregate) {
-  std::string csv = "env,baseline,planner,metric,pairs,ratio,low,high,confidence,verdict\n";
+  std::string csv =
+      "env,baseline,planner,metric,pairs,ratio,low,high,confidence,verdict,short_of_fraction\n";
   for (const EnvironmentAggregate& e : aggregate.envs) {
     if (!e.baseline) continue;
     for (const BaselineRatio& r : e.baseline->ratios) {
@@ -65,7 +66,8 @@ std::string baseline_csv(const SweepAggregate& aggregate) {
                cell(r.interval->high) + ',';
       else
         csv += ",,,";
-      csv += cell(e.baseline->bootstrap.confidence) + ',' + to_string(r.verdict) + '\n';
+      csv += cell(e.baseline->bootstrap.confidence) + ',' + to_string(r.verdict) + ',' +
+             std::to_string(r.short_of_fraction) + '\n';
     }
   }
   return csv;
@@ -77,6 +79,7 @@ ordered_json baseline_json(const BaselineComparison& c) {
     ordered_json rj{{"planner", r.planner},
                     {"metric", to_string(r.metric)},
                     {"pairs", r.pairs},
+                    {"short_of_fraction", r.short_of_fraction},
                     {"verdict", to_string(r.verdict)}};
     if (r.interval) {
       rj["ratio"] = r.interval->ratio;
@@ -92,6 +95,7 @@ ordered_json baseline_json(const BaselineComparison& c) {
           {"resamples", c.bootstrap.resamples},
           {"confidence", c.bootstrap.confidence},
           {"seed", c.bootstrap.seed},
+          {"coverage_fraction", c.coverage_fraction},
           {"ratios", std::move(ratios)}};
 }
 
@@ -167,17 +171,21 @@ std::string summary_json(const SweepResults& sweep, const SweepAggregate& aggreg
       }
       if (p.coverage) {
         const CoverageAggregate& c = *p.coverage;
-        pj["coverage"] = {{"runs", c.runs},
-                          {"final_free_area_fraction", interval_json(c.final_free)},
-                          {"final_wall_length_fraction",
-                           c.final_wall ? interval_json(*c.final_wall) : ordered_json(nullptr)},
-                          {"curve",
-                           {{"t_s", c.t_s},
-                            {"n", c.n},
-                            {"free_mean", c.free_mean},
-                            {"free_std", c.free_std},
-                            {"wall_mean", nullable(c.wall_mean)},
-                            {"wall_std", nullable(c.wall_std)}}}};
+        pj["coverage"] = {
+            {"runs", c.runs},
+            {"final_free_area_fraction", interval_json(c.final_free)},
+            {"final_wall_length_fraction",
+             c.final_wall ? interval_json(*c.final_wall) : ordered_json(nullptr)},
+            {"coverage_fraction", c.coverage_fraction},
+            {"time_to_fraction_s",
+             c.time_to_fraction ? interval_json(*c.time_to_fraction) : ordered_json(nullptr)},
+            {"curve",
+             {{"t_s", c.t_s},
+              {"n", c.n},
+              {"free_mean", c.free_mean},
+              {"free_std", c.free_std},
+              {"wall_mean", nullable(c.wall_mean)},
+              {"wall_std", nullable(c.wall_std)}}}};
       } else {
         pj["coverage"] = nullptr;
       }
@@ -234,7 +242,8 @@ std::vector<ReportFile> csv_tables(const SweepResults& sweep, const SweepAggrega
       "outliers\n";
   std::string cov_final =
       "env,planner,runs,free_area_fraction_mean,free_area_fraction_std,"
-      "wall_length_fraction_mean,wall_length_fraction_std\n";
+      "wall_length_fraction_mean,wall_length_fraction_std,coverage_fraction,"
+      "runs_reaching_fraction,time_to_fraction_mean_s,time_to_fraction_std_s\n";
   std::string cov_curve = "env,planner,t_s,runs,free_mean,free_std,wall_mean,wall_std\n";
   std::string floorplan =
       "env,planner,seed,floorplan_median_m,floorplan_rmse_m,odometry_median_m,odometry_rmse_m\n";
@@ -278,6 +287,11 @@ std::vector<ReportFile> csv_tables(const SweepResults& sweep, const SweepAggrega
                      cell(c.final_free.std) + ',' +
                      (c.final_wall ? cell(c.final_wall->mean) + ',' + cell(c.final_wall->std)
                                    : std::string(",")) +
+                     ',' + cell(c.coverage_fraction) + ',' +
+                     std::to_string(c.time_to_fraction ? c.time_to_fraction->n : 0) + ',' +
+                     (c.time_to_fraction
+                          ? cell(c.time_to_fraction->mean) + ',' + cell(c.time_to_fraction->std)
+                          : std::string(",")) +
                      '\n';
         for (std::size_t k = 0; k < c.t_s.size(); ++k)
           cov_curve += key + cell(c.t_s[k]) + ',' + std::to_string(c.n[k]) + ',' +

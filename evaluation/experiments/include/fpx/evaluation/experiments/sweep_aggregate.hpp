@@ -5,7 +5,8 @@
 //    (per bin: mean over seeds and the 95 % CI of the mean, t distribution),
 //  - runs diverged, ATE translation / rotation RMSE box plots (diverged runs
 //    excluded, as in the seed thesis' Figure 6.7),
-//  - coverage over time (mean, std per time step),
+//  - coverage over time (mean, std per time step) and the time to cover a
+//    share of the free area (BaselineConfig::coverage_fraction),
 //  - localized keyframes (queries.csv `edges`) per query: mean over seeds,
 //  - floor-plan localization error against odometry (dafp* runs),
 //  - every planner against the baseline planner, seed by seed (baseline_comparison.hpp).
@@ -48,6 +49,10 @@ struct CoverageAggregate {
   std::vector<double> wall_std;
   MeanInterval final_free;  ///< each run's last row
   std::optional<MeanInterval> final_wall;
+  double coverage_fraction = 0.9;  ///< BaselineConfig::coverage_fraction [-]
+  /// Time to cover coverage_fraction of the free area over the runs that do
+  /// (its n: how many; runs - n never do) [s]; absent when none does.
+  std::optional<MeanInterval> time_to_fraction;
 };
 
 struct FloorPlanAggregate {
