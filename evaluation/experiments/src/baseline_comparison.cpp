@@ -74,8 +74,8 @@ BaselineRatio compare(const std::map<std::int64_t, const RunResult*>& planner,
     const auto va = metric_of(*run, metric, f), vb = metric_of(*other->second, metric, f);
     if (!va || !vb) {
       // Both have a coverage series, and one of them never covers the fraction.
-      out.short_of_fraction +=
-          metric == RatioMetric::kTimeToFreeArea && run->coverage && other->second->coverage;
+      if (metric == RatioMetric::kTimeToFreeArea && run->coverage && other->second->coverage)
+        ++out.short_of_fraction;
       continue;
     }
     a.push_back(*va);
