@@ -300,6 +300,11 @@ TEST(FuelPreset, TheBuiltInPresetIsFuelAndTreeKeysAreRejected) {
                 .find("rebuild_map_when_stuck"),
             std::string::npos);
   {
+    std::ofstream(bad) << "name: f\nplanner: fuel\nhold_height_above_floor: true\n";
+    EXPECT_TRUE(read_planner_preset(bad.string()).fuel.hold_height_above_floor);
+  }
+  EXPECT_FALSE(load_planner_preset("fuel").fuel.hold_height_above_floor);
+  {
     std::ofstream(bad) << "name: f\nplanner: fuel\nmap_fusion: fuel\n";
     EXPECT_EQ(read_planner_preset(bad.string()).fuel.map_fusion, FuelMapFusion::kFuel);
   }

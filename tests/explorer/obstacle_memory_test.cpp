@@ -1,7 +1,7 @@
 // The short-term obstacle memory against a brute-force distance to the
 // image's points, its loop-closure correction and its horizon; the global
 // frontier step on a synthetic room with one open side, with and without
-// the obstacle memory.
+// the obstacle memory; the floor under the agent in a rendered room.
 
 #include "fpx/explorer/mapping/obstacle_memory.hpp"
 
@@ -11,7 +11,9 @@
 #include <numbers>
 #include <random>
 
+#include "box_world.hpp"
 #include "fpx/explorer/planning/frontier_route.hpp"
+#include "fpx/render/scene.hpp"
 
 namespace fpx::explorer {
 namespace {
@@ -247,6 +249,47 @@ TEST(FrontierRoute, AClosedRoomHasNoFrontier) {
   const FrontierRoute route = route_to_frontier(map, gain, {{-2.0, 0.0, 1.5}, 0.0}, rc);
   EXPECT_TRUE(route.waypoints.empty());
   EXPECT_GT(route.cells_searched, 100u);  // the whole room was searched
+}
+
+// A 6 x 6 x 3 m room with a 1 x 1 x 0.7 m table, seen from 1.4 m up by a
+// camera whose estimate puts it at 1.0 m (0.4 m of vertical drift): the
+// floor is where the estimate places it, 0.4 m below the room's, although
+// the walls and the table put points higher in the band; over the table its
+// top is the floor; too few points below give none.
+TEST(FloorHeight, IsTheLowSurfaceUnderTheAgentInTheEstimatesFrame) {
+  geometry::TriangleMesh mesh;
+  test::add_box_faces(mesh, {{0, 0, 0}, {6, 6, 3}}, true, geometry::TextureClass::kTextured,
+                      geometry::TextureClass::kTextured);
+  test::add_box_faces(mesh, {{3.5, 2.5, 0}, {4.5, 3.5, 0.7}}, false,
+                      geometry::TextureClass::kTextured, geometry::TextureClass::kTextured);
+  const render::Scene scene(mesh);
+  render::DepthCameraConfig cc;
+  cc.width = 96;
+  cc.height = 72;
+  const render::DepthCamera camera(cc);
+  ObstacleMemory memory;
+  for (int k = 0; k < 4; ++k) {  // four headings, the table ahead in the first
+    const Eigen::Quaterniond yaw(
+        Eigen::AngleAxisd(k * std::numbers::pi / 2.0, Eigen::Vector3d::UnitZ()));
+    const geometry::SE3 T_W_C_true = geometry::SE3(yaw, {2.0, 3.0, 1.4}) * cc.T_B_C;
+    const geometry::SE3 T_O_C_est = geometry::SE3(yaw, {2.0, 3.0, 1.0}) * cc.T_B_C;
+    memory.add_scan(0.1 * k, T_O_C_est, camera.render(scene, T_W_C_true), camera);
+  }
+  const std::optional<double> floor = floor_height(memory, {2.0, 3.0, 1.0});
+  ASSERT_TRUE(floor);
+  EXPECT_NEAR(*floor, -0.4, 0.02);
+  // Over the table only its top (0.3 m in the estimate) lies near enough.
+  FloorQuery over_table;
+  over_table.radius_m = 0.4;
+  over_table.min_points = 10;
+  const std::optional<double> top = floor_height(memory, {4.0, 3.0, 1.0}, over_table);
+  ASSERT_TRUE(top);
+  EXPECT_NEAR(*top, 0.3, 0.02);
+  // Above the room's ceiling nothing lies within 2.5 m below.
+  EXPECT_FALSE(floor_height(memory, {2.0, 3.0, 6.0}));
+  FloorQuery bad;
+  bad.max_depth_m = 0.1;
+  EXPECT_THROW(floor_height(memory, {2.0, 3.0, 1.0}, bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -134,4 +134,22 @@ std::vector<Eigen::Vector3d> ObstacleMemory::points_in_band(double z_min, double
   return out;
 }
 
+std::optional<double> floor_height(const ObstacleMemory& memory, const Eigen::Vector3d& p_W,
+                                   const FloorQuery& query) {
+  if (!(query.radius_m > 0.0) || !(query.min_depth_m >= 0.0) ||
+      !(query.max_depth_m > query.min_depth_m) || !(query.quantile >= 0.0 && query.quantile <= 1.0))
+    throw std::invalid_argument(
+        "floor query: radius_m > 0, 0 <= min_depth_m < max_depth_m, "
+        "quantile in [0, 1]");
+  std::vector<double> heights;
+  for (const Eigen::Vector3d& q :
+       memory.points_in_band(p_W.z() - query.max_depth_m, p_W.z() - query.min_depth_m))
+    if ((q - p_W).head<2>().norm() <= query.radius_m) heights.push_back(q.z());
+  if (heights.empty() || heights.size() < query.min_points) return std::nullopt;
+  const auto k = static_cast<std::size_t>(query.quantile * static_cast<double>(heights.size() - 1));
+  std::nth_element(heights.begin(), heights.begin() + static_cast<std::ptrdiff_t>(k),
+                   heights.end());
+  return heights[k];
+}
+
 }  // namespace fpx::explorer

@@ -17,6 +17,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEscapeClearanceShare = 0.75;
 // Farther than this from the end of the last leg handed out, the agent did not fly it [m].
 constexpr double kOffRouteM = 0.5;
+// A flight height held above the floor moves once it is this far off [m].
+constexpr double kHeightDeadbandM = 0.1;
 
 Eigen::Vector3d at_height(const Eigen::Vector2d& p, double z) { return {p.x(), p.y(), z}; }
 
@@ -70,6 +72,21 @@ void FuelPlanner::update_frontier(AgentView& view) {
   changed_.extend(view.estimate().position.head<2>());
 }
 
+void FuelPlanner::hold_height(AgentView& view, const Waypoint& agent) {
+  const std::optional<double> floor = floor_height(view.obstacles(), agent.position);
+  if (!floor) return;
+  if (!height_above_floor_) height_above_floor_ = *flight_z_ - *floor;  // the start's
+  const double wanted = *floor + *height_above_floor_;
+  if (std::abs(wanted - *flight_z_) < kHeightDeadbandM) return;
+  flight_z_ = wanted;
+  // The frontier slice moved: every cluster is examined again.
+  const Eigen::AlignedBox3d known = view.map().known_bounds();
+  if (!known.isEmpty()) {
+    changed_.extend(known.min().head<2>());
+    changed_.extend(known.max().head<2>());
+  }
+}
+
 void FuelPlanner::finish_target() {
   // The target's view was taken: a cluster that survives it is an artefact
   // of the map from that viewpoint, and its neighbourhood is not grown again.
@@ -98,6 +115,7 @@ Waypoint FuelPlanner::next(AgentView& view, std::optional<double> max_segment_m)
 Waypoint FuelPlanner::next_move(AgentView& view, const Waypoint& agent,
                                 std::optional<double> max_segment_m) {
   note_position(agent);
+  if (config_.hold_height_above_floor) hold_height(view, agent);
   update_frontier(view);
   // A path braked on the way (or an escape step refused) lost the legs it
   // took: the route goes on only from where its last handed-out leg ends,

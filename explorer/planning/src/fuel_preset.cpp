@@ -50,6 +50,7 @@ PresetFields fuel_fields(const std::string& path, PlannerConfig& c) {
   fields.number("route_min_gain_m3", f.route_min_gain_m3);
   fields.number("route_leg_m", f.route_leg_m);
   fields.boolean("rebuild_map_when_stuck", f.rebuild_map_when_stuck);
+  fields.boolean("hold_height_above_floor", f.hold_height_above_floor);
   fields.custom("map_fusion", [&path, &f](const YAML::Node& n) {
     const std::string v = n.IsScalar() ? n.as<std::string>() : "";
     if (v == "octomap")

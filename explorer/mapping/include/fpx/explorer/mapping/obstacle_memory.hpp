@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -60,5 +61,23 @@ class ObstacleMemory {
   double now_s_ = 0.0;
   double last_forget_s_ = 0.0;
 };
+
+/// Where the floor under a point is taken to lie (floor_height).
+struct FloorQuery {
+  double radius_m = 3.0;     ///< points within this horizontal distance of the point [m], > 0
+  double min_depth_m = 0.4;  ///< ... and at least this far below it [m], >= 0
+  double max_depth_m = 2.5;  ///< ... and at most this far [m], > min_depth_m
+  /// The floor is this quantile of their heights: low, because walls, boxes
+  /// and tables put points above it and nothing lies below it [-], in [0, 1].
+  double quantile = 0.1;
+  std::size_t min_points = 30;  ///< fewer points give no floor [-]
+};
+
+/// The height of the floor under `p_W` (agent world frame) as the memory's
+/// points show it, in the frame the points are in now [m]; none when fewer
+/// than query.min_points lie in the query's cylinder. Throws
+/// std::invalid_argument for a query out of range.
+std::optional<double> floor_height(const ObstacleMemory& memory, const Eigen::Vector3d& p_W,
+                                   const FloorQuery& query = {});
 
 }  // namespace fpx::explorer

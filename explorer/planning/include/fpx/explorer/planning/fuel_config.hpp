@@ -92,6 +92,13 @@ struct FuelConfig {
   /// cut the agent off from every viewpoint (maze seeds 141-180: -37 s to
   /// 90 %, bench/results/explore.md "At c84012c") [-].
   bool rebuild_map_when_stuck = true;
+  /// Fly at the start's height above the floor the depth images show
+  /// (floor_height over the obstacle memory, within 3 m) instead of at the
+  /// start's height in the estimate, whose vertical drift can take the MAV
+  /// down until its map puts the floor inside the slice's vertical
+  /// clearance (warehouse seeds 8 and 18 froze so). The height follows the
+  /// floor once it is 0.1 m off [-].
+  bool hold_height_above_floor = false;
   /// The map's fusion while fuel flies (FuelMapFusion) [-].
   FuelMapFusion map_fusion = FuelMapFusion::kOctoMap;
 

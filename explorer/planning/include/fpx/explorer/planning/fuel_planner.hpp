@@ -70,6 +70,7 @@ class FuelPlanner final : public ExplorationPlanner {
   Waypoint next_move(AgentView& view, const Waypoint& agent, std::optional<double> max_segment_m);
   void note_position(const Waypoint& agent);
   void update_frontier(AgentView& view);
+  void hold_height(AgentView& view, const Waypoint& agent);
   void finish_target();
   bool plan(AgentView& view, const Waypoint& agent);
   // The cell path cut into long straight legs that pass the segment check.
@@ -88,11 +89,12 @@ class FuelPlanner final : public ExplorationPlanner {
   FuelConfig config_;
   KinematicsConfig mav_;
   FrontierClusters clusters_;
-  std::optional<double> flight_z_;  // the slice height [m], agent frame
-  Eigen::AlignedBox2d changed_;     // the agent's path since the last update [m]
-  Eigen::AlignedBox2d mapped_;      // every region the frontier updates looked at [m]
-  std::size_t map_rebuilds_ = 0;    // AgentView::map_rebuilds() at the last update
-  std::deque<Waypoint> route_;      // legs still to fly, next first
+  std::optional<double> flight_z_;            // the slice height [m], agent frame
+  std::optional<double> height_above_floor_;  // flight_z_ over the first floor seen [m]
+  Eigen::AlignedBox2d changed_;               // the agent's path since the last update [m]
+  Eigen::AlignedBox2d mapped_;                // every region the frontier updates looked at [m]
+  std::size_t map_rebuilds_ = 0;              // AgentView::map_rebuilds() at the last update
+  std::deque<Waypoint> route_;                // legs still to fly, next first
   std::optional<Target> target_;
   std::optional<Eigen::Vector3d> escape_target_;  // a first leg out of a wall's clearance
   std::optional<Eigen::Vector3d> handed_out_;     // where the last leg handed out ends
