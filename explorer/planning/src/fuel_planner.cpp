@@ -52,13 +52,7 @@ void FuelPlanner::think(AgentView& view) { note_position(view.estimate()); }
 
 void FuelPlanner::update_frontier(AgentView& view) {
   // A map built again after a correction may differ anywhere it knows.
-  if (view.map_rebuilds() != map_rebuilds_) {
-    const Eigen::AlignedBox3d known = view.map().known_bounds();
-    if (!known.isEmpty()) {
-      changed_.extend(known.min().head<2>());
-      changed_.extend(known.max().head<2>());
-    }
-  }
+  if (view.map_rebuilds() != map_rebuilds_) mark_known_map_changed(view);
   map_rebuilds_ = view.map_rebuilds();
   if (changed_.isEmpty()) return;
   // Scans since the last update reached the map's range from the agent's path.
@@ -79,12 +73,14 @@ void FuelPlanner::hold_height(AgentView& view, const Waypoint& agent) {
   const double wanted = *floor + *height_above_floor_;
   if (std::abs(wanted - *flight_z_) < kHeightDeadbandM) return;
   flight_z_ = wanted;
-  // The frontier slice moved: every cluster is examined again.
+  mark_known_map_changed(view);  // the frontier slice moved: every cluster is examined again
+}
+
+void FuelPlanner::mark_known_map_changed(const AgentView& view) {
   const Eigen::AlignedBox3d known = view.map().known_bounds();
-  if (!known.isEmpty()) {
-    changed_.extend(known.min().head<2>());
-    changed_.extend(known.max().head<2>());
-  }
+  if (known.isEmpty()) return;
+  changed_.extend(known.min().head<2>());
+  changed_.extend(known.max().head<2>());
 }
 
 void FuelPlanner::finish_target() {

@@ -52,13 +52,9 @@ PresetFields fuel_fields(const std::string& path, PlannerConfig& c) {
   fields.boolean("rebuild_map_when_stuck", f.rebuild_map_when_stuck);
   fields.boolean("hold_height_above_floor", f.hold_height_above_floor);
   fields.custom("map_fusion", [&path, &f](const YAML::Node& n) {
-    const std::string v = n.IsScalar() ? n.as<std::string>() : "";
-    if (v == "octomap")
-      f.map_fusion = FuelMapFusion::kOctoMap;
-    else if (v == "fuel")
-      f.map_fusion = FuelMapFusion::kFuel;
-    else
-      throw InputError(path, "'map_fusion': unknown value '" + v + "' (valid: fuel, octomap)");
+    f.map_fusion = parse_enum<FuelMapFusion>(
+        path, "map_fusion", n.IsScalar() ? n.as<std::string>() : "",
+        {{"octomap", FuelMapFusion::kOctoMap}, {"fuel", FuelMapFusion::kFuel}});
   });
   return fields;
 }

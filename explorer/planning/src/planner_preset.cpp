@@ -26,16 +26,6 @@ namespace {
 
 using geometry::InputError;
 
-template <typename Enum>
-Enum parse_enum(const std::string& file, const std::string& key, const std::string& value,
-                const std::map<std::string, Enum>& names) {
-  const auto it = names.find(value);
-  if (it != names.end()) return it->second;
-  std::string list;
-  for (const auto& [name, e] : names) list += (list.empty() ? "" : ", ") + name;
-  throw InputError(file, "'" + key + "': unknown value '" + value + "' (valid: " + list + ")");
-}
-
 // A preset names its components: no silent default decides which planner it is.
 // The reference pose decides whether a drift cost reads the truth, so a drift or
 // tour cost must name it too.

@@ -9,7 +9,22 @@
 #include <map>
 #include <string>
 
+#include "fpx/geometry/input_error.hpp"
+
 namespace fpx::explorer {
+
+/// The enum `value` names in `names`; else an InputError of `file` that
+/// lists the valid names.
+template <typename Enum>
+Enum parse_enum(const std::string& file, const std::string& key, const std::string& value,
+                const std::map<std::string, Enum>& names) {
+  const auto it = names.find(value);
+  if (it != names.end()) return it->second;
+  std::string list;
+  for (const auto& [name, e] : names) list += (list.empty() ? "" : ", ") + name;
+  throw geometry::InputError(file,
+                             "'" + key + "': unknown value '" + value + "' (valid: " + list + ")");
+}
 
 class PresetFields {
  public:

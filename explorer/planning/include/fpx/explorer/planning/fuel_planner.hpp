@@ -71,6 +71,7 @@ class FuelPlanner final : public ExplorationPlanner {
   void note_position(const Waypoint& agent);
   void update_frontier(AgentView& view);
   void hold_height(AgentView& view, const Waypoint& agent);
+  void mark_known_map_changed(const AgentView& view);
   void finish_target();
   bool plan(AgentView& view, const Waypoint& agent);
   // The cell path cut into long straight legs that pass the segment check.
