@@ -256,6 +256,7 @@ ExploreResult Run::fly(ExplorationPlanner& inner, const ExploreProgress& progres
   observing_.drain();
   result_.planner = planner.stats();
   result_.timing = planner.timing();
+  result_.executor = executor.stats();
   result_.simulation = sim_.finish();
   return std::move(result_);
 }

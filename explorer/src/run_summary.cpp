@@ -180,7 +180,19 @@ std::string format_coverage_csv(const ExploreResult& result) {
   return csv;
 }
 
-std::string format_planner_json(const std::string& planner, const PlannerStats& p) {
+nlohmann::ordered_json executor_json(const ExecutorStats& e) {
+  return {{"rest_to_rest_moves", e.rest_to_rest_moves},
+          {"moves_in_place", e.moves_in_place},
+          {"refused_after_turn", e.refused_after_turn},
+          {"paths_ended", e.paths_ended},
+          {"paths_ended_before_planned_move", e.paths_ended_before_planned_move},
+          {"tracking_brakes", e.tracking_brakes},
+          {"blocked_brakes", e.blocked_brakes},
+          {"path_extensions", e.path_extensions}};
+}
+
+std::string format_planner_json(const std::string& planner, const PlannerStats& p,
+                                const ExecutorStats& executor) {
   const nlohmann::ordered_json j{{"planner", planner},
                                  {"expansions", p.expansions},
                                  {"nodes_added", p.nodes_added},
@@ -192,7 +204,8 @@ std::string format_planner_json(const std::string& planner, const PlannerStats& 
                                  {"global_searches", p.global_searches},
                                  {"global_routes", p.global_routes},
                                  {"revisit_moves", p.revisit_moves},
-                                 {"revisit_closures", p.revisit_closures}};
+                                 {"revisit_closures", p.revisit_closures},
+                                 {"executor", executor_json(executor)}};
   return j.dump(2) + "\n";
 }
 
@@ -208,8 +221,9 @@ void write_exploration_outputs(const std::string& dir, const ExplorationRunInfo&
   const std::filesystem::path d(dir);
   write_run_logs(dir, result.simulation);
   geometry::write_file_atomically((d / "coverage.csv").string(), format_coverage_csv(result));
-  geometry::write_file_atomically((d / "planner.json").string(),
-                                  format_planner_json(info.planner, result.planner));
+  geometry::write_file_atomically(
+      (d / "planner.json").string(),
+      format_planner_json(info.planner, result.planner, result.executor));
   if (!result.floorplan_truth.empty())
     geometry::write_tum((d / "floorplan.tum").string(), result.floorplan_estimate);
   geometry::write_file_atomically((d / "summary.json").string(),

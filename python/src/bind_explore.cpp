@@ -133,6 +133,7 @@ py::dict explore(const std::string& env, const py::object& planner, double durat
   d["truth"] = trajectory_dict(result.simulation.ground_truth);
   d["estimate"] = trajectory_dict(result.simulation.estimate);
   d["planner"] = planner_stats;
+  d["executor"] = parse_json(explorer::executor_json(result.executor).dump());
   d["timing"] = timing;
   return d;
 }
@@ -243,7 +244,8 @@ void bind_explore(py::module_& m) {
         "map again at the corrected poses after loop closures, as `--map-reintegration`). "
         "Returns a dict: "
         "summary (summary.json's content), coverage curve, truth and estimate trajectories, "
-        "planner stats, timing. out_dir: also write the CLI's files there.");
+        "planner stats, executor (why the flights came to rest: planner.json's \"executor\"), "
+        "timing. out_dir: also write the CLI's files there.");
   m.def("simulate", &simulate, py::arg("env"), py::arg("trajectory"), py::arg("seed") = 1,
         py::arg("world_seed") = 0, py::arg("follow") = "truth",
         py::arg("fidelity") = explorer::to_string(explorer::default_profile()),

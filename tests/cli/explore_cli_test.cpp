@@ -89,6 +89,9 @@ TEST(ExploreCli, FuelRunsAndItsBadPresetsExitTwo) {
   EXPECT_EQ(summary["oracle"], false);
   const auto stats = nlohmann::json::parse(read_text(dir.path() / "out" / "planner.json"));
   EXPECT_EQ(stats["planner"], "fuel");
+  EXPECT_GT(stats["executor"]["rest_to_rest_moves"].get<int>() +
+                stats["executor"]["paths_ended"].get<int>(),
+            0);  // 20 s of flight
   dir.write("fuel_typo.yaml", "name: f\nplanner: fuel\nmax_leg: 3\n");
   dir.write("fuel_tree.yaml", "name: f\nplanner: fuel\ntree: rrt_star\n");
   dir.write("fuel_bad.yaml", "name: f\nplanner: fuel\nmin_cluster_cells: 0\n");

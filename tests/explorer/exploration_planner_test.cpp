@@ -102,6 +102,10 @@ TEST(ExploreWithAPlanner, TheExecutorFliesTheCallersWaypoints) {
   const Eigen::Vector3d end = r.simulation.estimate.poses.back().translation;
   EXPECT_LT((end - route.back().position).norm(), 0.15) << end.transpose();
   EXPECT_EQ(r.observed_fraction.size(), 61u);
+  // Both moves are flown rest to rest, then every move is one in place.
+  EXPECT_EQ(r.executor.rest_to_rest_moves, 2u);
+  EXPECT_EQ(r.executor.moves_in_place, static_cast<std::size_t>(planner.decisions) - 2);
+  EXPECT_EQ(r.executor.paths_ended + r.executor.tracking_brakes + r.executor.blocked_brakes, 0u);
 }
 
 // 20 s of a fly-through path from the ring room's start, 4 m east, then 4 m
@@ -197,6 +201,8 @@ TEST(MoveExecutor, AFlyThroughPathStopsBeforeABlockedLegSeveralLegsAhead) {
     farthest = std::max(farthest, (T_W_B.translation - start).norm());
   EXPECT_GT(farthest, 0.5);  // it flew on while the blocked leg was far
   EXPECT_LT(farthest, 1.75);
+  EXPECT_EQ(r.executor.blocked_brakes, 1u);  // then the planner has nothing more
+  EXPECT_EQ(r.executor.paths_ended + r.executor.tracking_brakes, 0u);
 }
 
 // Planning ahead from the end of EastThenNorth's path, the planner sees the
@@ -207,7 +213,10 @@ TEST(MoveExecutor, ThePlannedEndCarriesTheDirectionOfTheLastLeg) {
   continuous.fly_through_min_landmarks = 0;  // no tracking dip
   c.executor = with_continuous_flight(c.executor, continuous);
   EastThenNorth flight;
-  flight.fly(c);
+  const ExploreResult r = flight.fly(c);
+  // The two legs flown as one path; nothing planned ahead of its end.
+  EXPECT_EQ(r.executor.paths_ended, 1u);
+  EXPECT_EQ(r.executor.rest_to_rest_moves + r.executor.path_extensions, 0u);
   const Scripted& planner = flight.planner;
   ASSERT_FALSE(planner.ahead_directions.empty());
   for (const Eigen::Vector3d& d : planner.ahead_directions)

@@ -168,6 +168,8 @@ class Explore(unittest.TestCase):
         self.assertGreaterEqual(s["free_area_fraction"], 0.50)
         self.assertEqual(s["collisions"], 0)
         self.assertGreater(run["timing"]["decisions"], 10)
+        # Flying continuously, its paths are extended on the way.
+        self.assertGreater(run["executor"]["path_extensions"], 0)
 
     def test_continuous_flight_plans_ahead_from_the_end_of_the_flight(self):
         class Ahead(FrontierPlanner):

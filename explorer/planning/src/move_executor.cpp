@@ -53,11 +53,13 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
         fly(sim, view, planner, heading_);
         phase_ = Phase::kFlying;
       } else {
+        ++stats_.refused_after_turn;
         pending_.clear();
         phase_ = Phase::kPlan;  // what the camera sees now blocks it: plan again
       }
       break;
     case Phase::kFlying:
+      count_arrival();
       path_.clear();
       if (config_.turn_to_view_yaw)
         sim.command({agent.position, goal_.yaw});  // the view the node was chosen for
@@ -69,6 +71,7 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
 void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
   if (path_.empty() || braking_) return;
   if (!tracking_allows_flying_on(sim, view)) {
+    ++stats_.tracking_brakes;
     brake_and_replan(sim);  // go on with the careful moves of a poorly tracked agent
     return;
   }
@@ -87,6 +90,7 @@ void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPla
     for (std::size_t j = *leg; j < path_.size(); ++j) {
       if (j >= *leg + 2 && ahead_m > horizon_m) break;
       if (!planner.segment_clear(view, from, path_[j].position)) {
+        ++stats_.blocked_brakes;
         brake_and_replan(sim);  // at rest: plan again from there
         return;
       }
@@ -114,6 +118,13 @@ void MoveExecutor::brake_and_replan(FlightSimulator& sim) {
   braking_ = true;
   pending_.clear();
   phase_ = Phase::kPlan;
+}
+
+void MoveExecutor::count_arrival() {
+  if (!path_.empty())
+    ++(pending_.empty() ? stats_.paths_ended : stats_.paths_ended_before_planned_move);
+  else if ((goal_.position - move_start_).norm() > 1e-9)
+    ++stats_.rest_to_rest_moves;
 }
 
 void MoveExecutor::apply_correction(const geometry::SE3& C) {
@@ -151,7 +162,7 @@ void MoveExecutor::plan_ahead(FlightSimulator& sim, AgentView& view, Exploration
     pending_ = legs;  // flown from the end, after a stop
     return;
   }
-  ++extensions_;
+  ++stats_.path_extensions;
   path_ = {end};
   path_.insert(path_.end(), legs.begin(), legs.end());
   goal_ = path_.back();
@@ -175,6 +186,8 @@ void MoveExecutor::plan(FlightSimulator& sim, AgentView& view, ExplorationPlanne
     goal_ = planner.next(
         view, well_tracked ? std::nullopt : std::optional(config_.max_segment_few_landmarks_m));
   }
+  move_start_ = agent.position;
+  if ((goal_.position - move_start_).norm() < 1e-9) ++stats_.moves_in_place;
   const Eigen::Vector2d move = (goal_.position - agent.position).head<2>();
   const double unfaced_max_m =
       well_tracked ? config_.turn_min_distance_m : config_.turn_min_distance_few_landmarks_m;

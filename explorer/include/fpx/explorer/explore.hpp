@@ -37,6 +37,7 @@ struct ExploreResult {
   SimulationResult simulation;
   PlannerStats planner;
   PlannerTiming timing;
+  ExecutorStats executor;  ///< why the flights came to rest
   /// Per simulated second: fraction of the plan's free area observed [-].
   std::vector<double> observed_fraction;
   /// Per simulated second: fraction of the plan's wall length observed [-].

@@ -55,7 +55,9 @@ std::string format_simulation_summary(const SimulationRunInfo& info, const Simul
 std::string format_exploration_summary(const ExplorationRunInfo& info, const ExploreResult& result);
 /// coverage.csv: t_s, free_area_fraction, wall_length_fraction per simulated second.
 std::string format_coverage_csv(const ExploreResult& result);
-std::string format_planner_json(const std::string& planner, const PlannerStats& stats);
+/// planner.json: the planner's counts and, under "executor", why the flights came to rest.
+std::string format_planner_json(const std::string& planner, const PlannerStats& stats,
+                                const ExecutorStats& executor);
 
 /// Writes the run logs and summary.json into `dir` (created if missing).
 void write_simulation_outputs(const std::string& dir, const SimulationRunInfo& info,
@@ -69,5 +71,7 @@ void write_exploration_outputs(const std::string& dir, const ExplorationRunInfo&
 nlohmann::ordered_json planar_error_json(const evaluation::PlanarError& e);
 nlohmann::ordered_json localization_updates_json(const FloorPlanReferenceStats& stats);
 nlohmann::ordered_json loop_closure_json(const LoopClosureStats& stats);
+/// planner.json's "executor" object, also the Python result's.
+nlohmann::ordered_json executor_json(const ExecutorStats& stats);
 
 }  // namespace fpx::explorer

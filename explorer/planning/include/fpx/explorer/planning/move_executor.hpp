@@ -100,6 +100,22 @@ struct ContinuousFlightConfig {
 MoveExecutorConfig with_continuous_flight(MoveExecutorConfig config,
                                           const ContinuousFlightConfig& flight);
 
+/// Why the executor's flights came to rest over a run, and how often a path
+/// flew on instead: where the stops of a run come from [-].
+struct ExecutorStats {
+  std::size_t rest_to_rest_moves = 0;  ///< moves (not in place) flown rest to rest, one leg each
+  std::size_t moves_in_place = 0;      ///< the planner's move was a turn or a hover in place
+  std::size_t refused_after_turn = 0;  ///< the camera, turned to face a move, showed it blocked
+  std::size_t paths_ended = 0;         ///< fly-through paths ended with nothing planned ahead
+  /// ... whose next move was planned ahead but is flown after the stop (a
+  /// short step, or a path that could not be extended).
+  std::size_t paths_ended_before_planned_move = 0;
+  std::size_t tracking_brakes =
+      0;                           ///< braked: the VIO tracked fewer than fly_through_min_landmarks
+  std::size_t blocked_brakes = 0;  ///< braked: a leg checked on the way was blocked
+  std::size_t path_extensions = 0;  ///< paths extended on the way, flown on without a stop
+};
+
 class MoveExecutor {
  public:
   explicit MoveExecutor(const MoveExecutorConfig& config) : config_(config) {}
@@ -117,8 +133,7 @@ class MoveExecutor {
   /// A loop closure moved the estimate (T_W_B_est' = C T_W_B_est): the
   /// fly-through path in flight and the moves planned ahead move with it.
   void apply_correction(const geometry::SE3& C);
-  /// Fly-through paths extended on the way (plan_ahead_m) [-].
-  std::size_t extensions() const { return extensions_; }
+  const ExecutorStats& stats() const { return stats_; }
 
  private:
   void plan(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner);
@@ -131,6 +146,8 @@ class MoveExecutor {
   bool tracking_allows_flying_on(const FlightSimulator& sim, const AgentView& view);
   // Brakes the path in flight; the next step plans again at rest.
   void brake_and_replan(FlightSimulator& sim);
+  // Counts the end of the move or path just flown.
+  void count_arrival();
 
   enum class Phase { kPlan, kTurned, kLooking, kFlying };
   MoveExecutorConfig config_;
@@ -148,7 +165,8 @@ class MoveExecutor {
   std::optional<TrackingDip> dip_;
   bool planned_ahead_ = false;     // this path's end was planned past already
   std::vector<Waypoint> pending_;  // planned ahead but not flown on: the next move, legs after it
-  std::size_t extensions_ = 0;
+  Eigen::Vector3d move_start_ = Eigen::Vector3d::Zero();  // where the move in flight began
+  ExecutorStats stats_;
   double look_until_ = 0.0;  // hover until this simulated time [s]
 };
 
