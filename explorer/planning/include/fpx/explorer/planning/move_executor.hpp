@@ -110,9 +110,8 @@ struct ExecutorStats {
   /// ... whose next move was planned ahead but is flown after the stop (a
   /// short step, or a path that could not be extended).
   std::size_t paths_ended_before_planned_move = 0;
-  std::size_t tracking_brakes =
-      0;                           ///< braked: the VIO tracked fewer than fly_through_min_landmarks
-  std::size_t blocked_brakes = 0;  ///< braked: a leg checked on the way was blocked
+  std::size_t tracking_brakes = 0;  ///< braked: the VIO tracked too few landmarks
+  std::size_t blocked_brakes = 0;   ///< braked: a leg checked on the way was blocked
   std::size_t path_extensions = 0;  ///< paths extended on the way, flown on without a stop
 };
 
