@@ -109,8 +109,9 @@ void add_explore_command(CLI::App& app) {
       "or a preset YAML) "
       "explores the environment on the agent's drifting estimate and its own OctoMap for a "
       "simulated duration. Writes the simulation's run logs, coverage.csv (t_s, "
-      "free_area_fraction, wall_length_fraction per simulated second), planner.json and "
-      "summary.json into DIR.");
+      "free_area_fraction, wall_length_fraction per simulated second), planner.json (the "
+      "planner's counts; under \"executor\" why the flights came to rest) and summary.json "
+      "into DIR.");
   add_import_options(*c, o->env, "--env");
   c->add_option("--planner", o->planner, "Planner preset name (assets/planners/) or YAML file")
       ->capture_default_str();
