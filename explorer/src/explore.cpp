@@ -280,7 +280,8 @@ ExploreResult explore_fuel(const World& world, const ExploreConfig& config, std:
     flight.executor = with_continuous_flight(
         config.executor,
         {fuel.corner_deviation_max_m, fuel.plan_ahead_m, fuel.blind_corner_speed_mps,
-         fuel.tracking_dip_fly_on_m, static_cast<std::size_t>(fuel.fly_through_min_landmarks)});
+         fuel.tracking_dip_fly_on_m, static_cast<std::size_t>(fuel.fly_through_min_landmarks),
+         fuel.single_legs_as_paths});
   Run run(world, flight, seed);
   return run.fly(planner, progress);
 }

@@ -60,6 +60,7 @@ class Scripted final : public ExplorationPlanner {
   void think(AgentView&) override { ++thoughts; }
   std::optional<Waypoint> next_ahead(AgentView& view) override {
     ahead_directions.push_back(view.flight_direction());
+    if (answers_ahead && k_ < route_.size()) return route_[k_++];
     return std::nullopt;  // stop at the path's end
   }
   Waypoint next(AgentView& view, std::optional<double>) override {
@@ -74,6 +75,7 @@ class Scripted final : public ExplorationPlanner {
     return !blocked_end || (b - *blocked_end).norm() > 1e-9;
   }
   std::optional<Eigen::Vector3d> blocked_end;  // legs ending here are refused
+  bool answers_ahead = false;                  // next_ahead hands out the route's next move
   int thoughts = 0, decisions = 0, checks = 0;
   double last_time_s = 0.0;
   std::vector<Eigen::Vector3d> ahead_directions;  // AgentView::flight_direction() in next_ahead
@@ -222,6 +224,51 @@ TEST(MoveExecutor, ThePlannedEndCarriesTheDirectionOfTheLastLeg) {
   for (const Eigen::Vector3d& d : planner.ahead_directions)
     EXPECT_LT((d - Eigen::Vector3d::UnitY()).norm(), 1e-9) << d.transpose();
   EXPECT_EQ(planner.largest_direction_at_rest, 0.0);
+}
+
+// Two single legs, 4 m east, then 4 m north handed out when the executor
+// plans ahead (fly_through_min_landmarks 0: no tracking dip) [-].
+ExploreResult east_then_north_single_legs(bool single_legs_as_paths) {
+  const World world = ring_room();
+  const Eigen::Vector3d start = world.start().position;
+  Scripted planner({{start + Eigen::Vector3d(4.0, 0.0, 0.0), 0.0},
+                    {start + Eigen::Vector3d(4.0, 4.0, 0.0), 1.57}});
+  planner.answers_ahead = true;
+  ExploreConfig c;
+  ContinuousFlightConfig flight;
+  flight.fly_through_min_landmarks = 0;
+  flight.single_legs_as_paths = single_legs_as_paths;
+  c.executor = with_continuous_flight(c.executor, flight);
+  c.executor.well_tracked_min_landmarks = 0;
+  c.simulation.follow = FollowMode::kEstimate;
+  c.duration_s = 20.0;
+  return explore(world, c, 3, planner);
+}
+
+// The smallest step between logged estimates within 0.5 m of `corner` [m].
+double smallest_step_near(const ExploreResult& r, const Eigen::Vector3d& corner) {
+  const std::vector<geometry::SE3>& poses = r.simulation.estimate.poses;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 1; k < poses.size(); ++k)
+    if ((poses[k].translation - corner).norm() < 0.5)
+      smallest = std::min(smallest, (poses[k].translation - poses[k - 1].translation).norm());
+  return smallest;
+}
+
+// Flown as a one-leg path, the first leg is extended through the corner by
+// the move planned ahead of its end and the MAV does not stop there; flown
+// rest to rest, both legs end at rest and nothing is planned ahead.
+TEST(MoveExecutor, ASingleLegFlownAsAPathIsExtendedThroughTheCornerWithoutAStop) {
+  const Eigen::Vector3d corner = ring_room().start().position + Eigen::Vector3d(4.0, 0.0, 0.0);
+  const ExploreResult as_path = east_then_north_single_legs(true);
+  EXPECT_EQ(as_path.executor.path_extensions, 1u);
+  EXPECT_EQ(as_path.executor.paths_ended, 1u);
+  EXPECT_EQ(as_path.executor.rest_to_rest_moves, 0u);
+  EXPECT_GT(smallest_step_near(as_path, corner), 0.015);  // over 0.15 m/s at 10 Hz: no stop
+  const ExploreResult rest_to_rest = east_then_north_single_legs(false);
+  EXPECT_EQ(rest_to_rest.executor.rest_to_rest_moves, 2u);
+  EXPECT_EQ(rest_to_rest.executor.path_extensions + rest_to_rest.executor.paths_ended, 0u);
+  EXPECT_LT(smallest_step_near(rest_to_rest, corner), 1e-3);
 }
 
 TEST(FrontierCellPlanner, ExploresTheRingRoom) {

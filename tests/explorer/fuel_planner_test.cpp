@@ -254,6 +254,21 @@ TEST(FuelTour, TheRefinementPicksTheCheapestChainOfViewpoints) {
             (std::vector<std::size_t>{1, 0}));  // 3.16 + 2.24 + 4 = 9.4 < 2 + 5 + 4 = 11
 }
 
+TEST(FuelTour, ViewpointsNearerThanTheMinimumDistanceAreSkippedUnlessAllAre) {
+  // Candidates best first, 0.1, 1.0, 2.0 and 3.0 m from the agent; the 2 m one unreachable.
+  const Eigen::Vector3d agent{0, 0, 1};
+  const std::vector<Waypoint> candidates = {
+      {{0.1, 0, 1}, 0.0}, {{0, 1.0, 1}, 0.0}, {{-2.0, 0, 1}, 0.0}, {{0, -3.0, 1}, 0.0}};
+  const std::vector<bool> reachable = {true, true, false, true};
+  using Indices = std::vector<std::size_t>;
+  EXPECT_EQ(usable_viewpoints(candidates, reachable, agent, 0.0), (Indices{0, 1, 3}));
+  EXPECT_EQ(usable_viewpoints(candidates, reachable, agent, 0.75), (Indices{1, 3}));
+  EXPECT_EQ(usable_viewpoints(candidates, reachable, agent, 1.5), (Indices{3}));
+  // All reachable ones nearer: every reachable one, best first (FUEL's fallback).
+  EXPECT_EQ(usable_viewpoints(candidates, reachable, agent, 5.0), (Indices{0, 1, 3}));
+  EXPECT_EQ(usable_viewpoints(candidates, {false, false, false, false}, agent, 0.75), Indices{});
+}
+
 TEST(FuelPreset, TheBuiltInPresetIsFuelAndTreeKeysAreRejected) {
   const PlannerConfig c = load_planner_preset("fuel");
   EXPECT_EQ(c.kind, PlannerKind::kFuel);

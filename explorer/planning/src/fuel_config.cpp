@@ -55,6 +55,8 @@ void FuelConfig::validate() const {
   require(min_visible_cells >= 1, "min_visible_cells", ">= 1");
   require(max_evaluated_cells >= 1, "max_evaluated_cells", ">= 1");
   require(non_negative(visited_radius_m), "visited_radius_m", "a finite number >= 0");
+  require(non_negative(min_viewpoint_distance_m), "min_viewpoint_distance_m",
+          "a finite number >= 0");
   require(tsp_iterations >= 0, "tsp_iterations", ">= 0");
   require(refined_clusters >= 1, "refined_clusters", ">= 1");
   require(non_negative(grid_margin_m), "grid_margin_m", "a finite number >= 0");

@@ -26,12 +26,17 @@ double heading(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
   return std::atan2(to.y() - from.y(), to.x() - from.x());
 }
 
-// The viewpoint of a cluster the tour uses: its best one reachable from the agent.
-std::optional<std::size_t> reachable_viewpoint(const PathGrid& grid, const DistanceField& field,
-                                               const FrontierCluster& c) {
-  for (std::size_t k = 0; k < c.viewpoints.size(); ++k)
-    if (std::isfinite(grid.distance(field, c.viewpoints[k].pose.position.head<2>()))) return k;
-  return std::nullopt;
+// usable_viewpoints of `c` from `agent` over the path grid's distance field.
+std::vector<std::size_t> usable_viewpoints(const PathGrid& grid, const DistanceField& field,
+                                           const FrontierCluster& c, const Eigen::Vector3d& agent,
+                                           double min_distance_m) {
+  std::vector<Waypoint> candidates;
+  std::vector<bool> reachable;
+  for (const FuelViewpoint& v : c.viewpoints) {
+    candidates.push_back(v.pose);
+    reachable.push_back(std::isfinite(grid.distance(field, v.pose.position.head<2>())));
+  }
+  return usable_viewpoints(candidates, reachable, agent, min_distance_m);
 }
 
 }  // namespace
@@ -217,6 +222,7 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
   const DistanceField field = grid.distances_from(start);
   // The tour's nodes: clusters with a reachable viewpoint.
   std::vector<const FrontierCluster*> nodes;
+  std::vector<std::vector<std::size_t>> node_usable;  // usable_viewpoints, best first
   std::vector<Waypoint> node_view;
   std::vector<double> from_agent;
   const auto time = [&](double length, double yaw_a, double yaw_b) {
@@ -227,13 +233,16 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
     return time_from_agent(length, agent, to, direction, config_.direction_weight_s_per_rad,
                            mav_.v_max, mav_.yaw_rate_max);
   };
-  for (const FrontierCluster& c : all)
-    if (const auto k = reachable_viewpoint(grid, field, c)) {
-      const Waypoint& v = c.viewpoints[*k].pose;
-      nodes.push_back(&c);
-      node_view.push_back(v);
-      from_agent.push_back(time_from(grid.distance(field, v.position.head<2>()), v));
-    }
+  for (const FrontierCluster& c : all) {
+    std::vector<std::size_t> usable =
+        usable_viewpoints(grid, field, c, agent.position, config_.min_viewpoint_distance_m);
+    if (usable.empty()) continue;
+    const Waypoint& v = c.viewpoints[usable.front()].pose;
+    nodes.push_back(&c);
+    node_usable.push_back(std::move(usable));
+    node_view.push_back(v);
+    from_agent.push_back(time_from(grid.distance(field, v.position.head<2>()), v));
+  }
   if (nodes.empty()) return false;
   fill_pair_lengths(grid, nodes, node_view);
   const std::vector<std::size_t> tour = solve_global_tour(
@@ -247,14 +256,13 @@ bool FuelPlanner::plan(AgentView& view, const Waypoint& agent) {
         return time(length, node_view[i].yaw, node_view[j].yaw);
       },
       config_.tsp_iterations);
-  // Local refinement over the first clusters' reachable viewpoints.
+  // Local refinement over the first clusters' usable viewpoints.
   const std::size_t refined =
       std::min(tour.size(), static_cast<std::size_t>(config_.refined_clusters));
   std::vector<std::vector<Waypoint>> layers(refined);
   for (std::size_t k = 0; k < refined; ++k)
-    for (const FuelViewpoint& v : nodes[tour[k]]->viewpoints)
-      if (std::isfinite(grid.distance(field, v.pose.position.head<2>())))
-        layers[k].push_back(v.pose);
+    for (const std::size_t v : node_usable[tour[k]])
+      layers[k].push_back(nodes[tour[k]]->viewpoints[v].pose);
   const std::optional<Waypoint> then =
       tour.size() > refined ? std::optional(node_view[tour[refined]]) : std::nullopt;
   const std::vector<std::size_t> chosen =

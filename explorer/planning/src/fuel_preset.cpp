@@ -26,6 +26,7 @@ PresetFields fuel_fields(const std::string& path, PlannerConfig& c) {
   fields.boolean("fly_through_corners", f.fly_through_corners);
   fields.number("corner_deviation_max_m", f.corner_deviation_max_m);
   fields.number("plan_ahead_m", f.plan_ahead_m);
+  fields.boolean("single_legs_as_paths", f.single_legs_as_paths);
   fields.number("blind_corner_speed_mps", f.blind_corner_speed_mps);
   fields.number("tracking_dip_fly_on_m", f.tracking_dip_fly_on_m);
   fields.integer("fly_through_min_landmarks", f.fly_through_min_landmarks);
@@ -42,6 +43,7 @@ PresetFields fuel_fields(const std::string& path, PlannerConfig& c) {
   fields.integer("min_visible_cells", f.min_visible_cells);
   fields.integer("max_evaluated_cells", f.max_evaluated_cells);
   fields.number("visited_radius_m", f.visited_radius_m);
+  fields.number("min_viewpoint_distance_m", f.min_viewpoint_distance_m);
   fields.integer("tsp_iterations", f.tsp_iterations);
   fields.integer("refined_clusters", f.refined_clusters);
   fields.number("grid_margin_m", f.grid_margin_m);

@@ -66,6 +66,20 @@ std::vector<std::size_t> solve_global_tour(
   return order;
 }
 
+std::vector<std::size_t> usable_viewpoints(const std::vector<Waypoint>& candidates,
+                                           const std::vector<bool>& reachable,
+                                           const Eigen::Vector3d& agent, double min_distance_m) {
+  std::vector<std::size_t> near;
+  std::vector<std::size_t> far;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    if (!reachable[k]) continue;
+    const bool far_enough = (candidates[k].position - agent).norm() >= min_distance_m;
+    (far_enough ? far : near).push_back(k);
+  }
+  if (!far.empty()) return far;
+  return near;
+}
+
 std::vector<std::size_t> refine_viewpoints(const Waypoint& agent,
                                            const std::vector<std::vector<Waypoint>>& layers,
                                            const std::optional<Waypoint>& then,

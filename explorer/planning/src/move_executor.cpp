@@ -17,6 +17,7 @@ MoveExecutorConfig with_continuous_flight(MoveExecutorConfig config,
   config.plan_ahead_m = flight.plan_ahead_m;
   config.tracking_dip_fly_on_m = flight.tracking_dip_fly_on_m;
   config.fly_through_min_landmarks = flight.fly_through_min_landmarks;
+  config.single_legs_as_paths = flight.single_legs_as_paths;
   return config;
 }
 
@@ -70,7 +71,7 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
 
 void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
   if (path_.empty() || braking_) return;
-  if (!tracking_allows_flying_on(sim, view)) {
+  if (!single_leg_ && !tracking_allows_flying_on(sim, view)) {
     ++stats_.tracking_brakes;
     brake_and_replan(sim);  // go on with the careful moves of a poorly tracked agent
     return;
@@ -121,10 +122,18 @@ void MoveExecutor::brake_and_replan(FlightSimulator& sim) {
 }
 
 void MoveExecutor::count_arrival() {
-  if (!path_.empty())
+  if (single_leg_ && pending_.empty())
+    ++stats_.rest_to_rest_moves;  // a single leg, flown as one
+  else if (!path_.empty())
     ++(pending_.empty() ? stats_.paths_ended : stats_.paths_ended_before_planned_move);
   else if ((goal_.position - move_start_).norm() > 1e-9)
     ++stats_.rest_to_rest_moves;
+}
+
+Eigen::Vector3d MoveExecutor::path_end_direction() const {
+  if (path_.size() != 1) return last_leg_direction(path_);
+  const Eigen::Vector3d leg = path_.back().position - move_start_;  // a single leg
+  return leg.norm() > 1e-9 ? Eigen::Vector3d(leg.normalized()) : Eigen::Vector3d::Zero();
 }
 
 void MoveExecutor::apply_correction(const geometry::SE3& C) {
@@ -143,7 +152,7 @@ void MoveExecutor::plan_ahead(FlightSimulator& sim, AgentView& view, Exploration
     return;
   if (sim.next_scan_tick() != sim.ticks()) return;  // asked again with every depth image
   const Waypoint end = path_.back();
-  AgentView from_end(sim, end, last_leg_direction(path_));
+  AgentView from_end(sim, end, path_end_direction());
   const std::optional<Waypoint> ahead_move = planner.next_ahead(from_end);
   if (!ahead_move) return;  // not yet: the planner would stop there
   planned_ahead_ = true;
@@ -163,6 +172,7 @@ void MoveExecutor::plan_ahead(FlightSimulator& sim, AgentView& view, Exploration
     return;
   }
   ++stats_.path_extensions;
+  single_leg_ = false;
   path_ = {end};
   path_.insert(path_.end(), legs.begin(), legs.end());
   goal_ = path_.back();
@@ -174,6 +184,7 @@ void MoveExecutor::plan(FlightSimulator& sim, AgentView& view, ExplorationPlanne
   braking_ = false;
   dip_.reset();
   planned_ahead_ = false;
+  single_leg_ = false;
   const Waypoint agent = view.estimate();
   // A well-tracked move may be long, short and unfaced, and may yaw on the way.
   const bool well_tracked = view.tracked_landmarks() >= config_.well_tracked_min_landmarks;
@@ -230,6 +241,14 @@ bool MoveExecutor::fly(FlightSimulator& sim, AgentView& view, ExplorationPlanner
       sim.command_path(path, config_.corners, flight_cone_);
       path_ = path;
       goal_ = path.back();  // its view yaw is turned to at the end
+      return true;
+    }
+    const double leg_m = (goal_.position - move_start_).norm();
+    if (config_.single_legs_as_paths && config_.plan_ahead_m > 0.0 &&
+        leg_m > config_.turn_min_distance_m) {
+      sim.command_path(path, config_.corners, flight_cone_);
+      path_ = path;
+      single_leg_ = true;
       return true;
     }
   }

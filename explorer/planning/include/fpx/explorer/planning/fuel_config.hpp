@@ -38,6 +38,10 @@ struct FuelConfig {
   /// MAV is this far plus its braking distance from it, and flown on without
   /// a stop (FUEL's replanning before the trajectory ends) [m]; 0: stop.
   double plan_ahead_m = 2.0;
+  /// A well-tracked single leg over 0.5 m is flown as a one-leg path, so that
+  /// the next route is planned ahead of its end and flown on
+  /// (MoveExecutorConfig's single_legs_as_paths); false: rest to rest [-].
+  bool single_legs_as_paths = false;
   /// Corners into a leg no depth image has looked along yet are flown this
   /// slowly at most, to stop within 10 cm when the first image shows it blocked [m/s].
   double blind_corner_speed_mps = 0.45;
@@ -65,6 +69,11 @@ struct FuelConfig {
   int max_evaluated_cells = 40;    ///< cells per cluster a viewpoint is scored on [-]
   double visited_radius_m =
       1.0;  ///< new clusters this near a reached target's cluster: dropped [m]
+  /// The tour and the refinement use a cluster's viewpoints at least this far
+  /// from the agent, or all of them when every one is nearer (FUEL's
+  /// min_candidate_dist, 0.75 m there): a tour planned at a viewpoint whose
+  /// cluster was split does not send the MAV to where it stands [m], >= 0.
+  double min_viewpoint_distance_m = 0.0;
 
   // The tour and the local refinement.
   /// FUEL's motion consistency (w_c of eq. 4): each second per radian the

@@ -35,6 +35,16 @@ std::vector<std::size_t> solve_global_tour(
     const std::vector<double>& from_agent,
     const std::function<double(std::size_t, std::size_t)>& between, int tsp_iterations);
 
+/// The viewpoints of a cluster the tour and the refinement may use, best
+/// first: of `candidates` (best first; `reachable[k]` whether the agent's
+/// path grid reaches candidate k) the reachable ones at least
+/// `min_distance_m` [m] from `agent`, or every reachable one when all are
+/// nearer (FUEL's min_candidate_dist: a tour planned at a viewpoint whose
+/// cluster was split does not choose the place the MAV stands at again).
+std::vector<std::size_t> usable_viewpoints(const std::vector<Waypoint>& candidates,
+                                           const std::vector<bool>& reachable,
+                                           const Eigen::Vector3d& agent, double min_distance_m);
+
 /// The cost of a move between two poses [s] (infinity: no path).
 using PoseCost = std::function<double(const Waypoint&, const Waypoint&)>;
 

@@ -77,6 +77,13 @@ struct MoveExecutorConfig {
   /// is extended through it instead of stopping there (FUEL replans before
   /// the end of its trajectory). <= 0: every path ends at rest [m].
   double plan_ahead_m = 0.0;
+  /// With fly_through_corners and plan_ahead_m: a well-tracked move of a
+  /// single leg longer than turn_min_distance_m is flown as a one-leg path,
+  /// so that the next move can be planned ahead of its end and flown on
+  /// (FUEL replans before its trajectory ends). Until it is extended it does
+  /// not brake at a tracking dip, as the rest-to-rest leg it replaces does
+  /// not; false: single legs are flown rest to rest [-].
+  bool single_legs_as_paths = false;
   CornerPathConfig corners;  ///< the corner blends of a fly-through path
 
   /// How far off the move the camera may point during a well-tracked
@@ -94,6 +101,7 @@ struct ContinuousFlightConfig {
   double blind_corner_speed_mps = 0.45;        ///< braking distance 10 cm at 1 m/s^2 [m/s], >= 0
   double tracking_dip_fly_on_m = 0.0;          ///< MoveExecutorConfig's [m], >= 0
   std::size_t fly_through_min_landmarks = 12;  ///< MoveExecutorConfig's [-]
+  bool single_legs_as_paths = false;           ///< MoveExecutorConfig's [-]
 };
 
 /// `config` flying continuously.
@@ -147,6 +155,8 @@ class MoveExecutor {
   void brake_and_replan(FlightSimulator& sim);
   // Counts the end of the move or path just flown.
   void count_arrival();
+  // The unit direction the path in flight ends in; zero without one.
+  Eigen::Vector3d path_end_direction() const;
 
   enum class Phase { kPlan, kTurned, kLooking, kFlying };
   MoveExecutorConfig config_;
@@ -163,6 +173,7 @@ class MoveExecutor {
   };
   std::optional<TrackingDip> dip_;
   bool planned_ahead_ = false;     // this path's end was planned past already
+  bool single_leg_ = false;        // the path in flight is a single leg not yet extended
   std::vector<Waypoint> pending_;  // planned ahead but not flown on: the next move, legs after it
   Eigen::Vector3d move_start_ = Eigen::Vector3d::Zero();  // where the move in flight began
   ExecutorStats stats_;
