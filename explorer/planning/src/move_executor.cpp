@@ -236,19 +236,16 @@ bool MoveExecutor::fly(FlightSimulator& sim, AgentView& view, ExplorationPlanner
     std::vector<Waypoint> ahead;
     ahead.swap(pending_);  // legs planned ahead with this move, if any
     if (ahead.empty()) ahead = planner.legs_ahead(view, goal_, config_.fly_through_max_legs - 1);
-    if (!ahead.empty()) {
+    // A single leg becomes a one-leg path only when it can be planned past.
+    const bool single_leg_path =
+        ahead.empty() && config_.single_legs_as_paths && config_.plan_ahead_m > 0.0 &&
+        (goal_.position - move_start_).norm() > config_.turn_min_distance_m;
+    if (!ahead.empty() || single_leg_path) {
       path.insert(path.end(), ahead.begin(), ahead.end());
       sim.command_path(path, config_.corners, flight_cone_);
       path_ = path;
       goal_ = path.back();  // its view yaw is turned to at the end
-      return true;
-    }
-    const double leg_m = (goal_.position - move_start_).norm();
-    if (config_.single_legs_as_paths && config_.plan_ahead_m > 0.0 &&
-        leg_m > config_.turn_min_distance_m) {
-      sim.command_path(path, config_.corners, flight_cone_);
-      path_ = path;
-      single_leg_ = true;
+      single_leg_ = single_leg_path;
       return true;
     }
   }
