@@ -227,8 +227,9 @@ TEST(MoveExecutor, ThePlannedEndCarriesTheDirectionOfTheLastLeg) {
 }
 
 // Two single legs, 4 m east, then 4 m north handed out when the executor
-// plans ahead (fly_through_min_landmarks 0: no tracking dip) [-].
-ExploreResult east_then_north_single_legs(bool single_legs_as_paths) {
+// plans ahead; fly_through_min_landmarks 0: no tracking dip [-].
+ExploreResult east_then_north_single_legs(bool single_legs_as_paths,
+                                          std::size_t fly_through_min_landmarks = 0) {
   const World world = ring_room();
   const Eigen::Vector3d start = world.start().position;
   Scripted planner({{start + Eigen::Vector3d(4.0, 0.0, 0.0), 0.0},
@@ -236,7 +237,7 @@ ExploreResult east_then_north_single_legs(bool single_legs_as_paths) {
   planner.answers_ahead = true;
   ExploreConfig c;
   ContinuousFlightConfig flight;
-  flight.fly_through_min_landmarks = 0;
+  flight.fly_through_min_landmarks = fly_through_min_landmarks;
   flight.single_legs_as_paths = single_legs_as_paths;
   c.executor = with_continuous_flight(c.executor, flight);
   c.executor.well_tracked_min_landmarks = 0;
@@ -269,6 +270,28 @@ TEST(MoveExecutor, ASingleLegFlownAsAPathIsExtendedThroughTheCornerWithoutAStop)
   EXPECT_EQ(rest_to_rest.executor.rest_to_rest_moves, 2u);
   EXPECT_EQ(rest_to_rest.executor.path_extensions + rest_to_rest.executor.paths_ended, 0u);
   EXPECT_LT(smallest_step_near(rest_to_rest, corner), 1e-3);
+}
+
+// Every tracking count a dip: the one-leg path brakes at once, as every
+// path does; the rest-to-rest leg it replaces flies to its end (4 m east).
+TEST(MoveExecutor, ASingleLegFlownAsAPathBrakesAtATrackingDip) {
+  const std::size_t every_count_a_dip = std::numeric_limits<std::size_t>::max();
+  const Eigen::Vector3d start = ring_room().start().position;
+  const ExploreResult as_path = east_then_north_single_legs(true, every_count_a_dip);
+  EXPECT_GE(as_path.executor.tracking_brakes, 1u);
+  EXPECT_EQ(as_path.executor.path_extensions, 0u);
+  const ExploreResult rest_to_rest = east_then_north_single_legs(false, every_count_a_dip);
+  EXPECT_EQ(rest_to_rest.executor.tracking_brakes, 0u);
+  EXPECT_EQ(rest_to_rest.executor.rest_to_rest_moves, 2u);
+  const auto farthest = [&start](const ExploreResult& r) {
+    double d = 0.0;
+    for (const geometry::SE3& T_W_B : r.simulation.estimate.poses)
+      d = std::max(d, (T_W_B.translation - start).norm());
+    return d;
+  };
+  // Braked at once: within the braking distance v_max^2 / (2 a_max) = 0.5 m.
+  EXPECT_LT(farthest(as_path), 0.6);
+  EXPECT_GT(farthest(rest_to_rest), 5.5);  // both legs flown: (4, 4) m is 5.66 m away
 }
 
 TEST(FrontierCellPlanner, ExploresTheRingRoom) {

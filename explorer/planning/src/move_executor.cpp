@@ -71,7 +71,7 @@ void MoveExecutor::step(FlightSimulator& sim, AgentView& view, ExplorationPlanne
 
 void MoveExecutor::monitor(FlightSimulator& sim, AgentView& view, ExplorationPlanner& planner) {
   if (path_.empty() || braking_) return;
-  if (!single_leg_ && !tracking_allows_flying_on(sim, view)) {
+  if (!tracking_allows_flying_on(sim, view)) {
     ++stats_.tracking_brakes;
     brake_and_replan(sim);  // go on with the careful moves of a poorly tracked agent
     return;

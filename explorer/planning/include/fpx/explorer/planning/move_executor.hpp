@@ -80,9 +80,9 @@ struct MoveExecutorConfig {
   /// With fly_through_corners and plan_ahead_m: a well-tracked move of a
   /// single leg longer than turn_min_distance_m is flown as a one-leg path,
   /// so that the next move can be planned ahead of its end and flown on
-  /// (FUEL replans before its trajectory ends). Until it is extended it does
-  /// not brake at a tracking dip, as the rest-to-rest leg it replaces does
-  /// not; false: single legs are flown rest to rest [-].
+  /// (FUEL replans before its trajectory ends). Like every path it brakes at
+  /// a tracking dip, where the rest-to-rest leg it replaces flies on to its
+  /// end; false: single legs are flown rest to rest [-].
   bool single_legs_as_paths = false;
   CornerPathConfig corners;  ///< the corner blends of a fly-through path
 
@@ -173,7 +173,7 @@ class MoveExecutor {
   };
   std::optional<TrackingDip> dip_;
   bool planned_ahead_ = false;     // this path's end was planned past already
-  bool single_leg_ = false;        // the path in flight is a single leg not yet extended
+  bool single_leg_ = false;        // the path in flight is a single leg not yet extended (stats)
   std::vector<Waypoint> pending_;  // planned ahead but not flown on: the next move, legs after it
   Eigen::Vector3d move_start_ = Eigen::Vector3d::Zero();  // where the move in flight began
   ExecutorStats stats_;
