@@ -15,3 +15,8 @@ max_leg_m: 4.0
 # Stuck after its quarter turns, it asks for its map to be built again from
 # its kept depth images at the poses the loop closures have corrected.
 rebuild_map_when_stuck: true
+# FUEL's min_candidate_dist: a cluster's viewpoint at least 0.75 m away.
+min_viewpoint_distance_m: 0.75
+# A well-tracked single leg is flown as a one-leg path, so that the next
+# route is planned ahead of its end and flown on without a stop.
+single_legs_as_paths: true

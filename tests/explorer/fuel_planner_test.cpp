@@ -319,6 +319,8 @@ TEST(FuelPreset, TheBuiltInPresetIsFuelAndTreeKeysAreRejected) {
     EXPECT_TRUE(read_planner_preset(bad.string()).fuel.hold_height_above_floor);
   }
   EXPECT_FALSE(load_planner_preset("fuel").fuel.hold_height_above_floor);
+  EXPECT_TRUE(load_planner_preset("fuel").fuel.single_legs_as_paths);
+  EXPECT_DOUBLE_EQ(load_planner_preset("fuel").fuel.min_viewpoint_distance_m, 0.75);
   {
     std::ofstream(bad) << "name: f\nplanner: fuel\nmap_fusion: fuel\n";
     EXPECT_EQ(read_planner_preset(bad.string()).fuel.map_fusion, FuelMapFusion::kFuel);
