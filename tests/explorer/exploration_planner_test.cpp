@@ -125,15 +125,18 @@ struct EastThenNorth {
   }
 };
 
-// The farthest the estimate gets from the start along EastThenNorth [m].
-double farthest_along_path(const ExploreConfig& c) {
-  EastThenNorth flight;
-  const ExploreResult r = flight.fly(c);
-  const Eigen::Vector3d start = flight.world.start().position;
+// The farthest the estimate of run `r` gets from `start` [m].
+double farthest_from(const ExploreResult& r, const Eigen::Vector3d& start) {
   double farthest = 0.0;
   for (const geometry::SE3& T_W_B : r.simulation.estimate.poses)
     farthest = std::max(farthest, (T_W_B.translation - start).norm());
   return farthest;
+}
+
+// The farthest the estimate gets from the start along EastThenNorth [m].
+double farthest_along_path(const ExploreConfig& c) {
+  EastThenNorth flight;
+  return farthest_from(flight.fly(c), flight.world.start().position);
 }
 
 // Every tracking count a dip (fly_through_min_landmarks above any count).
@@ -283,15 +286,9 @@ TEST(MoveExecutor, ASingleLegFlownAsAPathBrakesAtATrackingDip) {
   const ExploreResult rest_to_rest = east_then_north_single_legs(false, every_count_a_dip);
   EXPECT_EQ(rest_to_rest.executor.tracking_brakes, 0u);
   EXPECT_EQ(rest_to_rest.executor.rest_to_rest_moves, 2u);
-  const auto farthest = [&start](const ExploreResult& r) {
-    double d = 0.0;
-    for (const geometry::SE3& T_W_B : r.simulation.estimate.poses)
-      d = std::max(d, (T_W_B.translation - start).norm());
-    return d;
-  };
   // Braked at once: within the braking distance v_max^2 / (2 a_max) = 0.5 m.
-  EXPECT_LT(farthest(as_path), 0.6);
-  EXPECT_GT(farthest(rest_to_rest), 5.5);  // both legs flown: (4, 4) m is 5.66 m away
+  EXPECT_LT(farthest_from(as_path, start), 0.6);
+  EXPECT_GT(farthest_from(rest_to_rest, start), 5.5);  // both legs flown: (4, 4) m is 5.66 m away
 }
 
 TEST(FrontierCellPlanner, ExploresTheRingRoom) {

@@ -122,8 +122,8 @@ void MoveExecutor::brake_and_replan(FlightSimulator& sim) {
 }
 
 void MoveExecutor::count_arrival() {
-  if (single_leg_ && pending_.empty())
-    ++stats_.rest_to_rest_moves;  // a single leg, flown as one
+  if (path_.size() == 1 && pending_.empty())
+    ++stats_.rest_to_rest_moves;  // a one-leg path never extended: a single leg, flown as one
   else if (!path_.empty())
     ++(pending_.empty() ? stats_.paths_ended : stats_.paths_ended_before_planned_move);
   else if ((goal_.position - move_start_).norm() > 1e-9)
@@ -172,7 +172,6 @@ void MoveExecutor::plan_ahead(FlightSimulator& sim, AgentView& view, Exploration
     return;
   }
   ++stats_.path_extensions;
-  single_leg_ = false;
   path_ = {end};
   path_.insert(path_.end(), legs.begin(), legs.end());
   goal_ = path_.back();
@@ -184,7 +183,6 @@ void MoveExecutor::plan(FlightSimulator& sim, AgentView& view, ExplorationPlanne
   braking_ = false;
   dip_.reset();
   planned_ahead_ = false;
-  single_leg_ = false;
   const Waypoint agent = view.estimate();
   // A well-tracked move may be long, short and unfaced, and may yaw on the way.
   const bool well_tracked = view.tracked_landmarks() >= config_.well_tracked_min_landmarks;
@@ -245,7 +243,6 @@ bool MoveExecutor::fly(FlightSimulator& sim, AgentView& view, ExplorationPlanner
       sim.command_path(path, config_.corners, flight_cone_);
       path_ = path;
       goal_ = path.back();  // its view yaw is turned to at the end
-      single_leg_ = single_leg_path;
       return true;
     }
   }

@@ -173,7 +173,6 @@ class MoveExecutor {
   };
   std::optional<TrackingDip> dip_;
   bool planned_ahead_ = false;     // this path's end was planned past already
-  bool single_leg_ = false;        // the path in flight is a single leg not yet extended (stats)
   std::vector<Waypoint> pending_;  // planned ahead but not flown on: the next move, legs after it
   Eigen::Vector3d move_start_ = Eigen::Vector3d::Zero();  // where the move in flight began
   ExecutorStats stats_;
